@@ -1,0 +1,58 @@
+# Builds the MCA package as a LAMMPS plugin (mcaplugin.so) against an existing LAMMPS build,
+# plus its unit tests. scripts/lammps.sh provides LAMMPS; scripts/test.sh drives the whole.
+#   cmake -S . -B build -DLAMMPS_SOURCE=<lammps tree> -DLAMMPS_BUILD=<lammps cmake build>
+cmake_minimum_required(VERSION 3.16)
+project(mca VERSION 0.1 LANGUAGES CXX)
+
+if(CMAKE_SOURCE_DIR STREQUAL CMAKE_BINARY_DIR)
+  message(FATAL_ERROR "Use a separate build folder: cmake -S . -B build ...")
+endif()
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
+set(LAMMPS_SOURCE "" CACHE PATH "LAMMPS source tree (holding src/ and cmake/)")
+set(LAMMPS_BUILD "" CACHE PATH "LAMMPS cmake build folder (holding liblammps.so and lmp)")
+if(NOT EXISTS "${LAMMPS_SOURCE}/src/lammps.h")
+  message(FATAL_ERROR "LAMMPS_SOURCE='${LAMMPS_SOURCE}' has no src/lammps.h (run scripts/lammps.sh)")
+endif()
+find_library(LAMMPS_LIBRARY NAMES lammps PATHS "${LAMMPS_BUILD}" NO_DEFAULT_PATH REQUIRED)
+find_program(LAMMPS_EXECUTABLE NAMES lmp PATHS "${LAMMPS_BUILD}" NO_DEFAULT_PATH REQUIRED)
+find_package(MPI REQUIRED COMPONENTS CXX)
+find_package(Eigen3 REQUIRED NO_MODULE)
+
+# The LAMMPS interface a plugin compiles against: its headers, its integer sizes, its MPI.
+add_library(lammps_interface INTERFACE)
+target_include_directories(lammps_interface INTERFACE "${LAMMPS_SOURCE}/src")
+target_compile_definitions(lammps_interface INTERFACE LAMMPS_SMALLBIG)
+target_link_libraries(lammps_interface INTERFACE "${LAMMPS_LIBRARY}" MPI::MPI_CXX)
+
+set(MCA_WARNINGS -Wall -Wextra -Wno-unused-parameter)
+
+file(GLOB MCA_STYLE_SOURCES CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/src/MCA/*.cpp")
+list(FILTER MCA_STYLE_SOURCES EXCLUDE REGEX ".*mcaplugin\\.cpp$")
+
+# The styles, once, for the plugin and the tests.
+add_library(mca_styles OBJECT ${MCA_STYLE_SOURCES})
+target_include_directories(mca_styles PUBLIC "${PROJECT_SOURCE_DIR}/src/MCA")
+target_link_libraries(mca_styles PUBLIC lammps_interface Eigen3::Eigen)
+target_compile_options(mca_styles PRIVATE ${MCA_WARNINGS})
+
+add_library(mcaplugin MODULE src/MCA/mcaplugin.cpp $<TARGET_OBJECTS:mca_styles>)
+target_link_libraries(mcaplugin PRIVATE mca_styles)
+target_compile_options(mcaplugin PRIVATE ${MCA_WARNINGS})
+set_target_properties(mcaplugin PROPERTIES PREFIX "" SUFFIX ".so" LINK_FLAGS "-rdynamic")
+
+# build/lmp: the matching LAMMPS with the plugin folder on LAMMPS_PLUGIN_PATH (auto-loaded).
+configure_file(scripts/lmp.in "${CMAKE_BINARY_DIR}/lmp" @ONLY
+               FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE
+                                WORLD_READ WORLD_EXECUTE)
+
+option(MCA_BUILD_TESTS "Build the unit tests" ON)
+if(MCA_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(unittest)
+endif()

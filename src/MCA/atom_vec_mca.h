@@ -1,0 +1,52 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   MCA package for LAMMPS: many-body discrete elements (movable cellular automata).
+------------------------------------------------------------------------- */
+
+#ifdef ATOM_CLASS
+// clang-format off
+AtomStyle(mca,AtomVecMCA);
+// clang-format on
+#else
+
+#ifndef LMP_ATOM_VEC_MCA_H
+#define LMP_ATOM_VEC_MCA_H
+
+#include "atom_vec.h"
+
+namespace LAMMPS_NS {
+
+// Finite-size elements (spheres or discs) carrying the many-body state of the MCA formalism:
+// the averaged element stress, its mean-stress increment, accumulated plastic strain, cell
+// volume and damage. The per-bond state lives in fix MCA_BONDS (pair style mca).
+class AtomVecMCA : public AtomVec {
+ public:
+  AtomVecMCA(class LAMMPS *);
+  ~AtomVecMCA() override;
+
+  void process_args(int, char **) override;
+  void grow_pointers() override;
+  void create_atom_post(int) override;
+  void data_atom_post(int) override;
+  void pack_data_pre(int) override;
+  void pack_data_post(int) override;
+  void write_data(FILE *, int, double **) override;
+
+  // Per-atom MCA fields; their names (prefix "mca_") are registered in Atom::peratom so that
+  // AtomVec's generic comm, exchange, restart and data code handles them.
+  double **stress;    // averaged stress: xx yy zz xy xz yz (tension positive)
+  double *dmean;      // increment of the mean stress over the last step
+  double *epl;        // accumulated equivalent plastic strain
+  double *volume;     // cell volume (0 until pair mca sets it from the packing)
+  double *damage;     // fraction of the initial bonds that are broken
+
+ private:
+  double *radius, *rmass;
+  double **omega;
+  double radius_one;
+  void register_field(const char *, void *, int);
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

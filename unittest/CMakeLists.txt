@@ -1,0 +1,43 @@
+find_package(GTest REQUIRED)
+
+# mpirun as root (CI and these machines) needs Open MPI's explicit consent.
+set(MCA_TEST_ENV OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1)
+
+add_library(mca_testing STATIC mca_testing.cpp)
+target_include_directories(mca_testing PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(mca_testing PUBLIC lammps_interface GTest::gmock GTest::gtest)
+target_compile_definitions(mca_testing PUBLIC
+  MCA_PLUGIN_FILE="$<TARGET_FILE:mcaplugin>"
+  MCA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_options(mca_testing PRIVATE ${MCA_WARNINGS})
+add_dependencies(mca_testing mcaplugin)
+
+# mca_add_test(NAME source [RANKS n ...] [LINK_STYLES]): one gtest binary, run on each rank count.
+function(mca_add_test name source)
+  cmake_parse_arguments(T "LINK_STYLES" "" "RANKS" ${ARGN})
+  if(NOT T_RANKS)
+    set(T_RANKS 1)
+  endif()
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE mca_testing)
+  if(T_LINK_STYLES)
+    target_link_libraries(${name} PRIVATE mca_styles)
+  endif()
+  target_compile_options(${name} PRIVATE ${MCA_WARNINGS})
+  foreach(n ${T_RANKS})
+    if(n EQUAL 1)
+      add_test(NAME ${name} COMMAND ${name})
+    else()
+      add_test(NAME ${name}_np${n}
+               COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${n} ${MPIEXEC_PREFLAGS}
+                       $<TARGET_FILE:${name}> ${MPIEXEC_POSTFLAGS})
+      set_tests_properties(${name}_np${n} PROPERTIES PROCESSORS ${n})
+    endif()
+  endforeach()
+  get_property(tests DIRECTORY PROPERTY TESTS)
+  set_tests_properties(${tests} PROPERTIES ENVIRONMENT "${MCA_TEST_ENV}"
+                       WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+endfunction()
+
+mca_add_test(test_plugin test_plugin.cpp)
+mca_add_test(test_atom_vec_mca test_atom_vec_mca.cpp RANKS 1 2)

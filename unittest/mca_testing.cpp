@@ -1,0 +1,126 @@
+#include "mca_testing.h"
+
+#include "atom.h"
+#include "exceptions.h"
+#include "input.h"
+
+#include <cstdlib>
+
+namespace mca_test {
+
+bool verbose = false;
+
+int rank()
+{
+  int r;
+  MPI_Comm_rank(MPI_COMM_WORLD, &r);
+  return r;
+}
+
+int nranks()
+{
+  int n;
+  MPI_Comm_size(MPI_COMM_WORLD, &n);
+  return n;
+}
+
+Lammps::Lammps(bool load_plugin)
+{
+  std::vector<const char *> args = {"mca_test", "-log", "none", "-nocite"};
+  if (!verbose) {
+    args.push_back("-screen");
+    args.push_back("none");
+  }
+  lmp_ = new LAMMPS_NS::LAMMPS(args.size(), const_cast<char **>(args.data()), MPI_COMM_WORLD);
+  if (load_plugin) cmd(std::string("plugin load ") + MCA_PLUGIN_FILE);
+}
+
+Lammps::~Lammps()
+{
+  delete lmp_;
+}
+
+void Lammps::cmd(const std::string &line)
+{
+  lmp_->input->one(line);
+}
+
+void Lammps::cmds(const std::vector<std::string> &lines)
+{
+  for (const auto &l : lines) cmd(l);
+}
+
+std::string Lammps::error_of(const std::string &line)
+{
+  try {
+    lmp_->input->one(line);
+  } catch (LAMMPS_NS::LAMMPSException &e) {
+    return e.what();
+  }
+  return "";
+}
+
+std::map<long, std::vector<double>> gather_by_tag(LAMMPS_NS::LAMMPS *lmp,
+                                                  const std::vector<double> &values, int ncols)
+{
+  const int nlocal = lmp->atom->nlocal;
+  const long natoms = (long) lmp->atom->natoms;
+  std::vector<long> tags(nlocal);
+  for (int i = 0; i < nlocal; ++i) tags[i] = (long) lmp->atom->tag[i];
+  // dense table indexed by tag, summed over ranks: each atom is owned by exactly one rank
+  std::vector<double> table((natoms + 1) * ncols, 0.0), all(table.size());
+  std::vector<int> seen(natoms + 1, 0), seen_all(natoms + 1);
+  for (int i = 0; i < nlocal; ++i) {
+    for (int c = 0; c < ncols; ++c) table[tags[i] * ncols + c] = values[i * ncols + c];
+    seen[tags[i]] += 1;
+  }
+  MPI_Allreduce(table.data(), all.data(), (int) table.size(), MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+  MPI_Allreduce(seen.data(), seen_all.data(), (int) seen.size(), MPI_INT, MPI_SUM, MPI_COMM_WORLD);
+  std::map<long, std::vector<double>> out;
+  for (long t = 1; t <= natoms; ++t) {
+    EXPECT_EQ(seen_all[t], 1) << "atom " << t << " owned by " << seen_all[t] << " ranks";
+    out[t] = std::vector<double>(all.begin() + t * ncols, all.begin() + (t + 1) * ncols);
+  }
+  return out;
+}
+
+void *peratom_field(LAMMPS_NS::LAMMPS *lmp, const std::string &name)
+{
+  for (const auto &p : lmp->atom->peratom)
+    if (p.name == name) return *(void **) p.address;
+  ADD_FAILURE() << "no per-atom field " << name;
+  return nullptr;
+}
+
+MCAFields::MCAFields(LAMMPS_NS::LAMMPS *lmp) :
+    stress((double **) peratom_field(lmp, "mca_stress")),
+    dmean((double *) peratom_field(lmp, "mca_dmean")),
+    epl((double *) peratom_field(lmp, "mca_epl")),
+    volume((double *) peratom_field(lmp, "mca_volume")),
+    damage((double *) peratom_field(lmp, "mca_damage"))
+{
+}
+
+std::string temp_path(const std::string &name)
+{
+  const auto *info = ::testing::UnitTest::GetInstance()->current_test_info();
+  return std::string(info->test_suite_name()) + "_" + info->name() + "_" + name;
+}
+
+}    // namespace mca_test
+
+// gtest main under MPI: every rank runs every test; only rank 0 prints the report.
+int main(int argc, char **argv)
+{
+  MPI_Init(&argc, &argv);
+  ::testing::InitGoogleMock(&argc, argv);
+  if (const char *v = std::getenv("MCA_TEST_VERBOSE")) mca_test::verbose = (std::string(v) == "1");
+  if (mca_test::rank() != 0) {
+    auto &listeners = ::testing::UnitTest::GetInstance()->listeners();
+    delete listeners.Release(listeners.default_result_printer());
+  }
+  int rc = RUN_ALL_TESTS();
+  MPI_Allreduce(MPI_IN_PLACE, &rc, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+  MPI_Finalize();
+  return rc;
+}

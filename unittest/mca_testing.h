@@ -1,0 +1,59 @@
+// Test harness: a LAMMPS instance with the MCA plugin loaded, driven through the C++ API.
+#ifndef MCA_TESTING_H
+#define MCA_TESTING_H
+
+#include "lammps.h"
+
+#include <gtest/gtest.h>
+#include <mpi.h>
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace mca_test {
+
+extern bool verbose;    // MCA_TEST_VERBOSE=1 shows LAMMPS screen output
+
+int rank();
+int nranks();
+
+// A LAMMPS instance on MPI_COMM_WORLD with the MCA plugin loaded by path.
+class Lammps {
+ public:
+  explicit Lammps(bool load_plugin = true);
+  ~Lammps();
+  void cmd(const std::string &line);
+  void cmds(const std::vector<std::string> &lines);
+  // runs the command expecting a LAMMPS error; returns the error message (empty: no error)
+  std::string error_of(const std::string &line);
+  LAMMPS_NS::LAMMPS *lmp() { return lmp_; }
+
+ private:
+  LAMMPS_NS::LAMMPS *lmp_;
+};
+
+// Per-atom values gathered from all ranks into a map keyed by atom ID.
+std::map<long, std::vector<double>> gather_by_tag(LAMMPS_NS::LAMMPS *lmp,
+                                                  const std::vector<double> &values, int ncols);
+
+// Address of a per-atom field registered in Atom::peratom (e.g. "mca_stress").
+void *peratom_field(LAMMPS_NS::LAMMPS *lmp, const std::string &name);
+
+// The MCA per-atom arrays of atom_style mca, looked up by their registered names.
+struct MCAFields {
+  explicit MCAFields(LAMMPS_NS::LAMMPS *lmp);
+  double **stress, *dmean, *epl, *volume, *damage;
+};
+
+std::string temp_path(const std::string &name);    // per-test file in the working folder
+
+}    // namespace mca_test
+
+#define EXPECT_LAMMPS_ERROR(L, line, regex) \
+  EXPECT_THAT((L).error_of(line), ::testing::ContainsRegex(regex)) << "command: " << (line)
+
+#include <gmock/gmock.h>
+
+#endif
