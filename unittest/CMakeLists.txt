@@ -41,3 +41,10 @@ endfunction()
 
 mca_add_test(test_plugin test_plugin.cpp)
 mca_add_test(test_atom_vec_mca test_atom_vec_mca.cpp RANKS 1 2)
+
+# build/lmp runs the matching LAMMPS with the plugin auto-loaded, under mpirun too.
+add_test(NAME lmp_autoload_np2
+         COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 ${CMAKE_BINARY_DIR}/lmp
+                 -log none -in ${CMAKE_CURRENT_SOURCE_DIR}/in.plugin_autoload)
+set_tests_properties(lmp_autoload_np2 PROPERTIES ENVIRONMENT "${MCA_TEST_ENV}" PROCESSORS 2
+                     PASS_REGULAR_EXPRESSION "atoms: 64" FAIL_REGULAR_EXPRESSION "ERROR")
