@@ -23,6 +23,8 @@ find_library(LAMMPS_LIBRARY NAMES lammps PATHS "${LAMMPS_BUILD}" NO_DEFAULT_PATH
 find_program(LAMMPS_EXECUTABLE NAMES lmp PATHS "${LAMMPS_BUILD}" NO_DEFAULT_PATH REQUIRED)
 find_package(MPI REQUIRED COMPONENTS CXX)
 find_package(Eigen3 REQUIRED NO_MODULE)
+find_path(VORO_INCLUDE_DIR voro++/voro++.hh REQUIRED)
+find_library(VORO_LIBRARY NAMES voro++ REQUIRED)
 
 # The LAMMPS interface a plugin compiles against: its headers, its integer sizes, its MPI.
 add_library(lammps_interface INTERFACE)
@@ -38,7 +40,8 @@ list(FILTER MCA_STYLE_SOURCES EXCLUDE REGEX ".*mcaplugin\\.cpp$")
 # The styles, once, for the plugin and the tests.
 add_library(mca_styles OBJECT ${MCA_STYLE_SOURCES})
 target_include_directories(mca_styles PUBLIC "${PROJECT_SOURCE_DIR}/src/MCA")
-target_link_libraries(mca_styles PUBLIC lammps_interface Eigen3::Eigen)
+target_include_directories(mca_styles SYSTEM PUBLIC "${VORO_INCLUDE_DIR}")
+target_link_libraries(mca_styles PUBLIC lammps_interface Eigen3::Eigen "${VORO_LIBRARY}")
 target_compile_options(mca_styles PRIVATE ${MCA_WARNINGS})
 
 add_library(mcaplugin MODULE src/MCA/mcaplugin.cpp $<TARGET_OBJECTS:mca_styles>)

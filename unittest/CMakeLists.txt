@@ -39,6 +39,12 @@ function(mca_add_test name source)
                        WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
 endfunction()
 
+# pure functions: linked with the styles' objects, no LAMMPS instance
+add_executable(test_mca_physics test_mca_physics.cpp)
+target_link_libraries(test_mca_physics PRIVATE mca_styles GTest::gmock GTest::gtest)
+target_compile_options(test_mca_physics PRIVATE ${MCA_WARNINGS})
+add_test(NAME test_mca_physics COMMAND test_mca_physics)
+
 mca_add_test(test_plugin test_plugin.cpp)
 mca_add_test(test_atom_vec_mca test_atom_vec_mca.cpp RANKS 1 2)
 

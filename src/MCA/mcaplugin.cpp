@@ -7,9 +7,23 @@
 #include "atom.h"
 #include "atom_vec_mca.h"
 #include "lammps.h"
+#include "compute_mca_atom.h"
+#include "pair_mca.h"
 #include "version.h"
 
+#include <dlfcn.h>
+
 using namespace LAMMPS_NS;
+
+static Pair *pair_mca_creator(LAMMPS *lmp)
+{
+  return new PairMCA(lmp);
+}
+
+static Compute *compute_mca_atom_creator(LAMMPS *lmp, int argc, char **argv)
+{
+  return new ComputeMCAAtom(lmp, argc, argv);
+}
 
 static AtomVec *atom_vec_mca_creator(LAMMPS *lmp)
 {
@@ -25,8 +39,26 @@ extern "C" void lammpsplugin_init(void *lmpptr, void *handle, void *regfunc)
   plugin.author = "MCA for LAMMPS developers";
   plugin.handle = handle;
 
+  plugin.style = "pair";
+  plugin.name = "mca";
+  plugin.info = "MCA many-body elastic pair style";
+  plugin.creator.v1 = (lammpsplugin_factory1 *) &pair_mca_creator;
+  (*register_plugin)(&plugin, lmp);
+
+  plugin.style = "compute";
+  plugin.name = "mca/atom";
+  plugin.info = "MCA per-atom element state";
+  plugin.creator.v2 = (lammpsplugin_factory2 *) &compute_mca_atom_creator;
+  (*register_plugin)(&plugin, lmp);
+
   // The plugin loader of LAMMPS 4Feb2025 knows pair, fix, compute, ... styles but not atom
   // styles. Atom::avec_map is the factory table atom_style looks names up in, and it is public,
   // so the atom style is entered there directly, once per LAMMPS instance that loads us.
   (*lmp->atom->avec_map)["mca"] = &atom_vec_mca_creator;
+
+  // LAMMPS unloads plugins before it deletes Atom, whose AtomVecMCA has its code in this
+  // library: pin the library in memory so that it is never unmapped under a live object.
+  Dl_info self;
+  if (dladdr((void *) &lammpsplugin_init, &self) && self.dli_fname)
+    dlopen(self.dli_fname, RTLD_NOW | RTLD_NOLOAD | RTLD_NODELETE);
 }

@@ -1,0 +1,111 @@
+/* ----------------------------------------------------------------------
+   MCA package for LAMMPS: compute mca/atom
+------------------------------------------------------------------------- */
+
+#include "compute_mca_atom.h"
+
+#include "atom.h"
+#include "atom_vec_mca.h"
+#include "error.h"
+#include "force.h"
+#include "memory.h"
+#include "pair_mca.h"
+#include "update.h"
+
+#include "mca_physics.h"
+
+#include <map>
+#include <string>
+
+using namespace LAMMPS_NS;
+
+static const std::map<std::string, ComputeMCAAtom::Quantity> KEYWORDS = {
+    {"sxx", ComputeMCAAtom::SXX},     {"syy", ComputeMCAAtom::SYY},
+    {"szz", ComputeMCAAtom::SZZ},     {"sxy", ComputeMCAAtom::SXY},
+    {"sxz", ComputeMCAAtom::SXZ},     {"syz", ComputeMCAAtom::SYZ},
+    {"p", ComputeMCAAtom::PRESSURE},  {"sint", ComputeMCAAtom::SINT},
+    {"vol", ComputeMCAAtom::VOLUME},  {"nbond", ComputeMCAAtom::NBOND},
+    {"energy", ComputeMCAAtom::ENERGY}, {"epl", ComputeMCAAtom::EPL},
+    {"damage", ComputeMCAAtom::DAMAGE}, {"dmean", ComputeMCAAtom::DMEAN}};
+
+ComputeMCAAtom::ComputeMCAAtom(LAMMPS *lmp, int narg, char **arg) :
+    Compute(lmp, narg, arg), nmax(0), vector(nullptr), array(nullptr), bonds(nullptr),
+    avec(nullptr), pair(nullptr)
+{
+  if (narg < 4) error->all(FLERR, "Illegal compute mca/atom command: no quantity given");
+  for (int iarg = 3; iarg < narg; iarg++) {
+    auto it = KEYWORDS.find(arg[iarg]);
+    if (it == KEYWORDS.end()) error->all(FLERR, "Unknown compute mca/atom keyword: {}", arg[iarg]);
+    quantities.push_back(it->second);
+  }
+  peratom_flag = 1;
+  size_peratom_cols = quantities.size() == 1 ? 0 : (int) quantities.size();
+}
+
+ComputeMCAAtom::~ComputeMCAAtom()
+{
+  memory->destroy(vector);
+  memory->destroy(array);
+  memory->destroy(bonds);
+}
+
+void ComputeMCAAtom::init()
+{
+  avec = dynamic_cast<AtomVecMCA *>(atom->style_match("mca"));
+  if (!avec) error->all(FLERR, "Compute mca/atom requires atom style mca");
+  pair = dynamic_cast<PairMCA *>(force->pair_match("^mca", 0));
+  if (!pair) error->all(FLERR, "Compute mca/atom requires pair style mca");
+}
+
+void ComputeMCAAtom::compute_peratom()
+{
+  invoked_peratom = update->ntimestep;
+  if (atom->nmax > nmax) {
+    nmax = atom->nmax;
+    memory->destroy(vector);
+    memory->destroy(array);
+    memory->destroy(bonds);
+    memory->create(bonds, nmax, "mca/atom:bonds");
+    if (size_peratom_cols == 0) memory->create(vector, nmax, "mca/atom:vector");
+    else memory->create(array, nmax, size_peratom_cols, "mca/atom:array");
+    vector_atom = vector;
+    array_atom = array;
+  }
+  bool need_bonds = false;
+  for (int q : quantities) need_bonds |= (q == NBOND);
+  if (need_bonds) pair->bonds_per_atom(bonds);
+
+  const int nlocal = atom->nlocal;
+  const int *mask = atom->mask, *type = atom->type;
+  for (int i = 0; i < nlocal; i++) {
+    const double *s = avec->stress[i];
+    for (size_t c = 0; c < quantities.size(); c++) {
+      double v = 0.0;
+      if (mask[i] & groupbit) {
+        switch (quantities[c]) {
+          case SXX: case SYY: case SZZ: case SXY: case SXZ: case SYZ: v = s[quantities[c]]; break;
+          case PRESSURE: v = -MCA::mean_stress(s); break;
+          case SINT: v = MCA::stress_intensity(s); break;
+          case VOLUME: v = avec->volume[i]; break;
+          case NBOND: v = bonds[i]; break;
+          case ENERGY:
+            v = pair->has_material(type[i])
+                ? avec->volume[i] * MCA::elastic_energy_density(s, pair->shear_modulus(type[i]),
+                                                                pair->bulk_modulus(type[i]))
+                : 0.0;
+            break;
+          case EPL: v = avec->epl[i]; break;
+          case DAMAGE: v = avec->damage[i]; break;
+          case DMEAN: v = avec->dmean[i]; break;
+        }
+      }
+      if (size_peratom_cols == 0) vector[i] = v;
+      else array[i][c] = v;
+    }
+  }
+}
+
+double ComputeMCAAtom::memory_usage()
+{
+  return (double) nmax * sizeof(double) * (quantities.size() + 1);
+}

@@ -1,0 +1,43 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   MCA package for LAMMPS: compute mca/atom
+------------------------------------------------------------------------- */
+
+#ifdef COMPUTE_CLASS
+// clang-format off
+ComputeStyle(mca/atom,ComputeMCAAtom);
+// clang-format on
+#else
+
+#ifndef LMP_COMPUTE_MCA_ATOM_H
+#define LMP_COMPUTE_MCA_ATOM_H
+
+#include "compute.h"
+
+#include <vector>
+
+namespace LAMMPS_NS {
+
+// Per-atom MCA element state, in the order the keywords are given (for dump custom, compute
+// reduce, ...): sxx syy szz sxy sxz syz p sint vol nbond energy epl damage dmean.
+class ComputeMCAAtom : public Compute {
+ public:
+  ComputeMCAAtom(class LAMMPS *, int, char **);
+  ~ComputeMCAAtom() override;
+  void init() override;
+  void compute_peratom() override;
+  double memory_usage() override;
+
+  enum Quantity { SXX, SYY, SZZ, SXY, SXZ, SYZ, PRESSURE, SINT, VOLUME, NBOND, ENERGY, EPL, DAMAGE, DMEAN };
+
+ private:
+  std::vector<int> quantities;
+  int nmax;
+  double *vector, **array, *bonds;
+  class AtomVecMCA *avec;
+  class PairMCA *pair;
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

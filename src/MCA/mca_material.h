@@ -1,0 +1,57 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   MCA package for LAMMPS: material files (potentials/NAME.mca) and their parser.
+
+   # comment
+   UNITS: si
+   material steel
+     density 7800
+     E 2.1e11          (or K and G)
+     nu 0.3
+   interface steel rubber
+     bonded no
+------------------------------------------------------------------------- */
+
+#ifndef LMP_MCA_MATERIAL_H
+#define LMP_MCA_MATERIAL_H
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace MCA {
+
+struct Material {
+  std::string name;
+  double density = 0.0;
+  double K = 0.0, G = 0.0;    // bulk and shear moduli
+  double E() const { return 9.0 * K * G / (3.0 * K + G); }
+  double nu() const { return (3.0 * K - 2.0 * G) / (2.0 * (3.0 * K + G)); }
+  double p_modulus() const { return K + 4.0 * G / 3.0; }
+};
+
+struct Interface {
+  std::string a, b;
+  bool bonded = true;    // pairs of these materials are bonded at the start
+};
+
+struct MaterialLibrary {
+  std::vector<Material> materials;
+  std::vector<Interface> interfaces;
+  const Material *find(const std::string &name) const;
+  // interface of two materials (either order), nullptr if none is defined
+  const Interface *find_interface(const std::string &a, const std::string &b) const;
+};
+
+// Error in a material file, with the line it was found on.
+class MaterialError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Parses the text of a material file (the UNITS: line is skipped here; the pair style checks
+// it against the run's units). Throws MaterialError on any malformed or inconsistent input.
+MaterialLibrary parse_materials(const std::string &text);
+
+}    // namespace MCA
+
+#endif

@@ -1,0 +1,795 @@
+/* ----------------------------------------------------------------------
+   MCA package for LAMMPS: pair_style mca (elastic many-body core)
+------------------------------------------------------------------------- */
+
+#include "pair_mca.h"
+
+#include "atom.h"
+#include "atom_vec_mca.h"
+#include "citeme.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "fix_dummy.h"
+#include "fix_neigh_history.h"
+#include "force.h"
+#include "memory.h"
+#include "modify.h"
+#include "neigh_list.h"
+#include "neigh_request.h"
+#include "neighbor.h"
+#include "update.h"
+
+#include "mca_physics.h"
+
+#include <voro++/voro++.hh>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using namespace MCA;
+
+static const char cite_mca[] =
+    "pair_style mca: doi:10.1134/S1029959911040011\n\n"
+    "@Article{Psakhie2011,\n"
+    " author = {S. G. Psakhie and E. V. Shilko and A. Yu. Smolin and S. V. Astafurov and "
+    "V. V. Ovcharenko},\n"
+    " title = {Development of a formalism of movable cellular automaton method for numerical "
+    "modeling of fracture of heterogeneous elastic-plastic materials},\n"
+    " journal = {Frattura ed Integrita Strutturale},\n"
+    " year = 2013, volume = 24, pages = {26--59}\n}\n\n";
+
+static constexpr const char *HISTORY_FIX_ID = "NEIGH_HISTORY_MCA";
+static constexpr const char *DUMMY_FIX_ID = "NEIGH_HISTORY_MCA_DUMMY";
+
+/* ---------------------------------------------------------------------- */
+
+PairMCA::PairMCA(LAMMPS *lmp) :
+    Pair(lmp), type_G(nullptr), type_K(nullptr), type_a(nullptr), type_rho(nullptr),
+    type_bondable(nullptr), maxrad(nullptr), fix_history(nullptr), list_full(nullptr),
+    avec(nullptr), dt_critical(0.0), nbonds_total(0), nmax(0), atom_work(nullptr),
+    stress_sum(nullptr), face_count(nullptr), face_tag(nullptr), face_area(nullptr),
+    commflag(COMM_DMEAN)
+{
+  if (lmp->citeme) lmp->citeme->add(cite_mca);
+  single_enable = 0;
+  restartinfo = 0;    // like pair eam: pair_style and pair_coeff are given again after read_restart
+  manybody_flag = 1;
+  one_coeff = 1;
+  beyond_contact = 1;    // bonds carry tension: keep history beyond r = Ri + Rj
+  nondefault_history_transfer = 1;
+  finitecutflag = 1;
+  comm_forward = 2 + 2 * MAXFACE;
+  comm_reverse = 6;
+
+  tolerance = 0.01;
+  coupling = KINEMATIC;
+  dt_factor = 0.5;
+
+  // placeholder, so that the history fix keeps its place in the fix list (as pair granular)
+  fix_dummy = dynamic_cast<FixDummy *>(modify->add_fix(std::string(DUMMY_FIX_ID) + " all DUMMY"));
+}
+
+PairMCA::~PairMCA()
+{
+  if (modify->get_fix_by_id(HISTORY_FIX_ID)) modify->delete_fix(HISTORY_FIX_ID);
+  if (modify->get_fix_by_id(DUMMY_FIX_ID)) modify->delete_fix(DUMMY_FIX_ID);
+  if (allocated) {
+    memory->destroy(setflag);
+    memory->destroy(cutsq);
+    memory->destroy(type_bondable);
+    delete[] type_G;
+    delete[] type_K;
+    delete[] type_a;
+    delete[] type_rho;
+    delete[] maxrad;
+  }
+  memory->destroy(atom_work);
+  memory->destroy(stress_sum);
+  memory->destroy(face_count);
+  memory->destroy(face_tag);
+  memory->destroy(face_area);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairMCA::allocate()
+{
+  allocated = 1;
+  const int n = atom->ntypes + 1;
+  memory->create(setflag, n, n, "pair:setflag");
+  memory->create(cutsq, n, n, "pair:cutsq");
+  memory->create(type_bondable, n, n, "pair:type_bondable");
+  for (int i = 0; i < n; i++)
+    for (int j = 0; j < n; j++) setflag[i][j] = type_bondable[i][j] = 0;
+  type_G = new double[n]();
+  type_K = new double[n]();
+  type_a = new double[n]();
+  type_rho = new double[n]();
+  maxrad = new double[n]();
+}
+
+/* ----------------------------------------------------------------------
+   pair_style mca [tolerance T] [coupling kinematic|lagged] [dtfactor C]
+------------------------------------------------------------------------- */
+
+void PairMCA::settings(int narg, char **arg)
+{
+  int iarg = 0;
+  while (iarg < narg) {
+    const std::string key = arg[iarg];
+    if (iarg + 2 > narg) error->all(FLERR, "Illegal pair_style mca command: missing value for {}", key);
+    if (key == "tolerance") {
+      tolerance = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (tolerance < 0.0 || tolerance >= 1.0)
+        error->all(FLERR, "Illegal pair_style mca tolerance {}: must be in [0, 1)", tolerance);
+    } else if (key == "coupling") {
+      const std::string v = arg[iarg + 1];
+      if (v == "kinematic") coupling = KINEMATIC;
+      else if (v == "lagged") coupling = LAGGED;
+      else error->all(FLERR, "Illegal pair_style mca coupling {}: use kinematic or lagged", v);
+    } else if (key == "dtfactor") {
+      dt_factor = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (dt_factor <= 0.0) error->all(FLERR, "Illegal pair_style mca dtfactor {}: must be > 0", dt_factor);
+    } else {
+      error->all(FLERR, "Unknown pair_style mca keyword: {}", key);
+    }
+    iarg += 2;
+  }
+}
+
+/* ----------------------------------------------------------------------
+   pair_coeff * * FILE M1 M2 ... (one material name or NULL per atom type)
+------------------------------------------------------------------------- */
+
+void PairMCA::coeff(int narg, char **arg)
+{
+  if (!allocated) allocate();
+  const int ntypes = atom->ntypes;
+  if (narg != 3 + ntypes)
+    error->all(FLERR, "Incorrect args for pair_style mca coefficients: expected * * FILE and {} "
+               "material names (or NULL), got {} words", ntypes, narg);
+  if (strcmp(arg[0], "*") != 0 || strcmp(arg[1], "*") != 0)
+    error->all(FLERR, "Incorrect args for pair_style mca coefficients: use pair_coeff * * FILE ...");
+
+  read_material_file(arg[2]);
+
+  type_material.assign(ntypes + 1, -1);
+  for (int t = 1; t <= ntypes; t++) {
+    const std::string name = arg[2 + t];
+    if (name == "NULL") continue;
+    const Material *m = library.find(name);
+    if (!m) error->all(FLERR, "Material {} for atom type {} is not in material file {}", name, t, arg[2]);
+    type_material[t] = (int) (m - library.materials.data());
+    type_G[t] = m->G;
+    type_K[t] = m->K;
+    type_a[t] = mean_stress_coefficient(m->K, m->G);
+    type_rho[t] = m->density;
+  }
+  int count = 0;
+  for (int i = 1; i <= ntypes; i++)
+    for (int j = i; j <= ntypes; j++) {
+      setflag[i][j] = 0;
+      if (type_material[i] < 0 || type_material[j] < 0) continue;
+      const auto &mi = library.materials[type_material[i]];
+      const auto &mj = library.materials[type_material[j]];
+      const Interface *f = library.find_interface(mi.name, mj.name);
+      type_bondable[i][j] = type_bondable[j][i] = f ? f->bonded : 1;
+      setflag[i][j] = 1;
+      count++;
+    }
+  if (count == 0) error->all(FLERR, "Incorrect args for pair_style mca coefficients: all types NULL");
+}
+
+void PairMCA::read_material_file(const std::string &file)
+{
+  std::string text;
+  if (comm->me == 0) {
+    int unit_convert = 0;
+    FILE *fp = utils::open_potential(file, lmp, &unit_convert);
+    if (!fp) error->one(FLERR, "Cannot open pair_style mca material file {}: {}", file, utils::getsyserror());
+    if (unit_convert) {
+      fclose(fp);
+      error->one(FLERR, "Material file {} is not in the units of this run ({})", file, update->unit_style);
+    }
+    char buf[4096];
+    size_t n;
+    while ((n = fread(buf, 1, sizeof(buf), fp)) > 0) text.append(buf, n);
+    fclose(fp);
+    if (text.find("UNITS:") == std::string::npos)
+      error->one(FLERR, "Material file {} has no 'UNITS:' tag; add e.g. '# UNITS: si'", file);
+  }
+  int len = (int) text.size();
+  MPI_Bcast(&len, 1, MPI_INT, 0, world);
+  text.resize(len);
+  MPI_Bcast(text.data(), len, MPI_CHAR, 0, world);
+  try {
+    library = parse_materials(text);
+  } catch (MaterialError &e) {
+    error->all(FLERR, "Error in material file {}: {}", file, e.what());
+  }
+  material_file = file;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairMCA::init_style()
+{
+  avec = dynamic_cast<AtomVecMCA *>(atom->style_match("mca"));
+  if (!avec) error->all(FLERR, "Pair style mca requires atom style mca");
+  if (!comm->ghost_velocity)
+    error->all(FLERR, "Pair style mca requires ghost atoms store velocity: use comm_modify vel yes");
+  if (domain->dimension != 3) error->all(FLERR, "Pair style mca supports 3d only (2d comes with plasticity)");
+
+  neighbor->add_request(this, NeighConst::REQ_SIZE | NeighConst::REQ_HISTORY);
+  neighbor->add_request(this, NeighConst::REQ_SIZE | NeighConst::REQ_FULL | NeighConst::REQ_OCCASIONAL)
+      ->set_id(1);
+
+  if (!fix_history) {
+    fix_history = dynamic_cast<FixNeighHistory *>(
+        modify->replace_fix(DUMMY_FIX_ID, std::string(HISTORY_FIX_ID) + " all NEIGH_HISTORY " +
+                            std::to_string((int) H_SIZE), 1));
+    fix_history->pair = this;
+    fix_dummy = nullptr;
+  }
+
+  // largest radius per type, for the cutoffs (as pair granular)
+  const int ntypes = atom->ntypes;
+  std::vector<double> local(ntypes + 1, 0.0);
+  for (int i = 0; i < atom->nlocal; i++)
+    local[atom->type[i]] = std::max(local[atom->type[i]], atom->radius[i]);
+  MPI_Allreduce(local.data(), maxrad, ntypes + 1, MPI_DOUBLE, MPI_MAX, world);
+
+  // every MCA type must have a material; elements of NULL types do not interact
+  for (int i = 0; i < atom->nlocal; i++)
+    if (type_material[atom->type[i]] >= 0 && atom->radius[i] <= 0.0)
+      error->one(FLERR, "Pair style mca requires atoms with a positive radius (atom {})", atom->tag[i]);
+
+  if (tolerance * 2.0 * *std::max_element(maxrad + 1, maxrad + ntypes + 1) > neighbor->skin)
+    error->all(FLERR, "Pair style mca tolerance {} times the largest diameter exceeds the neighbor "
+               "skin {}: pairs to be bonded would be missed; increase the skin (neighbor command)",
+               tolerance, neighbor->skin);
+  check_timestep();
+}
+
+void PairMCA::init_list(int id, NeighList *ptr)
+{
+  if (id == 0) list = ptr;
+  else list_full = ptr;
+}
+
+double PairMCA::init_one(int i, int j)
+{
+  if (!setflag[i][j]) error->all(FLERR, "All pair coeffs are not set");
+  return maxrad[i] + maxrad[j];
+}
+
+/* ----------------------------------------------------------------------
+   Explicit stability: dt <= C d_min / c_p,max, c_p = sqrt((K + 4G/3)/rho). C (dtfactor, 0.5 by
+   default) is measured for this scheme (doc/pair_mca.md); above the limit the run is refused.
+------------------------------------------------------------------------- */
+
+void PairMCA::check_timestep()
+{
+  double dmin = 1e300, cmax = 0.0;
+  for (int i = 0; i < atom->nlocal; i++) {
+    const int t = atom->type[i];
+    if (type_material[t] < 0) continue;
+    dmin = std::min(dmin, 2.0 * atom->radius[i]);
+    cmax = std::max(cmax, std::sqrt(library.materials[type_material[t]].p_modulus() / type_rho[t]));
+  }
+  MPI_Allreduce(MPI_IN_PLACE, &dmin, 1, MPI_DOUBLE, MPI_MIN, world);
+  MPI_Allreduce(MPI_IN_PLACE, &cmax, 1, MPI_DOUBLE, MPI_MAX, world);
+  if (cmax == 0.0) return;
+  dt_critical = dt_factor * dmin / cmax;
+  if (comm->me == 0)
+    utils::logmesg(lmp, "pair mca: d_min = {:.6g}, c_p,max = {:.6g}, critical time step = {:.6g} "
+                   "({} x d_min/c_p); timestep = {:.6g}\n", dmin, cmax, dt_critical, dt_factor,
+                   update->dt);
+  if (update->dt > dt_critical)
+    error->all(FLERR, "Time step {:.6g} exceeds the critical time step {:.6g} of pair style mca "
+               "({} x d_min/c_p with d_min = {:.6g}, c_p = {:.6g})", update->dt, dt_critical,
+               dt_factor, dmin, cmax);
+}
+
+/* ----------------------------------------------------------------------
+   history of the pair seen from j: vectors from i to j change sign, scalars stay
+------------------------------------------------------------------------- */
+
+void PairMCA::transfer_history(double *source, double *target, int, int)
+{
+  for (int k = 0; k < H_SIZE; k++) target[k] = source[k];
+  for (int k = 0; k < 3; k++) {
+    target[H_DOLD + k] = -source[H_DOLD + k];
+    target[H_TAU + k] = -source[H_TAU + k];
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairMCA::grow_work_arrays()
+{
+  if (atom->nmax <= nmax) return;
+  nmax = atom->nmax;
+  memory->destroy(atom_work);
+  memory->destroy(stress_sum);
+  memory->destroy(face_count);
+  memory->destroy(face_tag);
+  memory->destroy(face_area);
+  memory->create(atom_work, nmax, "pair:atom_work");
+  memory->create(stress_sum, nmax, 6, "pair:stress_sum");
+  memory->create(face_count, nmax, "pair:face_count");
+  memory->create(face_tag, nmax, MAXFACE, "pair:face_tag");
+  memory->create(face_area, nmax, MAXFACE, "pair:face_area");
+}
+
+/* ----------------------------------------------------------------------
+   Bonding, at the first run of elements whose cell volume is still 0: pairs within the gap
+   tolerance whose interface allows it. The bond area S_ij and the cell volume V_i come from the
+   Laguerre (radical) cell of each element cut by its bonded partners (compute_cells()).
+------------------------------------------------------------------------- */
+
+void PairMCA::create_bonds()
+{
+  const int nlocal = atom->nlocal;
+  int need = 0;
+  for (int i = 0; i < nlocal; i++)
+    if (type_material[atom->type[i]] >= 0 && avec->volume[i] == 0.0) need = 1;
+  MPI_Allreduce(MPI_IN_PLACE, &need, 1, MPI_INT, MPI_MAX, world);
+  if (!need) {
+    count_bonds();
+    return;
+  }
+
+  compute_cells();
+
+  double **x = atom->x;
+  double *radius = atom->radius;
+  tagint *tag = atom->tag;
+  int *type = atom->type;
+  int **firsttouch = fix_history->firstflag;
+  double **firsthistory = fix_history->firstvalue;
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    int *jlist = list->firstneigh[i];
+    int *touch = firsttouch[i];
+    double *allhistory = firsthistory[i];
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      if (touch[jj]) continue;
+      if (!setflag[type[i]][type[j]] && !setflag[type[j]][type[i]]) continue;
+      double d[3] = {x[j][0] - x[i][0], x[j][1] - x[i][1], x[j][2] - x[i][2]};
+      const double r = std::sqrt(dot3(d, d));
+      const double gap = r - radius[i] - radius[j];
+      if (gap > tolerance * 2.0 * std::min(radius[i], radius[j])) continue;
+      if (!type_bondable[type[i]][type[j]]) continue;
+      if (face_count[i] < 0 && face_count[j] < 0) continue;    // neither is new
+      // the face seen from both cells; a face one cell lacks (shadowed) counts from the other
+      const double ai = face_area_of(i, tag[j]), aj = face_area_of(j, tag[i]);
+      const double area = (ai > 0.0 && aj > 0.0) ? 0.5 * (ai + aj) : std::max(ai, aj);
+      if (area <= 0.0) continue;
+      double *h = &allhistory[H_SIZE * jj];
+      for (int k = 0; k < H_SIZE; k++) h[k] = 0.0;
+      for (int k = 0; k < 3; k++) h[H_DOLD + k] = d[k];
+      h[H_AREA] = area;
+      h[H_STATE] = BONDED;
+      touch[jj] = 1;
+    }
+  }
+  count_bonds();
+}
+
+// face area of element i (owned or ghost) toward the element with tag t, 0 if none
+double PairMCA::face_area_of(int i, tagint t) const
+{
+  for (int k = 0; k < std::abs(face_count[i]); k++)
+    if ((tagint) face_tag[i][k] == t) return face_area[i][k];
+  return 0.0;
+}
+
+/* ----------------------------------------------------------------------
+   Laguerre cell of each new owned element, cut by the radical planes of the partners it will
+   bond with. At a free surface the cell would be open: there it is closed by mirror images of
+   the partners on the inner side (reflected through the plane normal to the mean bond
+   direction), which is exact for faces and edges of sc, fcc and hcp packings. Sets V_i, the
+   mass rho V_i, and the face table that create_bonds() reads, then sends both to the ghosts.
+   face_count < 0 marks an element that already had its geometry (not new).
+------------------------------------------------------------------------- */
+
+void PairMCA::compute_cells()
+{
+  grow_work_arrays();
+  neighbor->build_one(list_full);
+  double **x = atom->x;
+  double *radius = atom->radius;
+  double *rmass = atom->rmass;
+  double *volume = avec->volume;
+  tagint *tag = atom->tag;
+  int *type = atom->type;
+  const int nlocal = atom->nlocal;
+  const int MIRROR = -100;
+  double max_residual = 0.0;
+  bigint nsurface = 0;
+
+  for (int i = 0; i < nlocal + atom->nghost; i++) face_count[i] = 0;
+
+  std::vector<double> rel;
+  std::vector<int> ids;
+  std::vector<double> areas;
+  for (int ii = 0; ii < list_full->inum; ii++) {
+    const int i = list_full->ilist[ii];
+    if (type_material[type[i]] < 0) continue;
+    if (volume[i] != 0.0) {
+      face_count[i] = -1;
+      continue;
+    }
+    // partners this element will bond with
+    rel.clear();
+    int *jlist = list_full->firstneigh[i];
+    for (int jj = 0; jj < list_full->numneigh[i]; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      if (!setflag[std::min(type[i], type[j])][std::max(type[i], type[j])]) continue;
+      if (!type_bondable[type[i]][type[j]]) continue;
+      double d[3] = {x[j][0] - x[i][0], x[j][1] - x[i][1], x[j][2] - x[i][2]};
+      const double r = std::sqrt(dot3(d, d));
+      if (r - radius[i] - radius[j] > tolerance * 2.0 * std::min(radius[i], radius[j])) continue;
+      rel.insert(rel.end(), {d[0], d[1], d[2], radius[j], (double) tag[j]});
+    }
+    const double Ri = radius[i];
+    const double L = 2.0 * Ri;
+    voro::voronoicell_neighbor cell;
+    cell.init(-L, L, -L, L, -L, L);
+    double s[3] = {0.0, 0.0, 0.0};
+    const int np = (int) rel.size() / 5;
+    for (int p = 0; p < np; p++) {
+      const double *d = &rel[5 * p];
+      const double rsq = dot3(d, d);
+      cell.nplane(d[0], d[1], d[2], rsq + Ri * Ri - d[3] * d[3], (int) d[4]);
+      const double r = std::sqrt(rsq);
+      for (int k = 0; k < 3; k++) s[k] += d[k] / r;
+    }
+    const double slen = std::sqrt(dot3(s, s));
+    if (slen > 0.5) {
+      nsurface++;
+      double u[3] = {-s[0] / slen, -s[1] / slen, -s[2] / slen};    // outward normal
+      for (int p = 0; p < np; p++) {
+        const double *d = &rel[5 * p];
+        const double du = dot3(d, u);
+        if (du >= 0.0) continue;
+        double m[3] = {d[0] - 2.0 * du * u[0], d[1] - 2.0 * du * u[1], d[2] - 2.0 * du * u[2]};
+        cell.nplane(m[0], m[1], m[2], dot3(m, m) + Ri * Ri - d[3] * d[3], MIRROR);
+      }
+    }
+    volume[i] = cell.volume();
+    rmass[i] = type_rho[type[i]] * volume[i];
+    cell.neighbors(ids);
+    cell.face_areas(areas);
+    int nf = 0;
+    double fabric[6] = {0, 0, 0, 0, 0, 0};
+    for (size_t f = 0; f < ids.size(); f++) {
+      if (ids[f] <= 0) continue;    // walls of the bounding box and mirror faces: free surface
+      if (nf == MAXFACE) error->one(FLERR, "Element {} has more than {} bonded faces", tag[i], MAXFACE);
+      face_tag[i][nf] = ids[f];
+      face_area[i][nf] = areas[f];
+      nf++;
+      for (int p = 0; p < np; p++)
+        if ((int) rel[5 * p + 4] == ids[f]) {
+          const double *d = &rel[5 * p];
+          const double r = std::sqrt(dot3(d, d));
+          const double n[3] = {d[0] / r, d[1] / r, d[2] / r};
+          const double zero[3] = {0, 0, 0};
+          add_pair_stress(surface_distance(r, Ri, d[3]) * areas[f] / volume[i], n, 1.0, zero, fabric);
+        }
+    }
+    face_count[i] = nf;
+    // residual of (1/V) sum q S n n = I, for interior elements (open faces make it differ)
+    if (slen <= 0.5) {
+      double res = 0.0;
+      for (int k = 0; k < 6; k++) res = std::max(res, std::fabs(fabric[k] - (k < 3 ? 1.0 : 0.0)));
+      max_residual = std::max(max_residual, res);
+    }
+  }
+
+  commflag = COMM_GEOMETRY;
+  comm->forward_comm(this);
+
+  MPI_Allreduce(MPI_IN_PLACE, &max_residual, 1, MPI_DOUBLE, MPI_MAX, world);
+  MPI_Allreduce(MPI_IN_PLACE, &nsurface, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (comm->me == 0)
+    utils::logmesg(lmp, "pair mca: cell geometry of new elements: {} surface elements closed by "
+                   "mirror planes; max |(1/V) sum q S n n - I| of interior elements = {:.3g}\n",
+                   nsurface, max_residual);
+}
+
+void PairMCA::count_bonds()
+{
+  bigint n = 0;
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    const int *touch = fix_history->firstflag[i];
+    const double *allhistory = fix_history->firstvalue[i];
+    for (int jj = 0; jj < list->numneigh[i]; jj++)
+      if (touch[jj] && allhistory[H_SIZE * jj + H_STATE] == BONDED) {
+        const int j = list->firstneigh[i][jj] & NEIGHMASK;
+        // with newton off, a pair with a ghost is listed on two ranks: count it where i < j by tag
+        if (j < atom->nlocal || force->newton_pair || atom->tag[i] < atom->tag[j]) n++;
+      }
+  }
+  bigint total = 0;
+  MPI_Allreduce(&n, &total, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (nbonds_total > 0 && total < nbonds_total)
+    error->all(FLERR, "Pair style mca lost {} bonds that stretched beyond the neighbor list "
+               "(r > Ri + Rj + skin); increase the neighbor skin", nbonds_total - total);
+  nbonds_total = total;
+}
+
+/* ----------------------------------------------------------------------
+   Mean-stress increment of every element over this step (the a_i dsigma_mean^i of (6)).
+   KINEMATIC: K_i times the trace of the element's averaged strain increment,
+   (1/V_i) sum_j q_ij S_ij dr_ij / r_ij, from this step's pair displacements; it makes the
+   ensemble's bulk response exact for any nu. LAGGED: the paper's previous-step value.
+------------------------------------------------------------------------- */
+
+void PairMCA::mean_stress_increments()
+{
+  const int nlocal = atom->nlocal;
+  double *dmean = avec->dmean;
+  if (coupling == LAGGED && update->setupflag) {
+    // the previous step's increment was applied already; a setup call must not add it again
+    for (int i = 0; i < nlocal; i++) dmean[i] = 0.0;
+  } else if (coupling == KINEMATIC) {
+    double **x = atom->x;
+    double *radius = atom->radius;
+    const int nall = nlocal + atom->nghost;
+    const int newton_pair = force->newton_pair;
+    for (int i = 0; i < nall; i++) atom_work[i] = 0.0;
+    for (int ii = 0; ii < list->inum; ii++) {
+      const int i = list->ilist[ii];
+      const int *jlist = list->firstneigh[i];
+      const int *touch = fix_history->firstflag[i];
+      const double *allhistory = fix_history->firstvalue[i];
+      for (int jj = 0; jj < list->numneigh[i]; jj++) {
+        if (!touch[jj]) continue;
+        const double *h = &allhistory[H_SIZE * jj];
+        if (h[H_STATE] != BONDED) continue;
+        const int j = jlist[jj] & NEIGHMASK;
+        const double d[3] = {x[j][0] - x[i][0], x[j][1] - x[i][1], x[j][2] - x[i][2]};
+        const double r = std::sqrt(dot3(d, d));
+        const double dr = r - std::sqrt(dot3(&h[H_DOLD], &h[H_DOLD]));
+        const double w = h[H_AREA] * dr / r;
+        atom_work[i] += surface_distance(r, radius[i], radius[j]) * w;
+        if (newton_pair || j < nlocal) atom_work[j] += surface_distance(r, radius[j], radius[i]) * w;
+      }
+    }
+    if (newton_pair) {
+      commflag = COMM_SCALAR;
+      comm->reverse_comm(this);
+    }
+    for (int i = 0; i < nlocal; i++) {
+      const int t = atom->type[i];
+      dmean[i] = (type_material[t] >= 0 && avec->volume[i] > 0.0)
+          ? type_K[t] * atom_work[i] / avec->volume[i] : 0.0;
+    }
+  }
+  commflag = COMM_DMEAN;
+  comm->forward_comm(this);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairMCA::compute(int eflag, int vflag)
+{
+  ev_init(eflag, vflag);
+  grow_work_arrays();
+  if (update->setupflag) create_bonds();
+  else if (neighbor->ago == 0) count_bonds();
+
+  mean_stress_increments();
+
+  double **x = atom->x;
+  double **f = atom->f;
+  double **omega = atom->omega;
+  double **torque = atom->torque;
+  double *radius = atom->radius;
+  int *type = atom->type;
+  double *dmean = avec->dmean;
+  const int nlocal = atom->nlocal;
+  const int nall = nlocal + atom->nghost;
+  const int newton_pair = force->newton_pair;
+  const double dt = update->dt;
+
+  for (int i = 0; i < nall; i++)
+    for (int k = 0; k < 6; k++) stress_sum[i][k] = 0.0;
+
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    const int itype = type[i];
+    int *jlist = list->firstneigh[i];
+    int *touch = fix_history->firstflag[i];
+    double *allhistory = fix_history->firstvalue[i];
+    const double ai_dmi = type_a[itype] * dmean[i];
+
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      if (!touch[jj]) continue;
+      double *h = &allhistory[H_SIZE * jj];
+      if (h[H_STATE] != BONDED) continue;
+      const int j = jlist[jj] & NEIGHMASK;
+      const int jtype = type[j];
+
+      // pair geometry now and at the last step (minimum-image vector, so that affine box
+      // deformation and periodic images are seen as the pair's own deformation)
+      double d[3] = {x[j][0] - x[i][0], x[j][1] - x[i][1], x[j][2] - x[i][2]};
+      const double r = std::sqrt(dot3(d, d));
+      const double n[3] = {d[0] / r, d[1] / r, d[2] / r};
+      double *dold = &h[H_DOLD];
+      const double rold = std::sqrt(dot3(dold, dold));
+      const double nold[3] = {dold[0] / rold, dold[1] / rold, dold[2] / rold};
+      const double qi = surface_distance(r, radius[i], radius[j]);
+      const double qj = r - qi;
+
+      // relative displacement of the two sides of the interaction surface over the step
+      double rot[3], du[3];
+      for (int k = 0; k < 3; k++) rot[k] = (qi * omega[i][k] + qj * omega[j][k]) * dt;
+      double rxn[3];
+      cross3(rot, n, rxn);
+      for (int k = 0; k < 3; k++) du[k] = d[k] - dold[k] - rxn[k];
+      const double dun = dot3(du, n);
+      double dut[3] = {du[0] - dun * n[0], du[1] - dun * n[1], du[2] - dun * n[2]};
+
+      // stored tangential stress turns with the pair (rigid rotation adds no stress)
+      double *tau = &h[H_TAU];
+      double wsum[3] = {omega[i][0] + omega[j][0], omega[i][1] + omega[j][1], omega[i][2] + omega[j][2]};
+      rotate_with_pair(nold, n, 0.5 * dot3(wsum, n) * dt, tau);
+
+      const double Gi = type_G[itype], Gj = type_G[jtype];
+      h[H_SIGMA] += normal_stress_increment(r - rold, Gi, qi, ai_dmi, Gj, qj, type_a[jtype] * dmean[j]);
+      const double kt = shear_stiffness(Gi, qi, Gj, qj);
+      for (int k = 0; k < 3; k++) tau[k] += kt * dut[k];
+      for (int k = 0; k < 3; k++) dold[k] = d[k];
+
+      const double sigma = h[H_SIGMA], S = h[H_AREA];
+      double F[3], Ft[3], ti[3];
+      for (int k = 0; k < 3; k++) {
+        Ft[k] = S * tau[k];
+        F[k] = S * sigma * n[k] + Ft[k];
+      }
+      cross3(n, Ft, ti);
+      for (int k = 0; k < 3; k++) {
+        f[i][k] += F[k];
+        torque[i][k] += qi * ti[k];
+      }
+      add_pair_stress(qi * S, n, sigma, tau, stress_sum[i]);
+      if (newton_pair || j < nlocal) {
+        for (int k = 0; k < 3; k++) {
+          f[j][k] -= F[k];
+          torque[j][k] += qj * ti[k];
+        }
+        add_pair_stress(qj * S, n, sigma, tau, stress_sum[j]);
+      }
+      if (evflag) ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, F[0], F[1], F[2], -d[0], -d[1], -d[2]);
+    }
+  }
+
+  if (newton_pair) {
+    commflag = COMM_STRESS;
+    comm->reverse_comm(this);
+  }
+
+  // averaged stress (4) and the elastic energy of each element, V (s':s'/(4G) + p^2/(2K))
+  double **stress = avec->stress;
+  for (int i = 0; i < nlocal; i++) {
+    const int t = type[i];
+    const double V = avec->volume[i];
+    if (type_material[t] < 0 || V <= 0.0) continue;
+    const double oldmean = mean_stress(stress[i]);
+    for (int k = 0; k < 6; k++) stress[i][k] = stress_sum[i][k] / V;
+    const double m = mean_stress(stress[i]);
+    if (coupling == LAGGED) dmean[i] = m - oldmean;
+    if (eflag) {
+      const double e = V * elastic_energy_density(stress[i], type_G[t], type_K[t]);
+      if (eflag_global) eng_vdwl += e;
+      if (eflag_atom) eatom[i] += e;
+    }
+  }
+
+  if (vflag_fdotr) virial_fdotr_compute();
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairMCA::bonds_per_atom(double *count)
+{
+  grow_work_arrays();
+  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
+  for (int i = 0; i < nall; i++) atom_work[i] = 0.0;
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    const int *touch = fix_history->firstflag[i];
+    const double *allhistory = fix_history->firstvalue[i];
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      if (!touch[jj] || allhistory[H_SIZE * jj + H_STATE] != BONDED) continue;
+      const int j = list->firstneigh[i][jj] & NEIGHMASK;
+      atom_work[i] += 1.0;
+      if (force->newton_pair || j < nlocal) atom_work[j] += 1.0;
+    }
+  }
+  if (force->newton_pair) {
+    commflag = COMM_SCALAR;
+    comm->reverse_comm(this);
+  }
+  for (int i = 0; i < nlocal; i++) count[i] = atom_work[i];
+}
+
+/* ---------------------------------------------------------------------- */
+
+int PairMCA::pack_forward_comm(int n, int *list_, double *buf, int, int *)
+{
+  int m = 0;
+  for (int ii = 0; ii < n; ii++) {
+    const int j = list_[ii];
+    if (commflag == COMM_DMEAN) {
+      buf[m++] = avec->dmean[j];
+    } else {
+      buf[m++] = avec->volume[j];
+      buf[m++] = face_count[j];
+      for (int k = 0; k < std::max(face_count[j], 0); k++) {
+        buf[m++] = face_tag[j][k];
+        buf[m++] = face_area[j][k];
+      }
+    }
+  }
+  return m;
+}
+
+void PairMCA::unpack_forward_comm(int n, int first, double *buf)
+{
+  int m = 0;
+  for (int i = first; i < first + n; i++) {
+    if (commflag == COMM_DMEAN) {
+      avec->dmean[i] = buf[m++];
+    } else {
+      avec->volume[i] = buf[m++];
+      face_count[i] = (int) buf[m++];
+      for (int k = 0; k < std::max(face_count[i], 0); k++) {
+        face_tag[i][k] = buf[m++];
+        face_area[i][k] = buf[m++];
+      }
+    }
+  }
+}
+
+int PairMCA::pack_reverse_comm(int n, int first, double *buf)
+{
+  int m = 0;
+  for (int i = first; i < first + n; i++) {
+    if (commflag == COMM_SCALAR) buf[m++] = atom_work[i];
+    else
+      for (int k = 0; k < 6; k++) buf[m++] = stress_sum[i][k];
+  }
+  return m;
+}
+
+void PairMCA::unpack_reverse_comm(int n, int *list_, double *buf)
+{
+  int m = 0;
+  for (int ii = 0; ii < n; ii++) {
+    const int j = list_[ii];
+    if (commflag == COMM_SCALAR) atom_work[j] += buf[m++];
+    else
+      for (int k = 0; k < 6; k++) stress_sum[j][k] += buf[m++];
+  }
+}
+
+double PairMCA::memory_usage()
+{
+  return (double) nmax * (sizeof(double) * (1 + 6 + 2 * MAXFACE) + sizeof(int));
+}
+
+void *PairMCA::extract(const char *name, int &dim)
+{
+  dim = 0;
+  if (strcmp(name, "dt_critical") == 0) return (void *) &dt_critical;
+  return nullptr;
+}

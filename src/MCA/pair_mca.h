@@ -1,0 +1,104 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   MCA package for LAMMPS: pair_style mca
+------------------------------------------------------------------------- */
+
+#ifdef PAIR_CLASS
+// clang-format off
+PairStyle(mca,PairMCA);
+// clang-format on
+#else
+
+#ifndef LMP_PAIR_MCA_H
+#define LMP_PAIR_MCA_H
+
+#include "mca_material.h"
+#include "pair.h"
+
+#include <string>
+#include <vector>
+
+namespace LAMMPS_NS {
+
+// Many-body elastic interaction of MCA elements: pair forces (3) with the mean stress of each
+// element entering the normal pair stress (6), split between unlike elements by (7)-(8), and
+// the averaged element stress (4). Bond state and per-pair history live in a FixNeighHistory.
+class PairMCA : public Pair {
+ public:
+  PairMCA(class LAMMPS *);
+  ~PairMCA() override;
+
+  void compute(int, int) override;
+  void settings(int, char **) override;
+  void coeff(int, char **) override;
+  void init_style() override;
+  double init_one(int, int) override;
+  void init_list(int, class NeighList *) override;
+  void transfer_history(double *, double *, int, int) override;
+  int pack_forward_comm(int, int *, double *, int, int *) override;
+  void unpack_forward_comm(int, int, double *) override;
+  int pack_reverse_comm(int, int, double *) override;
+  void unpack_reverse_comm(int, int *, double *) override;
+  double memory_usage() override;
+  void *extract(const char *, int &) override;
+
+  // per-pair history layout in FixNeighHistory
+  enum { H_DOLD = 0, H_SIGMA = 3, H_TAU = 4, H_AREA = 7, H_STATE = 8, H_SIZE = 9 };
+  enum { UNBONDED = 0, BONDED = 1 };
+  enum { KINEMATIC, LAGGED };
+
+  double critical_timestep() const { return dt_critical; }
+  bigint bond_count() const { return nbonds_total; }
+  bool has_material(int type) const { return type_material[type] >= 0; }
+  double shear_modulus(int type) const { return type_G[type]; }
+  double bulk_modulus(int type) const { return type_K[type]; }
+  // number of intact bonds of each owned atom (collective: communicates ghost contributions)
+  void bonds_per_atom(double *count);
+
+ protected:
+  // settings
+  double tolerance;      // relative gap (of the smaller diameter) within which pairs bond
+  int coupling;          // mean-stress coupling: KINEMATIC (this step) or LAGGED (paper)
+  double dt_factor;      // critical step = dt_factor * d_min / c_p,max
+
+  // materials
+  std::string material_file;
+  MCA::MaterialLibrary library;
+  std::vector<int> type_material;    // material index per atom type (-1: NULL)
+  double *type_G, *type_K, *type_a, *type_rho;
+  int **type_bondable;
+  double *maxrad;
+
+  class FixDummy *fix_dummy;
+  class FixNeighHistory *fix_history;
+  class NeighList *list_full;    // occasional full list for the cell geometry
+
+  class AtomVecMCA *avec;
+  double dt_critical;
+  bigint nbonds_total;
+
+  // per-atom work arrays (owned + ghost)
+  int nmax;
+  double *atom_work;       // per-atom scalar: strain-increment trace (kinematic coupling), bond counts
+  double **stress_sum;     // volume-weighted stress sums (4) before division by V
+  static constexpr int MAXFACE = 32;
+  int *face_count;
+  double **face_tag, **face_area;    // cell faces of each element: partner tag and area
+
+  int commflag;
+  enum { COMM_DMEAN, COMM_GEOMETRY, COMM_SCALAR, COMM_STRESS };
+
+  void allocate();
+  void grow_work_arrays();
+  void read_material_file(const std::string &);
+  void check_timestep();
+  void create_bonds();
+  void compute_cells();
+  double face_area_of(int, tagint) const;
+  void mean_stress_increments();
+  void count_bonds();
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

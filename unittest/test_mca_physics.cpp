@@ -1,0 +1,148 @@
+// The pure functions of the formalism: splits (7)-(8), the mean-stress coefficient, objectivity
+// of the stored tangential stress, the averaged stress and the material file parser.
+#include "mca_material.h"
+#include "mca_physics.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+using namespace MCA;
+
+TEST(Physics, MeanStressCoefficientIsThreeNuOverOnePlusNu)
+{
+  for (double nu : {0.0, 0.1, 0.25, 0.3, 0.45, 0.499}) {
+    const double E = 1.0, K = E / (3 * (1 - 2 * nu)), G = E / (2 * (1 + nu));
+    EXPECT_NEAR(mean_stress_coefficient(K, G), 3 * nu / (1 + nu), 1e-12) << nu;
+  }
+}
+
+TEST(Physics, NormalSplitSatisfiesBothConditionsOfEq7)
+{
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(0.1, 3.0);
+  for (int n = 0; n < 100; n++) {
+    const double Gi = u(rng), Gj = u(rng), qi = u(rng), qj = u(rng), ai = u(rng), aj = u(rng);
+    const double dr = u(rng) - 1.5;
+    const double ds = normal_stress_increment(dr, Gi, qi, ai, Gj, qj, aj);
+    // recover the element strains: 2G e + a dm = ds on each side; they must add up to dr
+    const double ei = (ds - ai) / (2 * Gi), ej = (ds - aj) / (2 * Gj);
+    EXPECT_NEAR(ei * qi + ej * qj, dr, 1e-12);
+    EXPECT_DOUBLE_EQ(ds, normal_stress_increment(dr, Gj, qj, aj, Gi, qi, ai));    // i <-> j
+  }
+}
+
+TEST(Physics, ShearSplitSatisfiesEq8)
+{
+  const double Gi = 2.0, Gj = 0.5, qi = 0.7, qj = 1.3, dut = 1e-3;
+  const double dtau = shear_stiffness(Gi, qi, Gj, qj) * dut;
+  const double gi = dtau / (2 * Gi), gj = dtau / (2 * Gj);
+  EXPECT_NEAR(gi * qi + gj * qj, dut, 1e-15);
+  EXPECT_DOUBLE_EQ(shear_stiffness(Gi, qi, Gj, qj), shear_stiffness(Gj, qj, Gi, qi));
+}
+
+TEST(Physics, EqualElementsReduceToPrototype)
+{
+  // equal material and size: d sigma = G dr / q + a dm_mean, d tau = G du / q
+  const double G = 3.0, q = 0.5, a = 0.4;
+  EXPECT_DOUBLE_EQ(normal_stress_increment(1e-3, G, q, a * 2.0, G, q, a * 2.0), G * 1e-3 / q + a * 2.0);
+  EXPECT_DOUBLE_EQ(shear_stiffness(G, q, G, q), G / q);
+}
+
+TEST(Physics, SurfaceDistanceIsRadicalPlane)
+{
+  EXPECT_DOUBLE_EQ(surface_distance(2.0, 1.0, 1.0), 1.0);
+  EXPECT_DOUBLE_EQ(surface_distance(3.0, 1.0, 2.0), 1.0);    // touching: q = R
+  EXPECT_DOUBLE_EQ(surface_distance(3.3, 1.0, 2.0) + surface_distance(3.3, 2.0, 1.0), 3.3);
+}
+
+TEST(Physics, RotateWithPairIsARotation)
+{
+  const double a[3] = {1, 0, 0};
+  const double c = std::cos(0.3), s = std::sin(0.3);
+  const double b[3] = {c, s, 0};
+  double v[3] = {0, 2, 1};
+  rotate_with_pair(a, b, 0.0, v);
+  // the in-plane tangential part turns with the pair, the out-of-plane part stays
+  EXPECT_NEAR(v[0], -2 * s, 1e-14);
+  EXPECT_NEAR(v[1], 2 * c, 1e-14);
+  EXPECT_NEAR(v[2], 1, 1e-14);
+  // spin about the pair axis by 90 degrees
+  double w[3] = {0, 1, 0};
+  rotate_with_pair(a, a, M_PI / 2, w);
+  EXPECT_NEAR(w[0], 0, 1e-14);
+  EXPECT_NEAR(w[1], 0, 1e-14);
+  EXPECT_NEAR(w[2], 1, 1e-14);
+}
+
+TEST(Physics, StressIntensityOfUniaxialAndShear)
+{
+  const double uni[6] = {5, 0, 0, 0, 0, 0}, shear[6] = {0, 0, 0, 1, 0, 0};
+  EXPECT_DOUBLE_EQ(stress_intensity(uni), 5.0);
+  EXPECT_DOUBLE_EQ(stress_intensity(shear), std::sqrt(3.0));
+}
+
+TEST(Physics, AveragedStressOfFccShellIsIsotropic)
+{
+  // (1/V) sum q S n n over the 12 fcc neighbours with V = d^3/sqrt2, S = d^2/(2 sqrt2), q = d/2
+  const double d = 1.0, V = d * d * d / std::sqrt(2.0), S = d * d / (2 * std::sqrt(2.0));
+  double s6[6] = {0, 0, 0, 0, 0, 0};
+  const double zero[3] = {0, 0, 0};
+  const int nb[12][3] = {{1, 1, 0}, {1, -1, 0}, {-1, 1, 0}, {-1, -1, 0}, {1, 0, 1}, {1, 0, -1},
+                         {-1, 0, 1}, {-1, 0, -1}, {0, 1, 1}, {0, 1, -1}, {0, -1, 1}, {0, -1, -1}};
+  for (const auto &v : nb) {
+    const double n[3] = {v[0] / std::sqrt(2.0), v[1] / std::sqrt(2.0), v[2] / std::sqrt(2.0)};
+    add_pair_stress(0.5 * d * S / V, n, 1.0, zero, s6);
+  }
+  for (int k = 0; k < 3; k++) EXPECT_NEAR(s6[k], 1.0, 1e-14);
+  for (int k = 3; k < 6; k++) EXPECT_NEAR(s6[k], 0.0, 1e-14);
+}
+
+TEST(Materials, ParsesBothElasticForms)
+{
+  const auto lib = parse_materials("# UNITS: si\nmaterial a\n density 2\n E 3\n nu 0.25\n"
+                                   "material b # second\n density 1\n K 2\n G 1\n"
+                                   "interface a b\n bonded no\n");
+  ASSERT_EQ(lib.materials.size(), 2u);
+  EXPECT_DOUBLE_EQ(lib.find("a")->E(), 3.0);
+  EXPECT_NEAR(lib.find("a")->nu(), 0.25, 1e-15);
+  EXPECT_DOUBLE_EQ(lib.find("b")->K, 2.0);
+  ASSERT_NE(lib.find_interface("b", "a"), nullptr);
+  EXPECT_FALSE(lib.find_interface("b", "a")->bonded);
+}
+
+TEST(Materials, BadInputIsRejectedWithTheLine)
+{
+  struct Case {
+    const char *text, *message;
+  };
+  const Case cases[] = {
+      {"material a\n density 1\n E 1\n", "line 1: material a: give the elastic constants"},
+      {"material a\n density 1\n E 1\n nu 0.5\n", "nu must be in \\(-1, 0.5\\)"},
+      {"material a\n density 1\n E -1\n nu 0.3\n", "E must be > 0"},
+      {"material a\n density 1\n K 1\n G -1\n", "K and G must be > 0"},
+      {"material a\n E 1\n nu 0.3\n", "density must be given and > 0"},
+      {"material a\n density 1\n E 1\n nu 0.3\n K 2\n", "either 'E' and 'nu' or 'K' and 'G'"},
+      {"material a\n density x\n", "line 2: expected a number for 'density', got 'x'"},
+      {"material a\n colour 1\n", "line 2: unknown material keyword 'colour'"},
+      {"density 1\n", "line 1: 'density' outside a material or interface block"},
+      {"material a\n density 1\n E 1\n nu 0.3\ninterface a b\n", "interface names unknown material b"},
+      {"# nothing\n", "no material defined"},
+  };
+  for (const auto &c : cases) {
+    try {
+      parse_materials(c.text);
+      ADD_FAILURE() << "accepted: " << c.text;
+    } catch (MaterialError &e) {
+      EXPECT_THAT(e.what(), ::testing::ContainsRegex(c.message)) << c.text;
+    }
+  }
+}
+
+int main(int argc, char **argv)
+{
+  ::testing::InitGoogleMock(&argc, argv);
+  return RUN_ALL_TESTS();
+}
