@@ -3,7 +3,7 @@ find_package(GTest REQUIRED)
 # mpirun as root (CI and these machines) needs Open MPI's explicit consent.
 set(MCA_TEST_ENV OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1)
 
-add_library(mca_testing STATIC mca_testing.cpp)
+add_library(mca_testing STATIC mca_testing.cpp mca_scenes.cpp)
 target_include_directories(mca_testing PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(mca_testing PUBLIC lammps_interface GTest::gmock GTest::gtest)
 target_compile_definitions(mca_testing PUBLIC
@@ -47,6 +47,7 @@ add_test(NAME test_mca_physics COMMAND test_mca_physics)
 
 mca_add_test(test_plugin test_plugin.cpp)
 mca_add_test(test_atom_vec_mca test_atom_vec_mca.cpp RANKS 1 2)
+mca_add_test(test_pair_mca_elastic test_pair_mca_elastic.cpp)
 
 # build/lmp runs the matching LAMMPS with the plugin auto-loaded, under mpirun too.
 add_test(NAME lmp_autoload_np2

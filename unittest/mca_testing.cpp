@@ -4,6 +4,7 @@
 #include "exceptions.h"
 #include "input.h"
 
+#include <cstdio>
 #include <cstdlib>
 
 namespace mca_test {
@@ -99,6 +100,13 @@ MCAFields::MCAFields(LAMMPS_NS::LAMMPS *lmp) :
     volume((double *) peratom_field(lmp, "mca_volume")),
     damage((double *) peratom_field(lmp, "mca_damage"))
 {
+}
+
+std::string num(double v)
+{
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.17g", v);
+  return buf;
 }
 
 std::string temp_path(const std::string &name)

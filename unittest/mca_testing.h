@@ -47,6 +47,9 @@ struct MCAFields {
   double **stress, *dmean, *epl, *volume, *damage;
 };
 
+// A number written for an input line without loss (std::to_string keeps 6 decimals only).
+std::string num(double v);
+
 std::string temp_path(const std::string &name);    // per-test file in the working folder
 
 }    // namespace mca_test

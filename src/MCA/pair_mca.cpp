@@ -644,12 +644,27 @@ void PairMCA::compute(int eflag, int vflag)
       rotate_with_pair(nold, n, 0.5 * dot3(wsum, n) * dt, tau);
 
       const double Gi = type_G[itype], Gj = type_G[jtype];
+      const double S = h[H_AREA];
+      const double sigma_old = h[H_SIGMA];
+      double tau_mid[3] = {tau[0], tau[1], tau[2]};
       h[H_SIGMA] += normal_stress_increment(r - rold, Gi, qi, ai_dmi, Gj, qj, type_a[jtype] * dmean[j]);
       const double kt = shear_stiffness(Gi, qi, Gj, qj);
-      for (int k = 0; k < 3; k++) tau[k] += kt * dut[k];
-      for (int k = 0; k < 3; k++) dold[k] = d[k];
-
-      const double sigma = h[H_SIGMA], S = h[H_AREA];
+      for (int k = 0; k < 3; k++) {
+        tau[k] += kt * dut[k];
+        tau_mid[k] = 0.5 * (tau_mid[k] + tau[k]);
+        dold[k] = d[k];
+      }
+      // work stored in the pair over the step (trapezoidal rule: exact for a linear response),
+      // the potential energy that is conserved with the kinetic energy of an elastic body
+      const double sigma = h[H_SIGMA];
+      h[H_WORK] += S * (0.5 * (sigma_old + sigma) * (r - rold) + dot3(tau_mid, dut));
+      if (eflag) {
+        if (eflag_global) eng_vdwl += (newton_pair || j < nlocal) ? h[H_WORK] : 0.5 * h[H_WORK];
+        if (eflag_atom) {
+          eatom[i] += 0.5 * h[H_WORK];
+          if (newton_pair || j < nlocal) eatom[j] += 0.5 * h[H_WORK];
+        }
+      }
       double F[3], Ft[3], ti[3];
       for (int k = 0; k < 3; k++) {
         Ft[k] = S * tau[k];
@@ -677,7 +692,7 @@ void PairMCA::compute(int eflag, int vflag)
     comm->reverse_comm(this);
   }
 
-  // averaged stress (4) and the elastic energy of each element, V (s':s'/(4G) + p^2/(2K))
+  // averaged stress (4)
   double **stress = avec->stress;
   for (int i = 0; i < nlocal; i++) {
     const int t = type[i];
@@ -687,11 +702,6 @@ void PairMCA::compute(int eflag, int vflag)
     for (int k = 0; k < 6; k++) stress[i][k] = stress_sum[i][k] / V;
     const double m = mean_stress(stress[i]);
     if (coupling == LAGGED) dmean[i] = m - oldmean;
-    if (eflag) {
-      const double e = V * elastic_energy_density(stress[i], type_G[t], type_K[t]);
-      if (eflag_global) eng_vdwl += e;
-      if (eflag_atom) eatom[i] += e;
-    }
   }
 
   if (vflag_fdotr) virial_fdotr_compute();

@@ -42,7 +42,7 @@ class PairMCA : public Pair {
   void *extract(const char *, int &) override;
 
   // per-pair history layout in FixNeighHistory
-  enum { H_DOLD = 0, H_SIGMA = 3, H_TAU = 4, H_AREA = 7, H_STATE = 8, H_SIZE = 9 };
+  enum { H_DOLD = 0, H_SIGMA = 3, H_TAU = 4, H_AREA = 7, H_STATE = 8, H_WORK = 9, H_SIZE = 10 };
   enum { UNBONDED = 0, BONDED = 1 };
   enum { KINEMATIC, LAGGED };
 

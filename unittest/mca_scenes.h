@@ -1,0 +1,33 @@
+// Scenes shared by the pair style tests: periodic packings of MCA elements in SI units.
+#ifndef MCA_SCENES_H
+#define MCA_SCENES_H
+
+#include "mca_testing.h"
+
+#include <string>
+
+namespace mca_test {
+
+struct Packing {
+  std::string lattice;    // sc, fcc, hcp
+  std::string orient;     // LAMMPS lattice orient keywords, or empty
+  int nx, ny, nz;         // box in lattice units
+};
+
+constexpr double ELEMENT_D = 1e-3;    // element diameter (m)
+
+// Writes a material file with one material "m" of the given E, nu, density 7800.
+std::string material_file(double E, double nu, const std::string &name = "elastic");
+
+// Creates a periodic (triclinic, zero tilt) box filled with the packing, atom_style mca,
+// pair_style mca with the given extra settings, a material of Young's modulus 2e11 and the given
+// nu, fix nve/sphere, and a time step of dt_factor d/c_p. Returns c_p.
+double build_scene(Lammps &L, const Packing &p, double nu, const std::string &pair_settings = "",
+                   double dt_factor = 0.1);
+
+// Global mean of a compute mca/atom quantity over all atoms, evaluated now.
+double mean_of(Lammps &L, const std::string &quantity);
+
+}    // namespace mca_test
+
+#endif
