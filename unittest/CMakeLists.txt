@@ -48,6 +48,7 @@ add_test(NAME test_mca_physics COMMAND test_mca_physics)
 mca_add_test(test_plugin test_plugin.cpp)
 mca_add_test(test_atom_vec_mca test_atom_vec_mca.cpp RANKS 1 2)
 mca_add_test(test_pair_mca_elastic test_pair_mca_elastic.cpp)
+mca_add_test(test_pair_mca_mpi test_pair_mca_mpi.cpp RANKS 1 2 4)
 
 # build/lmp runs the matching LAMMPS with the plugin auto-loaded, under mpirun too.
 add_test(NAME lmp_autoload_np2

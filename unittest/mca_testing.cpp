@@ -25,14 +25,14 @@ int nranks()
   return n;
 }
 
-Lammps::Lammps(bool load_plugin)
+Lammps::Lammps(bool load_plugin, MPI_Comm comm)
 {
   std::vector<const char *> args = {"mca_test", "-log", "none", "-nocite"};
   if (!verbose) {
     args.push_back("-screen");
     args.push_back("none");
   }
-  lmp_ = new LAMMPS_NS::LAMMPS(args.size(), const_cast<char **>(args.data()), MPI_COMM_WORLD);
+  lmp_ = new LAMMPS_NS::LAMMPS(args.size(), const_cast<char **>(args.data()), comm);
   if (load_plugin) cmd(std::string("plugin load ") + MCA_PLUGIN_FILE);
 }
 
@@ -66,6 +66,7 @@ std::map<long, std::vector<double>> gather_by_tag(LAMMPS_NS::LAMMPS *lmp,
 {
   const int nlocal = lmp->atom->nlocal;
   const long natoms = (long) lmp->atom->natoms;
+  MPI_Comm world = lmp->world;
   std::vector<long> tags(nlocal);
   for (int i = 0; i < nlocal; ++i) tags[i] = (long) lmp->atom->tag[i];
   // dense table indexed by tag, summed over ranks: each atom is owned by exactly one rank
@@ -75,14 +76,24 @@ std::map<long, std::vector<double>> gather_by_tag(LAMMPS_NS::LAMMPS *lmp,
     for (int c = 0; c < ncols; ++c) table[tags[i] * ncols + c] = values[i * ncols + c];
     seen[tags[i]] += 1;
   }
-  MPI_Allreduce(table.data(), all.data(), (int) table.size(), MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
-  MPI_Allreduce(seen.data(), seen_all.data(), (int) seen.size(), MPI_INT, MPI_SUM, MPI_COMM_WORLD);
+  MPI_Allreduce(table.data(), all.data(), (int) table.size(), MPI_DOUBLE, MPI_SUM, world);
+  MPI_Allreduce(seen.data(), seen_all.data(), (int) seen.size(), MPI_INT, MPI_SUM, world);
   std::map<long, std::vector<double>> out;
   for (long t = 1; t <= natoms; ++t) {
     EXPECT_EQ(seen_all[t], 1) << "atom " << t << " owned by " << seen_all[t] << " ranks";
     out[t] = std::vector<double>(all.begin() + t * ncols, all.begin() + (t + 1) * ncols);
   }
   return out;
+}
+
+std::map<long, std::vector<double>> trajectory_state(LAMMPS_NS::LAMMPS *lmp)
+{
+  auto *a = lmp->atom;
+  std::vector<double> v;
+  for (int i = 0; i < a->nlocal; i++)
+    for (double **field : {a->x, a->v, a->omega, a->f, a->torque})
+      for (int k = 0; k < 3; k++) v.push_back(field[i][k]);
+  return gather_by_tag(lmp, v, 15);
 }
 
 void *peratom_field(LAMMPS_NS::LAMMPS *lmp, const std::string &name)

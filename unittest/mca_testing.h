@@ -22,7 +22,7 @@ int nranks();
 // A LAMMPS instance on MPI_COMM_WORLD with the MCA plugin loaded by path.
 class Lammps {
  public:
-  explicit Lammps(bool load_plugin = true);
+  explicit Lammps(bool load_plugin = true, MPI_Comm comm = MPI_COMM_WORLD);
   ~Lammps();
   void cmd(const std::string &line);
   void cmds(const std::vector<std::string> &lines);
@@ -37,6 +37,9 @@ class Lammps {
 // Per-atom values gathered from all ranks into a map keyed by atom ID.
 std::map<long, std::vector<double>> gather_by_tag(LAMMPS_NS::LAMMPS *lmp,
                                                   const std::vector<double> &values, int ncols);
+
+// x, v, omega, f and torque of every atom, by atom ID, gathered over the instance's ranks.
+std::map<long, std::vector<double>> trajectory_state(LAMMPS_NS::LAMMPS *lmp);
 
 // Address of a per-atom field registered in Atom::peratom (e.g. "mca_stress").
 void *peratom_field(LAMMPS_NS::LAMMPS *lmp, const std::string &name);

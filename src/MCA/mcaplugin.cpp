@@ -8,6 +8,7 @@
 #include "atom_vec_mca.h"
 #include "lammps.h"
 #include "compute_mca_atom.h"
+#include "fix_neigh_history_mca.h"
 #include "pair_mca.h"
 #include "version.h"
 
@@ -23,6 +24,11 @@ static Pair *pair_mca_creator(LAMMPS *lmp)
 static Compute *compute_mca_atom_creator(LAMMPS *lmp, int argc, char **argv)
 {
   return new ComputeMCAAtom(lmp, argc, argv);
+}
+
+static Fix *fix_neigh_history_mca_creator(LAMMPS *lmp, int argc, char **argv)
+{
+  return new FixNeighHistoryMCA(lmp, argc, argv);
 }
 
 static AtomVec *atom_vec_mca_creator(LAMMPS *lmp)
@@ -43,6 +49,12 @@ extern "C" void lammpsplugin_init(void *lmpptr, void *handle, void *regfunc)
   plugin.name = "mca";
   plugin.info = "MCA many-body elastic pair style";
   plugin.creator.v1 = (lammpsplugin_factory1 *) &pair_mca_creator;
+  (*register_plugin)(&plugin, lmp);
+
+  plugin.style = "fix";
+  plugin.name = "NEIGH_HISTORY/MCA";
+  plugin.info = "bond state of pair style mca (internal)";
+  plugin.creator.v2 = (lammpsplugin_factory2 *) &fix_neigh_history_mca_creator;
   (*register_plugin)(&plugin, lmp);
 
   plugin.style = "compute";

@@ -11,7 +11,7 @@
 #include "domain.h"
 #include "error.h"
 #include "fix_dummy.h"
-#include "fix_neigh_history.h"
+#include "fix_neigh_history_mca.h"
 #include "force.h"
 #include "memory.h"
 #include "modify.h"
@@ -229,7 +229,7 @@ void PairMCA::init_style()
 
   if (!fix_history) {
     fix_history = dynamic_cast<FixNeighHistory *>(
-        modify->replace_fix(DUMMY_FIX_ID, std::string(HISTORY_FIX_ID) + " all NEIGH_HISTORY " +
+        modify->replace_fix(DUMMY_FIX_ID, std::string(HISTORY_FIX_ID) + " all NEIGH_HISTORY/MCA " +
                             std::to_string((int) H_SIZE), 1));
     fix_history->pair = this;
     fix_dummy = nullptr;
