@@ -10,6 +10,7 @@
 
 #include <array>
 #include <cmath>
+#include <vector>
 
 using namespace mca_test;
 
@@ -134,4 +135,183 @@ TEST(ElasticModuli, EveryElementOfAPeriodicPackingHasItsFullShell)
   L.cmd("run 0 post no");
   EXPECT_DOUBLE_EQ(mean_of(L, "nbond"), 12.0);
   EXPECT_NEAR(mean_of(L, "vol"), std::pow(ELEMENT_D, 3) / std::sqrt(2.0), 1e-22);
+}
+
+namespace {
+
+// Quarter period of a standing plane wave in a long periodic box, from the first zero of the
+// projected velocity; returns the measured speed over the theoretical one.
+double wave_speed_ratio(double nu, bool pressure)
+{
+  const double E = E_TEST, rho = 7800, K = E / (3 * (1 - 2 * nu)), G = E / (2 * (1 + nu));
+  const double c = pressure ? std::sqrt((K + 4 * G / 3) / rho) : std::sqrt(G / rho);
+  Lammps L;
+  build_scene(L, {"fcc", "", 24, 2, 2}, nu, "", 0.05);
+  L.cmd("run 0 post no");
+  const std::string comp = pressure ? "vx" : "vy";
+  L.cmds({"variable k equal 2*PI/lx", "variable amp atom 0.01*sin(v_k*x)",
+          "velocity all set " + std::string(pressure ? "v_amp 0 0" : "0 v_amp 0"),
+          "variable proj atom " + comp + "*sin(v_k*x)", "compute proj all reduce sum v_proj",
+          "thermo_style custom step c_proj", "thermo 1", "run 0 post no"});
+  auto *var = L.lmp()->input->variable;
+  const double dt = var->compute_equal("dt"), lx = var->compute_equal("lx");
+  double prev = var->compute_equal("c_proj"), t = 0;
+  for (int step = 0; step < 5000; step++) {
+    L.cmd("run 1 pre no post no");
+    t += dt;
+    const double p = var->compute_equal("c_proj");
+    if (prev > 0 && p <= 0) {
+      const double tq = t - dt + dt * prev / (prev - p);
+      return lx / (4 * tq) / c;
+    }
+    prev = p;
+  }
+  ADD_FAILURE() << "no quarter period found";
+  return 0;
+}
+
+}    // namespace
+
+TEST(ElasticWaves, PlaneWaveSpeedsMatchTheContinuum)
+{
+  for (double nu : {0.3, 0.49}) {
+    EXPECT_NEAR(wave_speed_ratio(nu, true), 1.0, 0.01) << "P wave, nu = " << nu;
+    EXPECT_NEAR(wave_speed_ratio(nu, false), 1.0, 0.01) << "S wave, nu = " << nu;
+  }
+}
+
+TEST(ElasticObjectivity, PrestressedBodyTurnedBy90DegreesCarriesTheTurnedStress)
+{
+  // a free fcc block, sheared by prescribed motion (fix move), then turned rigidly by 90 degrees
+  // about z (fix move rotate also turns the elements); its mean stress must turn with it
+  Lammps L;
+  const auto file = material_file(E_TEST, 0.3);
+  L.cmds({"units si", "atom_style mca", "atom_modify map array", "boundary f f f",
+          "lattice fcc " + num(std::sqrt(2.0) * ELEMENT_D), "region box block -2 6 -2 6 -2 6",
+          "region body block 0 4 0 4 0 4", "create_box 1 box", "create_atoms 1 region body",
+          "set type 1 diameter " + num(ELEMENT_D), "comm_modify vel yes", "neighbor 1e-5 bin",
+          "pair_style mca", "pair_coeff * * " + file + " m", "timestep 1e-8",
+          "compute mca all mca/atom sxx syy szz sxy sxz syz",
+          "compute mean all reduce ave c_mca[1] c_mca[2] c_mca[3] c_mca[4] c_mca[5] c_mca[6]",
+          "thermo_style custom step c_mean[1] c_mean[2] c_mean[4]", "thermo 100",
+          "run 0 post no", "variable ramp equal ramp(0,1)",
+          "variable dx atom 2e-4*v_ramp*(y-0.0028)", "variable dy atom 1e-4*v_ramp*(x-0.0028)",
+          "fix pre all move variable v_dx v_dy NULL NULL NULL NULL units box", "run 200 post no",
+          "unfix pre", "run 0 post no"});
+  auto *var = L.lmp()->input->variable;
+  double before[6], after[6];
+  for (int k = 0; k < 6; k++) before[k] = var->compute_equal("c_mean[" + std::to_string(k + 1) + "]");
+  const int nsteps = 4000;    // 0.0225 degrees per step; the error falls with the step
+  L.cmds({"fix turn all move rotate 0.0028284271247461901 0.0028284271247461901 0.0028284271247461901 0 0 1 " +
+              num(4 * nsteps * 1e-8) + " units box",
+          "run " + std::to_string(nsteps) + " post no", "unfix turn", "run 0 post no"});
+  for (int k = 0; k < 6; k++) after[k] = var->compute_equal("c_mean[" + std::to_string(k + 1) + "]");
+  const double scale = std::fabs(before[3]);
+  ASSERT_GT(scale, 1e6);    // the body carries a real shear pre-stress
+  // R = rotation by +90 about z: s'xx = syy, s'yy = sxx, s'xy = -sxy, s'xz = -syz, s'yz = sxz
+  const double expected[6] = {before[1], before[0], before[2], -before[3], -before[5], before[4]};
+  for (int k = 0; k < 6; k++) EXPECT_NEAR(after[k], expected[k], 1e-3 * scale) << "component " << k;
+}
+
+TEST(ElasticEnergy, FreeVibrationConservesEnergy)
+{
+  Lammps L;
+  build_scene(L, FCC, 0.3, "", 0.1);
+  L.cmds({"run 0 post no", "displace_atoms all random 1e-7 1e-7 1e-7 4711 units box",
+          "compute erot all erotate/sphere", "variable etot equal pe+ke+c_erot",
+          "thermo_style custom step pe ke c_erot v_etot", "thermo 100", "run 0 post no"});
+  auto *var = L.lmp()->input->variable;
+  const double e0 = var->compute_equal("v_etot");
+  ASSERT_GT(e0, 0.0);
+  // velocity Verlet conserves a shadow energy: the total fluctuates by O(dt^2) without drift
+  std::vector<double> e;
+  for (int block = 0; block < 100; block++) {
+    L.cmd("run 100 pre no post no");
+    e.push_back(var->compute_equal("v_etot"));
+  }
+  double worst = 0, first = 0, last = 0;
+  for (size_t k = 0; k < e.size(); k++) {
+    worst = std::max(worst, std::fabs(e[k] - e0) / e0);
+    if (k < 20) first += e[k] / 20;
+    if (k >= e.size() - 20) last += e[k] / 20;
+  }
+  EXPECT_LT(worst, 0.01) << "largest relative energy error over 10^4 steps at dt = 0.1 d/c_p";
+  EXPECT_LT(std::fabs(last - first) / e0, 1e-3) << "energy drift over 10^4 steps";
+}
+
+TEST(PairMCAInput, BadInputIsAClearError)
+{
+  auto scene = [](Lammps &L) {
+    L.cmds({"units si", "atom_style mca", "lattice fcc " + num(std::sqrt(2.0) * ELEMENT_D),
+            "region box block 0 2 0 2 0 2", "create_box 2 box", "create_atoms 1 box",
+            "set type 1 diameter " + num(ELEMENT_D), "comm_modify vel yes", "neighbor 1e-5 bin"});
+  };
+  const std::string lib = std::string(MCA_SOURCE_DIR) + "/potentials/test_materials.mca";
+  {
+    Lammps L;
+    scene(L);
+    EXPECT_LAMMPS_ERROR(L, "pair_style mca bogus 1", "Unknown pair_style mca keyword: bogus");
+    EXPECT_LAMMPS_ERROR(L, "pair_style mca tolerance -1", "tolerance -1: must be in");
+    EXPECT_LAMMPS_ERROR(L, "pair_style mca coupling maybe", "coupling maybe: use kinematic or lagged");
+    L.cmd("pair_style mca");
+    EXPECT_LAMMPS_ERROR(L, "pair_coeff * * " + lib + " steel_like unobtainium",
+                        "Material unobtainium for atom type 2 is not in material file");
+    EXPECT_LAMMPS_ERROR(L, "pair_coeff * * " + lib + " steel_like", "expected \\* \\* FILE and 2");
+    EXPECT_LAMMPS_ERROR(L, "pair_coeff * * /nonexistent.mca steel_like soft",
+                        "Cannot open pair_style mca material file");
+  }
+  const auto write = [](const std::string &name, const std::string &text) {
+    const auto f = temp_path(name);
+    if (rank() == 0) {
+      FILE *fp = std::fopen(f.c_str(), "w");
+      std::fputs(text.c_str(), fp);
+      std::fclose(fp);
+    }
+    MPI_Barrier(MPI_COMM_WORLD);
+    return f;
+  };
+  {
+    Lammps L;
+    scene(L);
+    L.cmd("pair_style mca");
+    EXPECT_LAMMPS_ERROR(L, "pair_coeff * * " + write("nu.mca", "# UNITS: si\nmaterial a\n density 1\n E 1e9\n nu 0.5\n") + " a a",
+                        "nu must be in \\(-1, 0.5\\)");
+    EXPECT_LAMMPS_ERROR(L, "pair_coeff * * " + write("neg.mca", "# UNITS: si\nmaterial a\n density 1\n K -1e9\n G 1e9\n") + " a a",
+                        "K and G must be > 0");
+    EXPECT_LAMMPS_ERROR(L, "pair_coeff * * " + write("missing.mca", "# UNITS: si\nmaterial a\n density 1\n E 1e9\n") + " a a",
+                        "give the elastic constants");
+    EXPECT_LAMMPS_ERROR(L, "pair_coeff * * " + write("nounits.mca", "material a\n density 1\n E 1e9\n nu 0.3\n") + " a a",
+                        "has no 'UNITS:' tag");
+    EXPECT_LAMMPS_ERROR(L, "pair_coeff * * " + write("metal.mca", "# UNITS: metal\nmaterial a\n density 1\n E 1e9\n nu 0.3\n") + " a a",
+                        "requires metal units|not in the units of this run");
+  }
+  {
+    Lammps L;    // time step above the stable limit
+    scene(L);
+    L.cmds({"pair_style mca", "pair_coeff * * " + lib + " steel_like soft", "timestep 1e-6"});
+    EXPECT_LAMMPS_ERROR(L, "run 0", "Time step 1e-06 exceeds the critical time step");
+  }
+  {
+    Lammps L;    // ghosts without velocities
+    L.cmds({"units si", "atom_style mca", "lattice fcc " + num(std::sqrt(2.0) * ELEMENT_D),
+            "region box block 0 2 0 2 0 2", "create_box 1 box", "create_atoms 1 box",
+            "neighbor 1e-5 bin", "pair_style mca", "pair_coeff * * " + lib + " steel_like",
+            "timestep 1e-9"});
+    EXPECT_LAMMPS_ERROR(L, "run 0", "requires ghost atoms store velocity: use comm_modify vel yes");
+  }
+  {
+    Lammps L;    // wrong atom style
+    L.cmds({"units si", "atom_style sphere", "lattice fcc " + num(std::sqrt(2.0) * ELEMENT_D),
+            "region box block 0 2 0 2 0 2", "create_box 1 box", "create_atoms 1 box",
+            "comm_modify vel yes", "neighbor 1e-5 bin", "pair_style mca",
+            "pair_coeff * * " + lib + " steel_like", "timestep 1e-9"});
+    EXPECT_LAMMPS_ERROR(L, "run 0", "Pair style mca requires atom style mca");
+  }
+  {
+    Lammps L;    // a skin too small to see the pairs that should bond
+    scene(L);
+    L.cmds({"neighbor 1e-7 bin", "pair_style mca", "pair_coeff * * " + lib + " steel_like soft",
+            "timestep 1e-9"});
+    EXPECT_LAMMPS_ERROR(L, "run 0", "exceeds the neighbor skin");
+  }
 }

@@ -520,8 +520,9 @@ void PairMCA::count_bonds()
   bigint total = 0;
   MPI_Allreduce(&n, &total, 1, MPI_LMP_BIGINT, MPI_SUM, world);
   if (nbonds_total > 0 && total < nbonds_total)
-    error->all(FLERR, "Pair style mca lost {} bonds that stretched beyond the neighbor list "
-               "(r > Ri + Rj + skin); increase the neighbor skin", nbonds_total - total);
+    error->all(FLERR, "Pair style mca lost {} bonds: they stretched beyond the neighbor list "
+               "(r > Ri + Rj + skin; increase the neighbor skin) or their atoms were lost",
+               nbonds_total - total);
   nbonds_total = total;
 }
 
@@ -629,11 +630,15 @@ void PairMCA::compute(int eflag, int vflag)
       const double qi = surface_distance(r, radius[i], radius[j]);
       const double qj = r - qi;
 
-      // relative displacement of the two sides of the interaction surface over the step
-      double rot[3], du[3];
-      for (int k = 0; k < 3; k++) rot[k] = (qi * omega[i][k] + qj * omega[j][k]) * dt;
-      double rxn[3];
-      cross3(rot, n, rxn);
+      // relative displacement of the two sides of the interaction surface over the step; the
+      // elements' rotation acts on the mid-step pair vector, which makes a rigid rotation
+      // produce no displacement to second order in the step's angle
+      double rot[3], du[3], dmid[3], rxn[3];
+      for (int k = 0; k < 3; k++) {
+        rot[k] = (qi * omega[i][k] + qj * omega[j][k]) * dt / r;
+        dmid[k] = 0.5 * (d[k] + dold[k]);
+      }
+      cross3(rot, dmid, rxn);
       for (int k = 0; k < 3; k++) du[k] = d[k] - dold[k] - rxn[k];
       const double dun = dot3(du, n);
       double dut[3] = {du[0] - dun * n[0], du[1] - dun * n[1], du[2] - dun * n[2]};
@@ -641,7 +646,7 @@ void PairMCA::compute(int eflag, int vflag)
       // stored tangential stress turns with the pair (rigid rotation adds no stress)
       double *tau = &h[H_TAU];
       double wsum[3] = {omega[i][0] + omega[j][0], omega[i][1] + omega[j][1], omega[i][2] + omega[j][2]};
-      rotate_with_pair(nold, n, 0.5 * dot3(wsum, n) * dt, tau);
+      rotate_with_pair(nold, n, 0.5 * dot3(wsum, dmid) / std::sqrt(dot3(dmid, dmid)) * dt, tau);
 
       const double Gi = type_G[itype], Gj = type_G[jtype];
       const double S = h[H_AREA];
