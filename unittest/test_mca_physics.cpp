@@ -26,29 +26,33 @@ TEST(Physics, NormalSplitSatisfiesBothConditionsOfEq7)
   for (int n = 0; n < 100; n++) {
     const double Gi = u(rng), Gj = u(rng), qi = u(rng), qj = u(rng), ai = u(rng), aj = u(rng);
     const double dr = u(rng) - 1.5;
-    const double ds = normal_stress_increment(dr, Gi, qi, ai, Gj, qj, aj);
+    double kt, kt_swapped;
+    const double ds = split_pair_increment(dr, Gi, qi, ai, Gj, qj, aj, kt);
     // recover the element strains: 2G e + a dm = ds on each side; they must add up to dr
     const double ei = (ds - ai) / (2 * Gi), ej = (ds - aj) / (2 * Gj);
     EXPECT_NEAR(ei * qi + ej * qj, dr, 1e-12);
-    EXPECT_DOUBLE_EQ(ds, normal_stress_increment(dr, Gj, qj, aj, Gi, qi, ai));    // i <-> j
+    EXPECT_NEAR(ds, split_pair_increment(dr, Gj, qj, aj, Gi, qi, ai, kt_swapped), 1e-12);    // i <-> j
+    EXPECT_DOUBLE_EQ(kt, kt_swapped);
   }
 }
 
 TEST(Physics, ShearSplitSatisfiesEq8)
 {
   const double Gi = 2.0, Gj = 0.5, qi = 0.7, qj = 1.3, dut = 1e-3;
-  const double dtau = shear_stiffness(Gi, qi, Gj, qj) * dut;
+  double kt;
+  split_pair_increment(0.0, Gi, qi, 0.0, Gj, qj, 0.0, kt);
+  const double dtau = kt * dut;
   const double gi = dtau / (2 * Gi), gj = dtau / (2 * Gj);
   EXPECT_NEAR(gi * qi + gj * qj, dut, 1e-15);
-  EXPECT_DOUBLE_EQ(shear_stiffness(Gi, qi, Gj, qj), shear_stiffness(Gj, qj, Gi, qi));
 }
 
 TEST(Physics, EqualElementsReduceToPrototype)
 {
   // equal material and size: d sigma = G dr / q + a dm_mean, d tau = G du / q
   const double G = 3.0, q = 0.5, a = 0.4;
-  EXPECT_DOUBLE_EQ(normal_stress_increment(1e-3, G, q, a * 2.0, G, q, a * 2.0), G * 1e-3 / q + a * 2.0);
-  EXPECT_DOUBLE_EQ(shear_stiffness(G, q, G, q), G / q);
+  double kt;
+  EXPECT_DOUBLE_EQ(split_pair_increment(1e-3, G, q, a * 2.0, G, q, a * 2.0, kt), G * 1e-3 / q + a * 2.0);
+  EXPECT_DOUBLE_EQ(kt, G / q);
 }
 
 TEST(Physics, SurfaceDistanceIsRadicalPlane)
@@ -69,12 +73,13 @@ TEST(Physics, RotateWithPairIsARotation)
   EXPECT_NEAR(v[0], -2 * s, 1e-14);
   EXPECT_NEAR(v[1], 2 * c, 1e-14);
   EXPECT_NEAR(v[2], 1, 1e-14);
-  // spin about the pair axis by 90 degrees
+  // spin about the pair axis by a small angle: a rotation, exact to third order
+  const double psi = 1e-3;
   double w[3] = {0, 1, 0};
-  rotate_with_pair(a, a, M_PI / 2, w);
-  EXPECT_NEAR(w[0], 0, 1e-14);
-  EXPECT_NEAR(w[1], 0, 1e-14);
-  EXPECT_NEAR(w[2], 1, 1e-14);
+  rotate_with_pair(a, a, psi, w);
+  EXPECT_NEAR(w[1], std::cos(psi), 1e-9);
+  EXPECT_NEAR(w[2], std::sin(psi), 1e-9);
+  EXPECT_NEAR(w[1] * w[1] + w[2] * w[2], 1.0, 1e-15);
 }
 
 TEST(Physics, StressIntensityOfUniaxialAndShear)
@@ -94,7 +99,9 @@ TEST(Physics, AveragedStressOfFccShellIsIsotropic)
                          {-1, 0, 1}, {-1, 0, -1}, {0, 1, 1}, {0, 1, -1}, {0, -1, 1}, {0, -1, -1}};
   for (const auto &v : nb) {
     const double n[3] = {v[0] / std::sqrt(2.0), v[1] / std::sqrt(2.0), v[2] / std::sqrt(2.0)};
-    add_pair_stress(0.5 * d * S / V, n, 1.0, zero, s6);
+    double t6[6];
+    pair_stress_tensor(S, n, 1.0, zero, t6);
+    for (int k = 0; k < 6; k++) s6[k] += 0.5 * d / V * t6[k];
   }
   for (int k = 0; k < 3; k++) EXPECT_NEAR(s6[k], 1.0, 1e-14);
   for (int k = 3; k < 6; k++) EXPECT_NEAR(s6[k], 0.0, 1e-14);

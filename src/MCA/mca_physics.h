@@ -27,23 +27,20 @@ inline double surface_distance(double r, double Ri, double Rj)
   return 0.5 * (r * r + Ri * Ri - Rj * Rj) / r;
 }
 
-// Normal split (7): increment of the shared normal stress of a pair from the change dr of the
-// centre distance, with the strains attributed to each element so that both sides carry the
-// same stress (Newton's third law):
-//   2Gi ei + ai dmi = 2Gj ej + aj dmj,   ei qi + ej qj = dr.
-// Symmetric in i <-> j. ai dmi is the mean-stress term of element i over the step.
-inline double normal_stress_increment(double dr, double Gi, double qi, double ai_dmi, double Gj,
-                                      double qj, double aj_dmj)
+// The splits (7) and (8) of a pair's relative displacement between its two elements, such that
+// both sides carry the same stresses (Newton's third law):
+//   normal (7):  2Gi ei + ai dmi = 2Gj ej + aj dmj,   ei qi + ej qj = dr
+//   shear  (8):  Gi gi = Gj gj,                       gi qi + gj qj = dut
+// Returns the increment of the shared normal stress for the change dr of the centre distance
+// (ai_dmi: the mean-stress term of element i over the step) and sets shear_stiffness, the
+// increment of the shared tangential stress per unit tangential displacement. Both are
+// symmetric in i <-> j and share one division.
+inline double split_pair_increment(double dr, double Gi, double qi, double ai_dmi, double Gj,
+                                   double qj, double aj_dmj, double &shear_stiffness)
 {
-  return (4.0 * Gi * Gj * dr + 2.0 * Gj * qi * ai_dmi + 2.0 * Gi * qj * aj_dmj) /
-      (2.0 * Gj * qi + 2.0 * Gi * qj);
-}
-
-// Shear split (8): Gi gi = Gj gj, gi qi + gj qj = dut; returns 2 Gi gi, the increment of the
-// shared tangential stress per unit tangential displacement component (multiply by dut).
-inline double shear_stiffness(double Gi, double qi, double Gj, double qj)
-{
-  return 2.0 * Gi * Gj / (Gj * qi + Gi * qj);
+  const double inv = 1.0 / (Gj * qi + Gi * qj);
+  shear_stiffness = 2.0 * Gi * Gj * inv;
+  return (2.0 * Gi * Gj * dr + Gj * qi * ai_dmi + Gi * qj * aj_dmj) * inv;
 }
 
 inline double dot3(const double *a, const double *b)
@@ -58,44 +55,74 @@ inline void cross3(const double *a, const double *b, double *c)
   c[2] = a[0] * b[1] - a[1] * b[0];
 }
 
-// Rotate v by the rotation that takes unit vector a to unit vector b (about a x b), exactly
-// (Rodrigues), then about b by the angle spin. Keeps a stored tangential stress attached to a
-// pair that turns as a rigid body (objectivity), and leaves v tangential to b.
+// Rotation of v by a small rotation given by its Gibbs vector g (tan(angle/2) times the unit
+// axis): v' = v + f g x (v + g x v) with f = 2/(1 + g.g), here 2(1 - g.g), which keeps the map
+// a rotation to O(g^4) per step and costs no division.
+inline void rotate_gibbs(const double *g, double *v)
+{
+  double gv[3], w[3], gw[3];
+  cross3(g, v, gv);
+  for (int k = 0; k < 3; k++) w[k] = v[k] + gv[k];
+  cross3(g, w, gw);
+  const double f = 2.0 * (1.0 - dot3(g, g));
+  for (int k = 0; k < 3; k++) v[k] += f * gw[k];
+}
+
+// Turn v with a pair whose unit axis went from a to b in one step: by the smallest rotation
+// taking a to b (Gibbs vector a x b / (1 + a.b)), then about b by the angle spin (Gibbs vector
+// tan(spin/2) b, taken as spin/2 b). Both are exact to third order in the step's angle. Keeps a
+// stored tangential stress attached to a pair that turns as a rigid body (objectivity), and
+// leaves v tangential to b.
 inline void rotate_with_pair(const double *a, const double *b, double spin, double *v)
 {
-  double axis[3], t[3], w[3];
-  cross3(a, b, axis);
-  const double s = std::sqrt(dot3(axis, axis));    // sin of the turning angle
-  const double c = dot3(a, b);                     // cos of it
-  if (s > 1e-300) {
-    for (int k = 0; k < 3; k++) axis[k] /= s;
-    cross3(axis, v, t);
-    const double av = dot3(axis, v);
-    for (int k = 0; k < 3; k++) v[k] = v[k] * c + t[k] * s + axis[k] * av * (1.0 - c);
-  }
-  if (spin != 0.0) {
-    cross3(b, v, w);
-    const double bv = dot3(b, v), cs = std::cos(spin), sn = std::sin(spin);
-    for (int k = 0; k < 3; k++) v[k] = v[k] * cs + w[k] * sn + b[k] * bv * (1.0 - cs);
-  }
+  double g[3];
+  cross3(a, b, g);
+  const double c = 1.0 / (1.0 + dot3(a, b));
+  for (int k = 0; k < 3; k++) g[k] *= c;
+  rotate_gibbs(g, v);
+  for (int k = 0; k < 3; k++) g[k] = 0.5 * spin * b[k];
+  rotate_gibbs(g, v);
   // remove the round-off normal component
   const double vn = dot3(v, b);
   for (int k = 0; k < 3; k++) v[k] -= vn * b[k];
 }
 
-// Contribution q S sym(n (x) T) of a pair to the volume-weighted averaged stress (4) of one of
-// its elements, T = sigma n + tau the traction; Voigt order xx yy zz xy xz yz.
-inline void add_pair_stress(double qS, const double *n, double sigma, const double *tau,
-                            double *s6)
+// S sym(n (x) T) of a pair, T = sigma n + tau its traction, Voigt order xx yy zz xy xz yz.
+// Times q_ij / V_i it is the pair's contribution to the averaged stress (4) of element i.
+inline void pair_stress_tensor(double S, const double *n, double sigma, const double *tau,
+                               double *t6)
 {
   double T[3];
-  for (int k = 0; k < 3; k++) T[k] = sigma * n[k] + tau[k];
-  s6[0] += qS * n[0] * T[0];
-  s6[1] += qS * n[1] * T[1];
-  s6[2] += qS * n[2] * T[2];
-  s6[3] += qS * 0.5 * (n[0] * T[1] + n[1] * T[0]);
-  s6[4] += qS * 0.5 * (n[0] * T[2] + n[2] * T[0]);
-  s6[5] += qS * 0.5 * (n[1] * T[2] + n[2] * T[1]);
+  for (int k = 0; k < 3; k++) T[k] = S * (sigma * n[k] + tau[k]);
+  t6[0] = n[0] * T[0];
+  t6[1] = n[1] * T[1];
+  t6[2] = n[2] * T[2];
+  t6[3] = 0.5 * (n[0] * T[1] + n[1] * T[0]);
+  t6[4] = 0.5 * (n[0] * T[2] + n[2] * T[0]);
+  t6[5] = 0.5 * (n[1] * T[2] + n[2] * T[1]);
+}
+
+// Free surfaces. An element at a free surface lacks the bonds on its outer side, so its bonds in
+// the tangent plane carry less in-plane force than the same bonds in the bulk (fcc (100) face:
+// 3/4), and a surface layer is too soft in tension and bending. The areas of the faces in the
+// tangent plane (|n.u| < TANGENT_COS, u the outward normal) are scaled by the factor that makes
+// the tangential trace of the element's fabric, (1/V) sum q S n.(I - u u).n, equal to 2 as in
+// the bulk. Exact for the (100) faces of sc (factor 1) and fcc (factor 3/2).
+constexpr double TANGENT_COS = 0.2;
+
+// nfaces faces with weights qS/V and unit normals n (3 per face); u: outward surface normal.
+inline double surface_area_factor(int nfaces, const double *weight, const double *n, const double *u)
+{
+  double tangential = 0.0, other = 0.0;
+  for (int f = 0; f < nfaces; f++) {
+    const double nu = dot3(&n[3 * f], u);
+    const double t = weight[f] * (1.0 - nu * nu);
+    if (std::fabs(nu) < TANGENT_COS) tangential += t;
+    else other += t;
+  }
+  if (tangential <= 0.0) return 1.0;
+  const double c = (2.0 - other) / tangential;
+  return c < 1.0 ? 1.0 : (c > 3.0 ? 3.0 : c);
 }
 
 // Stress intensity (5), the von Mises equivalent stress, of a Voigt tensor.

@@ -66,7 +66,7 @@ PairMCA::PairMCA(LAMMPS *lmp) :
 
   tolerance = 0.01;
   coupling = KINEMATIC;
-  dt_factor = 0.5;
+  dt_factor = 0.4;
 
   // placeholder, so that the history fix keeps its place in the fix list (as pair granular)
   fix_dummy = dynamic_cast<FixDummy *>(modify->add_fix(std::string(DUMMY_FIX_ID) + " all DUMMY"));
@@ -267,7 +267,7 @@ double PairMCA::init_one(int i, int j)
 }
 
 /* ----------------------------------------------------------------------
-   Explicit stability: dt <= C d_min / c_p,max, c_p = sqrt((K + 4G/3)/rho). C (dtfactor, 0.5 by
+   Explicit stability: dt <= C d_min / c_p,max, c_p = sqrt((K + 4G/3)/rho). C (dtfactor, 0.4 by
    default) is measured for this scheme (doc/pair_mca.md); above the limit the run is refused.
 ------------------------------------------------------------------------- */
 
@@ -415,9 +415,8 @@ void PairMCA::compute_cells()
 
   for (int i = 0; i < nlocal + atom->nghost; i++) face_count[i] = 0;
 
-  std::vector<double> rel;
+  std::vector<double> rel, areas, normals, weights;
   std::vector<int> ids;
-  std::vector<double> areas;
   for (int ii = 0; ii < list_full->inum; ii++) {
     const int i = list_full->ilist[ii];
     if (type_material[type[i]] < 0) continue;
@@ -451,9 +450,11 @@ void PairMCA::compute_cells()
       for (int k = 0; k < 3; k++) s[k] += d[k] / r;
     }
     const double slen = std::sqrt(dot3(s, s));
-    if (slen > 0.5) {
+    double u[3] = {0.0, 0.0, 0.0};    // outward normal of a surface element
+    const bool surface = slen > 0.5;
+    if (surface) {
       nsurface++;
-      double u[3] = {-s[0] / slen, -s[1] / slen, -s[2] / slen};    // outward normal
+      for (int k = 0; k < 3; k++) u[k] = -s[k] / slen;
       for (int p = 0; p < np; p++) {
         const double *d = &rel[5 * p];
         const double du = dot3(d, u);
@@ -466,22 +467,35 @@ void PairMCA::compute_cells()
     rmass[i] = type_rho[type[i]] * volume[i];
     cell.neighbors(ids);
     cell.face_areas(areas);
+    // bonded faces: partner tag, area, unit normal and fabric weight q S / V
     int nf = 0;
-    double fabric[6] = {0, 0, 0, 0, 0, 0};
+    normals.clear();
+    weights.clear();
     for (size_t f = 0; f < ids.size(); f++) {
       if (ids[f] <= 0) continue;    // walls of the bounding box and mirror faces: free surface
       if (nf == MAXFACE) error->one(FLERR, "Element {} has more than {} bonded faces", tag[i], MAXFACE);
-      face_tag[i][nf] = ids[f];
-      face_area[i][nf] = areas[f];
-      nf++;
       for (int p = 0; p < np; p++)
         if ((int) rel[5 * p + 4] == ids[f]) {
           const double *d = &rel[5 * p];
           const double r = std::sqrt(dot3(d, d));
-          const double n[3] = {d[0] / r, d[1] / r, d[2] / r};
-          const double zero[3] = {0, 0, 0};
-          add_pair_stress(surface_distance(r, Ri, d[3]) * areas[f] / volume[i], n, 1.0, zero, fabric);
+          normals.insert(normals.end(), {d[0] / r, d[1] / r, d[2] / r});
+          weights.push_back(surface_distance(r, Ri, d[3]) * areas[f] / volume[i]);
         }
+      face_tag[i][nf] = ids[f];
+      face_area[i][nf] = areas[f];
+      nf++;
+    }
+    const double factor = surface ? surface_area_factor(nf, weights.data(), normals.data(), u) : 1.0;
+    double fabric[6] = {0, 0, 0, 0, 0, 0};
+    const double zero[3] = {0, 0, 0};
+    for (int f = 0; f < nf; f++) {
+      if (surface && std::fabs(dot3(&normals[3 * f], u)) < TANGENT_COS) {
+        face_area[i][f] *= factor;
+        weights[f] *= factor;
+      }
+      double t6[6];
+      pair_stress_tensor(1.0, &normals[3 * f], 1.0, zero, t6);
+      for (int k = 0; k < 6; k++) fabric[k] += weights[f] * t6[k];
     }
     face_count[i] = nf;
     // residual of (1/V) sum q S n n = I, for interior elements (open faces make it differ)
@@ -557,11 +571,12 @@ void PairMCA::mean_stress_increments()
         if (h[H_STATE] != BONDED) continue;
         const int j = jlist[jj] & NEIGHMASK;
         const double d[3] = {x[j][0] - x[i][0], x[j][1] - x[i][1], x[j][2] - x[i][2]};
-        const double r = std::sqrt(dot3(d, d));
+        const double r = std::sqrt(dot3(d, d)), rinv = 1.0 / r;
         const double dr = r - std::sqrt(dot3(&h[H_DOLD], &h[H_DOLD]));
-        const double w = h[H_AREA] * dr / r;
-        atom_work[i] += surface_distance(r, radius[i], radius[j]) * w;
-        if (newton_pair || j < nlocal) atom_work[j] += surface_distance(r, radius[j], radius[i]) * w;
+        const double w = h[H_AREA] * dr * rinv;
+        const double qi = 0.5 * (r * r + radius[i] * radius[i] - radius[j] * radius[j]) * rinv;
+        atom_work[i] += qi * w;
+        if (newton_pair || j < nlocal) atom_work[j] += (r - qi) * w;
       }
     }
     if (newton_pair) {
@@ -622,12 +637,12 @@ void PairMCA::compute(int eflag, int vflag)
       // pair geometry now and at the last step (minimum-image vector, so that affine box
       // deformation and periodic images are seen as the pair's own deformation)
       double d[3] = {x[j][0] - x[i][0], x[j][1] - x[i][1], x[j][2] - x[i][2]};
-      const double r = std::sqrt(dot3(d, d));
-      const double n[3] = {d[0] / r, d[1] / r, d[2] / r};
+      const double r = std::sqrt(dot3(d, d)), rinv = 1.0 / r;
+      const double n[3] = {d[0] * rinv, d[1] * rinv, d[2] * rinv};
       double *dold = &h[H_DOLD];
-      const double rold = std::sqrt(dot3(dold, dold));
-      const double nold[3] = {dold[0] / rold, dold[1] / rold, dold[2] / rold};
-      const double qi = surface_distance(r, radius[i], radius[j]);
+      const double rold = std::sqrt(dot3(dold, dold)), roldinv = 1.0 / rold;
+      const double nold[3] = {dold[0] * roldinv, dold[1] * roldinv, dold[2] * roldinv};
+      const double qi = 0.5 * (r * r + radius[i] * radius[i] - radius[j] * radius[j]) * rinv;
       const double qj = r - qi;
 
       // relative displacement of the two sides of the interaction surface over the step; the
@@ -635,7 +650,7 @@ void PairMCA::compute(int eflag, int vflag)
       // produce no displacement to second order in the step's angle
       double rot[3], du[3], dmid[3], rxn[3];
       for (int k = 0; k < 3; k++) {
-        rot[k] = (qi * omega[i][k] + qj * omega[j][k]) * dt / r;
+        rot[k] = (qi * omega[i][k] + qj * omega[j][k]) * dt * rinv;
         dmid[k] = 0.5 * (d[k] + dold[k]);
       }
       cross3(rot, dmid, rxn);
@@ -646,14 +661,14 @@ void PairMCA::compute(int eflag, int vflag)
       // stored tangential stress turns with the pair (rigid rotation adds no stress)
       double *tau = &h[H_TAU];
       double wsum[3] = {omega[i][0] + omega[j][0], omega[i][1] + omega[j][1], omega[i][2] + omega[j][2]};
-      rotate_with_pair(nold, n, 0.5 * dot3(wsum, dmid) / std::sqrt(dot3(dmid, dmid)) * dt, tau);
+      rotate_with_pair(nold, n, 0.5 * dot3(wsum, n) * dt, tau);
 
-      const double Gi = type_G[itype], Gj = type_G[jtype];
       const double S = h[H_AREA];
       const double sigma_old = h[H_SIGMA];
       double tau_mid[3] = {tau[0], tau[1], tau[2]};
-      h[H_SIGMA] += normal_stress_increment(r - rold, Gi, qi, ai_dmi, Gj, qj, type_a[jtype] * dmean[j]);
-      const double kt = shear_stiffness(Gi, qi, Gj, qj);
+      double kt;
+      h[H_SIGMA] += split_pair_increment(r - rold, type_G[itype], qi, ai_dmi, type_G[jtype], qj,
+                                         type_a[jtype] * dmean[j], kt);
       for (int k = 0; k < 3; k++) {
         tau[k] += kt * dut[k];
         tau_mid[k] = 0.5 * (tau_mid[k] + tau[k]);
@@ -670,23 +685,25 @@ void PairMCA::compute(int eflag, int vflag)
           if (newton_pair || j < nlocal) eatom[j] += 0.5 * h[H_WORK];
         }
       }
-      double F[3], Ft[3], ti[3];
+
+      double F[3], Ft[3], ti[3], t6[6];
       for (int k = 0; k < 3; k++) {
         Ft[k] = S * tau[k];
         F[k] = S * sigma * n[k] + Ft[k];
       }
       cross3(n, Ft, ti);
+      pair_stress_tensor(S, n, sigma, tau, t6);
       for (int k = 0; k < 3; k++) {
         f[i][k] += F[k];
         torque[i][k] += qi * ti[k];
       }
-      add_pair_stress(qi * S, n, sigma, tau, stress_sum[i]);
+      for (int k = 0; k < 6; k++) stress_sum[i][k] += qi * t6[k];
       if (newton_pair || j < nlocal) {
         for (int k = 0; k < 3; k++) {
           f[j][k] -= F[k];
           torque[j][k] += qj * ti[k];
         }
-        add_pair_stress(qj * S, n, sigma, tau, stress_sum[j]);
+        for (int k = 0; k < 6; k++) stress_sum[j][k] += qj * t6[k];
       }
       if (evflag) ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, F[0], F[1], F[2], -d[0], -d[1], -d[2]);
     }
