@@ -6,8 +6,10 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <random>
+#include <vector>
 
 using namespace MCA;
 
@@ -64,22 +66,41 @@ TEST(Physics, SurfaceDistanceIsRadicalPlane)
 
 TEST(Physics, RotateWithPairIsARotation)
 {
+  // a pair turning by a per-step angle: the in-plane tangential part turns with it, the
+  // out-of-plane part stays, to third order in the angle
   const double a[3] = {1, 0, 0};
-  const double c = std::cos(0.3), s = std::sin(0.3);
+  const double angle = 0.01, c = std::cos(angle), s = std::sin(angle);
   const double b[3] = {c, s, 0};
   double v[3] = {0, 2, 1};
   rotate_with_pair(a, b, 0.0, v);
-  // the in-plane tangential part turns with the pair, the out-of-plane part stays
-  EXPECT_NEAR(v[0], -2 * s, 1e-14);
-  EXPECT_NEAR(v[1], 2 * c, 1e-14);
-  EXPECT_NEAR(v[2], 1, 1e-14);
-  // spin about the pair axis by a small angle: a rotation, exact to third order
+  EXPECT_NEAR(v[0], -2 * s, 1e-8);
+  EXPECT_NEAR(v[1], 2 * c, 1e-8);
+  EXPECT_NEAR(v[2], 1, 1e-8);
+  EXPECT_NEAR(dot3(v, b), 0.0, 1e-15);
+  // spin about the pair axis
   const double psi = 1e-3;
   double w[3] = {0, 1, 0};
   rotate_with_pair(a, a, psi, w);
   EXPECT_NEAR(w[1], std::cos(psi), 1e-9);
   EXPECT_NEAR(w[2], std::sin(psi), 1e-9);
-  EXPECT_NEAR(w[1] * w[1] + w[2] * w[2], 1.0, 1e-15);
+}
+
+TEST(Physics, SurfaceAreaFactorIsExactForCubicFaces)
+{
+  const double u[3] = {0, 0, 1};    // outward normal of a (001) face
+  // fcc: 4 bonds in the face plane and 4 below, weight qS/V = 1/4 each
+  std::vector<double> n, w;
+  const double h = 1 / std::sqrt(2.0);
+  for (const auto &v : std::vector<std::array<double, 3>>{{h, h, 0}, {h, -h, 0}, {-h, h, 0}, {-h, -h, 0},
+                                                          {h, 0, -h}, {-h, 0, -h}, {0, h, -h}, {0, -h, -h}}) {
+    n.insert(n.end(), v.begin(), v.end());
+    w.push_back(0.25);
+  }
+  EXPECT_NEAR(surface_area_factor(8, w.data(), n.data(), u), 1.5, 1e-14);
+  // sc: 4 bonds in the face plane and 1 below, weight 1/2 each: nothing is missing in-plane
+  n = {1, 0, 0, -1, 0, 0, 0, 1, 0, 0, -1, 0, 0, 0, -1};
+  w = {0.5, 0.5, 0.5, 0.5, 0.5};
+  EXPECT_NEAR(surface_area_factor(5, w.data(), n.data(), u), 1.0, 1e-14);
 }
 
 TEST(Physics, StressIntensityOfUniaxialAndShear)

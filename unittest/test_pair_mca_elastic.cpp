@@ -10,6 +10,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <vector>
 
 using namespace mca_test;
@@ -85,6 +86,10 @@ Moduli measure(const Packing &p, double nu, const std::string &settings = "")
 void expect_moduli(const Moduli &m, double nu, double tol, const std::string &what)
 {
   const double K = E_TEST / (3 * (1 - 2 * nu)), G = E_TEST / (2 * (1 + nu));
+  if (rank() == 0)
+    std::printf("moduli %-10s nu=%-5g K/K0: hydrostatic %.5f uniaxial %.5f  G/G0: shear %.5f "
+                "uniaxial %.5f\n", what.c_str(), nu, m.K_hydro / K, m.K_uniaxial / K,
+                m.G_shear / G, m.G_uniaxial / G);
   EXPECT_NEAR(m.K_hydro / K, 1.0, tol) << what << " K (hydrostatic), nu = " << nu;
   EXPECT_NEAR(m.K_uniaxial / K, 1.0, tol) << what << " K (uniaxial strain), nu = " << nu;
   EXPECT_NEAR(m.G_uniaxial / G, 1.0, tol) << what << " G (uniaxial strain), nu = " << nu;
@@ -141,7 +146,16 @@ namespace {
 
 // Quarter period of a standing plane wave in a long periodic box, from the first zero of the
 // projected velocity; returns the measured speed over the theoretical one.
+double measure_wave_speed_ratio(double nu, bool pressure);
+
 double wave_speed_ratio(double nu, bool pressure)
+{
+  const double ratio = measure_wave_speed_ratio(nu, pressure);
+  if (rank() == 0) std::printf("wave %s nu=%g speed/theory %.5f\n", pressure ? "P" : "S", nu, ratio);
+  return ratio;
+}
+
+double measure_wave_speed_ratio(double nu, bool pressure)
 {
   const double E = E_TEST, rho = 7800, K = E / (3 * (1 - 2 * nu)), G = E / (2 * (1 + nu));
   const double c = pressure ? std::sqrt((K + 4 * G / 3) / rho) : std::sqrt(G / rho);
