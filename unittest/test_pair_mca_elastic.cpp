@@ -329,3 +329,28 @@ TEST(PairMCAInput, BadInputIsAClearError)
     EXPECT_LAMMPS_ERROR(L, "run 0", "exceeds the neighbor skin");
   }
 }
+
+TEST(ElasticSurfaces, BarInUniaxialTensionHasYoungsModulus)
+{
+  // periodic along x, free in y and z: the surface layer must carry the in-plane force of the
+  // bulk (bench/in.bar is the same scene as an input script)
+  Lammps L;
+  const auto file = material_file(E_TEST, 0.3);
+  const double a = std::sqrt(2.0) * ELEMENT_D;
+  L.cmds({"units si", "atom_style mca", "atom_modify map array", "boundary p f f",
+          "comm_modify vel yes", "lattice fcc " + num(a), "region box block 0 4 -2 5 -2 5",
+          "create_box 1 box", "region bar block 0 4 0 3 0 3", "create_atoms 1 region bar",
+          "set type 1 diameter " + num(ELEMENT_D), "neighbor 1e-5 bin", "pair_style mca",
+          "pair_coeff * * " + file + " m", "timestep 2e-8", "fix 1 all nve/sphere",
+          "fix 2 all damping/cundall 0.7 0.7", "compute s all mca/atom sxx vol",
+          "variable sv atom c_s[1]*c_s[2]", "compute force all reduce sum v_sv",
+          "thermo_style custom step c_force", "thermo 1000", "run 0 post no"});
+  auto *var = L.lmp()->input->variable;
+  const double lx0 = var->compute_equal("lx");
+  L.cmds({"fix 3 all deform 1 x erate 50 remap x", "run 5000 post no", "unfix 3", "run 5000 post no"});
+  const double lx = var->compute_equal("lx"), eps = lx / lx0 - 1;
+  const double area = 3.5 * a * 3.5 * a;    // 7 atomic planes of a/2 in y and z
+  const double E_eff = var->compute_equal("c_force") / lx / area / eps;
+  if (rank() == 0) std::printf("bar 7x7 planes: E_eff/E = %.4f\n", E_eff / E_TEST);
+  EXPECT_NEAR(E_eff / E_TEST, 1.0, 0.01);
+}

@@ -71,9 +71,13 @@ void ComputeMCAAtom::compute_peratom()
     vector_atom = vector;
     array_atom = array;
   }
-  bool need_bonds = false;
-  for (int q : quantities) need_bonds |= (q == NBOND);
+  bool need_bonds = false, need_stress = false;
+  for (int q : quantities) {
+    need_bonds |= (q == NBOND);
+    need_stress |= (q <= SINT || q == ENERGY);
+  }
   if (need_bonds) pair->bonds_per_atom(bonds);
+  if (need_stress) pair->update_averaged_stress();
 
   const int nlocal = atom->nlocal;
   const int *mask = atom->mask, *type = atom->type;

@@ -49,7 +49,7 @@ static constexpr const char *DUMMY_FIX_ID = "NEIGH_HISTORY_MCA_DUMMY";
 PairMCA::PairMCA(LAMMPS *lmp) :
     Pair(lmp), type_G(nullptr), type_K(nullptr), type_a(nullptr), type_rho(nullptr),
     type_bondable(nullptr), maxrad(nullptr), fix_history(nullptr), list_full(nullptr),
-    avec(nullptr), dt_critical(0.0), nbonds_total(0), nmax(0), atom_work(nullptr),
+    avec(nullptr), dt_critical(0.0), nbonds_total(0), stress_step(-1), nmax(0), atom_work(nullptr),
     stress_sum(nullptr), face_count(nullptr), face_tag(nullptr), face_area(nullptr),
     commflag(COMM_DMEAN)
 {
@@ -604,6 +604,16 @@ void PairMCA::compute(int eflag, int vflag)
 
   mean_stress_increments();
 
+  // the averaged stress enters the dynamics only with the lagged coupling; otherwise it is
+  // evaluated when asked for (compute mca/atom), and the elastic loop does not pay for it
+  if (coupling == LAGGED) eval<1>(eflag);
+  else eval<0>(eflag);
+
+  if (vflag_fdotr) virial_fdotr_compute();
+}
+
+template <int STRESS> void PairMCA::eval(int eflag)
+{
   double **x = atom->x;
   double **f = atom->f;
   double **omega = atom->omega;
@@ -612,12 +622,10 @@ void PairMCA::compute(int eflag, int vflag)
   int *type = atom->type;
   double *dmean = avec->dmean;
   const int nlocal = atom->nlocal;
-  const int nall = nlocal + atom->nghost;
   const int newton_pair = force->newton_pair;
   const double dt = update->dt;
 
-  for (int i = 0; i < nall; i++)
-    for (int k = 0; k < 6; k++) stress_sum[i][k] = 0.0;
+  if (STRESS) zero_stress_sums();
 
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
@@ -686,47 +694,95 @@ void PairMCA::compute(int eflag, int vflag)
         }
       }
 
-      double F[3], Ft[3], ti[3], t6[6];
+      double F[3], Ft[3], ti[3];
       for (int k = 0; k < 3; k++) {
         Ft[k] = S * tau[k];
         F[k] = S * sigma * n[k] + Ft[k];
       }
       cross3(n, Ft, ti);
-      pair_stress_tensor(S, n, sigma, tau, t6);
       for (int k = 0; k < 3; k++) {
         f[i][k] += F[k];
         torque[i][k] += qi * ti[k];
       }
-      for (int k = 0; k < 6; k++) stress_sum[i][k] += qi * t6[k];
       if (newton_pair || j < nlocal) {
         for (int k = 0; k < 3; k++) {
           f[j][k] -= F[k];
           torque[j][k] += qj * ti[k];
         }
-        for (int k = 0; k < 6; k++) stress_sum[j][k] += qj * t6[k];
       }
+      if (STRESS) add_pair_stress(i, j, qi, qj, S, n, sigma, tau);
       if (evflag) ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, F[0], F[1], F[2], -d[0], -d[1], -d[2]);
     }
   }
 
-  if (newton_pair) {
+  if (STRESS) finish_averaged_stress(coupling == LAGGED);
+}
+
+/* ----------------------------------------------------------------------
+   averaged stress (4): sums of q S sym(n (x) T) over the bonds of each element, divided by V
+------------------------------------------------------------------------- */
+
+void PairMCA::zero_stress_sums()
+{
+  const int nall = atom->nlocal + atom->nghost;
+  for (int i = 0; i < nall; i++)
+    for (int k = 0; k < 6; k++) stress_sum[i][k] = 0.0;
+}
+
+void PairMCA::add_pair_stress(int i, int j, double qi, double qj, double S, const double *n,
+                              double sigma, const double *tau)
+{
+  double t6[6];
+  pair_stress_tensor(S, n, sigma, tau, t6);
+  for (int k = 0; k < 6; k++) stress_sum[i][k] += qi * t6[k];
+  if (force->newton_pair || j < atom->nlocal)
+    for (int k = 0; k < 6; k++) stress_sum[j][k] += qj * t6[k];
+}
+
+// lagged_increment: also set the mean-stress increment of the step (lagged coupling)
+void PairMCA::finish_averaged_stress(bool lagged_increment)
+{
+  if (force->newton_pair) {
     commflag = COMM_STRESS;
     comm->reverse_comm(this);
   }
-
-  // averaged stress (4)
   double **stress = avec->stress;
-  for (int i = 0; i < nlocal; i++) {
-    const int t = type[i];
+  double *dmean = avec->dmean;
+  for (int i = 0; i < atom->nlocal; i++) {
     const double V = avec->volume[i];
-    if (type_material[t] < 0 || V <= 0.0) continue;
+    if (type_material[atom->type[i]] < 0 || V <= 0.0) continue;
     const double oldmean = mean_stress(stress[i]);
     for (int k = 0; k < 6; k++) stress[i][k] = stress_sum[i][k] / V;
-    const double m = mean_stress(stress[i]);
-    if (coupling == LAGGED) dmean[i] = m - oldmean;
+    if (lagged_increment) dmean[i] = mean_stress(stress[i]) - oldmean;
   }
+  stress_step = update->ntimestep;
+}
 
-  if (vflag_fdotr) virial_fdotr_compute();
+// The averaged stress of the current state, for output (collective). With the lagged coupling
+// the force loop has just computed it.
+void PairMCA::update_averaged_stress()
+{
+  if (coupling == LAGGED && stress_step == update->ntimestep) return;
+  grow_work_arrays();
+  zero_stress_sums();
+  double **x = atom->x;
+  double *radius = atom->radius;
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    const int *touch = fix_history->firstflag[i];
+    const double *allhistory = fix_history->firstvalue[i];
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      const double *h = &allhistory[H_SIZE * jj];
+      if (!touch[jj] || h[H_STATE] != BONDED) continue;
+      const int j = list->firstneigh[i][jj] & NEIGHMASK;
+      const double d[3] = {x[j][0] - x[i][0], x[j][1] - x[i][1], x[j][2] - x[i][2]};
+      const double r = std::sqrt(dot3(d, d));
+      const double n[3] = {d[0] / r, d[1] / r, d[2] / r};
+      const double qi = surface_distance(r, radius[i], radius[j]);
+      add_pair_stress(i, j, qi, r - qi, h[H_AREA], n, h[H_SIGMA], &h[H_TAU]);
+    }
+  }
+  finish_averaged_stress(false);
 }
 
 /* ---------------------------------------------------------------------- */

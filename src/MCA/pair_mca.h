@@ -53,6 +53,8 @@ class PairMCA : public Pair {
   double bulk_modulus(int type) const { return type_K[type]; }
   // number of intact bonds of each owned atom (collective: communicates ghost contributions)
   void bonds_per_atom(double *count);
+  // evaluates the averaged stress (4) of the current state into atom_style mca (collective)
+  void update_averaged_stress();
 
  protected:
   // settings
@@ -75,6 +77,7 @@ class PairMCA : public Pair {
   class AtomVecMCA *avec;
   double dt_critical;
   bigint nbonds_total;
+  bigint stress_step;    // time step of the last averaged-stress evaluation
 
   // per-atom work arrays (owned + ghost)
   int nmax;
@@ -95,6 +98,11 @@ class PairMCA : public Pair {
   void compute_cells();
   double face_area_of(int, tagint) const;
   void mean_stress_increments();
+  template <int STRESS> void eval(int eflag);
+  void zero_stress_sums();
+  void add_pair_stress(int i, int j, double qi, double qj, double S, const double *n,
+                       double sigma, const double *tau);
+  void finish_averaged_stress(bool lagged_increment);
   void count_bonds();
 };
 
