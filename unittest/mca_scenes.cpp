@@ -39,9 +39,10 @@ double build_scene(Lammps &L, const Packing &p, double nu, const std::string &pa
           "comm_modify vel yes", "neighbor 1e-5 bin", "pair_style mca " + pair_settings,
           "pair_coeff * * " + file + " m", "fix nve all nve/sphere",
           "timestep " + num(dt_factor * ELEMENT_D / cp),
-          "compute mca all mca/atom sxx syy szz sxy sxz syz p nbond vol",
+          "compute mca all mca/atom sxx syy szz sxy sxz syz p nbond vol resid",
           "compute mean all reduce ave c_mca[1] c_mca[2] c_mca[3] c_mca[4] c_mca[5] c_mca[6] "
           "c_mca[7] c_mca[8] c_mca[9]",
+          "compute resid all reduce max c_mca[10]",
           "thermo_style custom step pe ke c_mean[1] c_mean[2] c_mean[3] c_mean[4] c_mean[8]",
           "thermo 1"});
   return cp;

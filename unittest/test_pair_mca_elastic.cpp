@@ -105,6 +105,13 @@ TEST(ElasticModuli, FccForEveryPoissonRatio)
   for (double nu : {0.0, 0.25, 0.4, 0.49, 0.499}) expect_moduli(measure(FCC, nu), nu, 0.005, "fcc");
 }
 
+TEST(ElasticModuli, AuxeticMaterials)
+{
+  // negative Poisson ratios: the kinematic coupling has no convergence limit (the paper's lagged
+  // one diverges below nu = -1/4)
+  for (double nu : {-0.2, -0.5}) expect_moduli(measure(FCC, nu), nu, 0.005, "fcc");
+}
+
 TEST(ElasticModuli, RegularPackings)
 {
   expect_moduli(measure({"sc", "", 4, 4, 4}, 0.3), 0.3, 0.005, "sc");
@@ -140,6 +147,30 @@ TEST(ElasticModuli, EveryElementOfAPeriodicPackingHasItsFullShell)
   L.cmd("run 0 post no");
   EXPECT_DOUBLE_EQ(mean_of(L, "nbond"), 12.0);
   EXPECT_NEAR(mean_of(L, "vol"), std::pow(ELEMENT_D, 3) / std::sqrt(2.0), 1e-22);
+  EXPECT_LT(L.lmp()->input->variable->compute_equal("c_resid"), 1e-12);    // identity of (4)
+}
+
+TEST(ElasticObjectivity, RigidTranslationAddsNoStress)
+{
+  Lammps L;
+  build_scene(L, {"fcc", "", 3, 3, 3}, 0.3);
+  L.cmds({"run 0 post no", "velocity all set 5.0 -3.0 2.0", "run 500 post no"});
+  for (const char *q : {"sxx", "syy", "szz", "sxy", "sxz", "syz"}) EXPECT_LT(std::fabs(mean_of(L, q)), 1e-3) << q;
+}
+
+TEST(ElasticGeometry, IrregularPackingKeepsTheTraceOfTheIdentity)
+{
+  // fcc with random displacements of 2% of d: Laguerre cells of the bonded partners keep the
+  // trace of (1/V) sum q S n n = I exactly; its deviatoric residual is reported per element
+  Lammps L;
+  build_scene(L, FCC, 0.3, "tolerance 0.1", 0.1);
+  L.cmds({"neighbor 2e-4 bin", "displace_atoms all random 2e-5 2e-5 2e-5 4711 units box",
+          "compute tr all mca/atom resid", "compute trmax all reduce max c_tr",
+          "run 0 post no"});
+  const double resid = L.lmp()->input->variable->compute_equal("c_trmax");
+  if (rank() == 0) std::printf("irregular fcc (2%% of d): max residual %.4f\n", resid);
+  EXPECT_GT(resid, 1e-6);
+  EXPECT_LT(resid, 0.2);
 }
 
 namespace {

@@ -26,10 +26,11 @@ static const std::map<std::string, ComputeMCAAtom::Quantity> KEYWORDS = {
     {"p", ComputeMCAAtom::PRESSURE},  {"sint", ComputeMCAAtom::SINT},
     {"vol", ComputeMCAAtom::VOLUME},  {"nbond", ComputeMCAAtom::NBOND},
     {"energy", ComputeMCAAtom::ENERGY}, {"epl", ComputeMCAAtom::EPL},
-    {"damage", ComputeMCAAtom::DAMAGE}, {"dmean", ComputeMCAAtom::DMEAN}};
+    {"damage", ComputeMCAAtom::DAMAGE}, {"dmean", ComputeMCAAtom::DMEAN},
+    {"resid", ComputeMCAAtom::RESID}};
 
 ComputeMCAAtom::ComputeMCAAtom(LAMMPS *lmp, int narg, char **arg) :
-    Compute(lmp, narg, arg), nmax(0), vector(nullptr), array(nullptr), bonds(nullptr),
+    Compute(lmp, narg, arg), nmax(0), vector(nullptr), array(nullptr), bonds(nullptr), resid(nullptr),
     avec(nullptr), pair(nullptr)
 {
   if (narg < 4) error->all(FLERR, "Illegal compute mca/atom command: no quantity given");
@@ -47,6 +48,7 @@ ComputeMCAAtom::~ComputeMCAAtom()
   memory->destroy(vector);
   memory->destroy(array);
   memory->destroy(bonds);
+  memory->destroy(resid);
 }
 
 void ComputeMCAAtom::init()
@@ -65,19 +67,23 @@ void ComputeMCAAtom::compute_peratom()
     memory->destroy(vector);
     memory->destroy(array);
     memory->destroy(bonds);
+    memory->destroy(resid);
     memory->create(bonds, nmax, "mca/atom:bonds");
+    memory->create(resid, nmax, "mca/atom:resid");
     if (size_peratom_cols == 0) memory->create(vector, nmax, "mca/atom:vector");
     else memory->create(array, nmax, size_peratom_cols, "mca/atom:array");
     vector_atom = vector;
     array_atom = array;
   }
-  bool need_bonds = false, need_stress = false;
+  bool need_bonds = false, need_stress = false, need_resid = false;
   for (int q : quantities) {
     need_bonds |= (q == NBOND);
+    need_resid |= (q == RESID);
     need_stress |= (q <= SINT || q == ENERGY);
   }
   if (need_bonds) pair->bonds_per_atom(bonds);
   if (need_stress) pair->update_averaged_stress();
+  if (need_resid) pair->fabric_residual(resid);
 
   const int nlocal = atom->nlocal;
   const int *mask = atom->mask, *type = atom->type;
@@ -101,6 +107,7 @@ void ComputeMCAAtom::compute_peratom()
           case EPL: v = avec->epl[i]; break;
           case DAMAGE: v = avec->damage[i]; break;
           case DMEAN: v = avec->dmean[i]; break;
+          case RESID: v = resid[i]; break;
         }
       }
       if (size_peratom_cols == 0) vector[i] = v;
@@ -111,5 +118,5 @@ void ComputeMCAAtom::compute_peratom()
 
 double ComputeMCAAtom::memory_usage()
 {
-  return (double) nmax * sizeof(double) * (quantities.size() + 1);
+  return (double) nmax * sizeof(double) * (quantities.size() + 2);
 }

@@ -267,8 +267,10 @@ double PairMCA::init_one(int i, int j)
 }
 
 /* ----------------------------------------------------------------------
-   Explicit stability: dt <= C d_min / c_p,max, c_p = sqrt((K + 4G/3)/rho). C (dtfactor, 0.4 by
-   default) is measured for this scheme (doc/pair_mca.md); above the limit the run is refused.
+   Explicit stability: dt <= C d_min / c_max, c_max = max(c_p, 1.6 c_s), c_p = sqrt((K + 4G/3)/rho),
+   c_s = sqrt(G/rho). The shear and rotational modes limit the step when c_s is close to c_p
+   (nu <= 0); C (dtfactor, 0.4 by default) and the factor 1.6 are measured for this scheme
+   (doc/pair_style_mca.md). Above the limit the run is refused.
 ------------------------------------------------------------------------- */
 
 void PairMCA::check_timestep()
@@ -278,20 +280,22 @@ void PairMCA::check_timestep()
     const int t = atom->type[i];
     if (type_material[t] < 0) continue;
     dmin = std::min(dmin, 2.0 * atom->radius[i]);
-    cmax = std::max(cmax, std::sqrt(library.materials[type_material[t]].p_modulus() / type_rho[t]));
+    const double cp = std::sqrt(library.materials[type_material[t]].p_modulus() / type_rho[t]);
+    const double cs = std::sqrt(type_G[t] / type_rho[t]);
+    cmax = std::max(cmax, std::max(cp, 1.6 * cs));
   }
   MPI_Allreduce(MPI_IN_PLACE, &dmin, 1, MPI_DOUBLE, MPI_MIN, world);
   MPI_Allreduce(MPI_IN_PLACE, &cmax, 1, MPI_DOUBLE, MPI_MAX, world);
   if (cmax == 0.0) return;
   dt_critical = dt_factor * dmin / cmax;
   if (comm->me == 0)
-    utils::logmesg(lmp, "pair mca: d_min = {:.6g}, c_p,max = {:.6g}, critical time step = {:.6g} "
-                   "({} x d_min/c_p); timestep = {:.6g}\n", dmin, cmax, dt_critical, dt_factor,
-                   update->dt);
+    utils::logmesg(lmp, "pair mca: d_min = {:.6g}, max(c_p, 1.6 c_s) = {:.6g}, critical time step "
+                   "= {:.6g} ({} x d_min/c); timestep = {:.6g}\n", dmin, cmax, dt_critical,
+                   dt_factor, update->dt);
   if (update->dt > dt_critical)
     error->all(FLERR, "Time step {:.6g} exceeds the critical time step {:.6g} of pair style mca "
-               "({} x d_min/c_p with d_min = {:.6g}, c_p = {:.6g})", update->dt, dt_critical,
-               dt_factor, dmin, cmax);
+               "({} x d_min/c with d_min = {:.6g}, c = max(c_p, 1.6 c_s) = {:.6g})", update->dt,
+               dt_critical, dt_factor, dmin, cmax);
 }
 
 /* ----------------------------------------------------------------------
@@ -756,6 +760,44 @@ void PairMCA::finish_averaged_stress(bool lagged_increment)
     if (lagged_increment) dmean[i] = mean_stress(stress[i]) - oldmean;
   }
   stress_step = update->ntimestep;
+}
+
+// Residual of the identity (1/V_i) sum_j q_ij S_ij n n = I that (4) relies on, per owned element:
+// the largest deviation of a component (collective). 0 for sc, fcc, hcp interiors; elements at a
+// free surface lack their outer bonds and show it.
+void PairMCA::fabric_residual(double *residual)
+{
+  grow_work_arrays();
+  zero_stress_sums();
+  double **x = atom->x;
+  double *radius = atom->radius;
+  const double zero[3] = {0.0, 0.0, 0.0};
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    const int *touch = fix_history->firstflag[i];
+    const double *allhistory = fix_history->firstvalue[i];
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      const double *h = &allhistory[H_SIZE * jj];
+      if (!touch[jj] || h[H_STATE] != BONDED) continue;
+      const int j = list->firstneigh[i][jj] & NEIGHMASK;
+      const double d[3] = {x[j][0] - x[i][0], x[j][1] - x[i][1], x[j][2] - x[i][2]};
+      const double r = std::sqrt(dot3(d, d));
+      const double n[3] = {d[0] / r, d[1] / r, d[2] / r};
+      const double qi = surface_distance(r, radius[i], radius[j]);
+      add_pair_stress(i, j, qi, r - qi, h[H_AREA], n, 1.0, zero);
+    }
+  }
+  if (force->newton_pair) {
+    commflag = COMM_STRESS;
+    comm->reverse_comm(this);
+  }
+  for (int i = 0; i < atom->nlocal; i++) {
+    residual[i] = 0.0;
+    const double V = avec->volume[i];
+    if (type_material[atom->type[i]] < 0 || V <= 0.0) continue;
+    for (int k = 0; k < 6; k++)
+      residual[i] = std::max(residual[i], std::fabs(stress_sum[i][k] / V - (k < 3 ? 1.0 : 0.0)));
+  }
 }
 
 // The averaged stress of the current state, for output (collective). With the lagged coupling

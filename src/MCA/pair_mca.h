@@ -55,6 +55,8 @@ class PairMCA : public Pair {
   void bonds_per_atom(double *count);
   // evaluates the averaged stress (4) of the current state into atom_style mca (collective)
   void update_averaged_stress();
+  // per owned element: max |(1/V) sum q S n n - I| over the components (collective)
+  void fabric_residual(double *residual);
 
  protected:
   // settings
