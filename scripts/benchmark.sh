@@ -11,20 +11,12 @@ out=doc/benchmarks.md
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 natoms=$((4 * N * N * N))
 
-loop_time() {    # style ranks -> best loop time (s) and the pair/bond/comm/neigh split
-  local best="" line
-  for _ in $(seq "$REPEATS"); do
-    log=$(mktemp)
-    (cd bench && mpirun -np "$2" ../build/lmp -in in.bench -var style "$1" -var n "$N" \
-       -var steps "$STEPS" -log none -echo none >"$log" 2>&1) || { cat "$log"; exit 1; }
-    t=$(awk '/^Loop time/ {print $4}' "$log")
-    if [ -z "$best" ] || awk "BEGIN {exit !($t < $best)}"; then
-      best=$t
-      split=$(awk '/^(Pair|Bond|Neigh|Comm) +\|/ {printf "%s %.1f%% ", $1, $NF}' "$log")
-    fi
-    rm -f "$log"
-  done
-  echo "$best|$split"
+run_once() {    # style ranks -> "loop_time|pair/bond/comm/neigh split"
+  local log; log=$(mktemp)
+  (cd bench && mpirun -np "$2" ../build/lmp -in in.bench -var style "$1" -var n "$N" \
+     -var steps "$STEPS" -log none -echo none >"$log" 2>&1) || { cat "$log" >&2; exit 1; }
+  echo "$(awk '/^Loop time/ {print $4}' "$log")|$(awk '/^(Pair|Bond|Neigh|Comm) +\|/ {printf "%s %.1f%% ", $1, $NF}' "$log")"
+  rm -f "$log"
 }
 
 {
@@ -32,19 +24,26 @@ loop_time() {    # style ranks -> best loop time (s) and the pair/bond/comm/neig
   echo
   echo "Produced by \`bash scripts/benchmark.sh\` on $(nproc) cores ($(lscpu | awk -F: '/Model name/ {gsub(/^ +/,"",$2); print $2}'))."
   echo "Scene: \`bench/in.bench\`, periodic fcc packing of $natoms elements (12 bonded neighbours"
-  echo "each), non-uniform initial velocity field, $STEPS steps, best of $REPEATS runs."
+  echo "each), non-uniform initial velocity field, $STEPS steps, fastest of $REPEATS interleaved runs."
   echo "Throughput is element-steps per second of the LAMMPS loop time."
   echo
   echo "| style | ranks | loop time (s) | element-steps/s | vs gran/hooke/history, same ranks | speed-up 1 -> 2 ranks | time split |"
   echo "|---|---|---|---|---|---|---|"
 } >"$out"
 
+# Repetitions are interleaved over all styles and rank counts, so that a slow spell of a shared
+# machine does not fall on one configuration only; each keeps its fastest run.
 declare -A T S
-for style in mca gran bpm; do
-  for ranks in 1 2; do
-    r=$(loop_time "$style" "$ranks")
-    T[$style$ranks]=${r%%|*}; S[$style$ranks]=${r#*|}
-    echo "[mca-bench] $style on $ranks rank(s): ${T[$style$ranks]} s" >&2
+for rep in $(seq "$REPEATS"); do
+  for style in mca gran bpm; do
+    for ranks in 1 2; do
+      r=$(run_once "$style" "$ranks")
+      t=${r%%|*}
+      if [ -z "${T[$style$ranks]:-}" ] || awk "BEGIN {exit !($t < ${T[$style$ranks]})}"; then
+        T[$style$ranks]=$t; S[$style$ranks]=${r#*|}
+      fi
+      echo "[mca-bench] run $rep: $style on $ranks rank(s): $t s" >&2
+    done
   done
 done
 name() { case $1 in mca) echo "pair_style mca (elastic)";; gran) echo "pair_style gran/hooke/history";; bpm) echo "bond_style bpm/rotational";; esac; }

@@ -37,9 +37,18 @@ Response deform(Lammps &L, const std::string &mode, double eps, int nsteps = 50)
   if (mode == "hydro") spec = "x erate " + rate + " y erate " + rate + " z erate " + rate;
   else if (mode == "uniaxial") spec = "x erate " + rate;
   else if (mode == "shear") spec = "xy erate " + rate;
-  L.cmd("fix def all deform 1 " + spec + " remap x");
+  if (mode == "shear_v") {
+    // the affine motion carried by the velocities; the box tilt moves only the images
+    spec = "xy erate " + rate;
+    L.cmd("velocity all ramp vx 0.0 " + num(eps / (nsteps * dt) * domain->yprd) + " y " +
+          num(domain->boxlo[1]) + " " + num(domain->boxhi[1]) + " units box");
+    L.cmd("fix def all deform 1 " + spec + " remap v");
+  } else {
+    L.cmd("fix def all deform 1 " + spec + " remap x");
+  }
   L.cmd("run " + std::to_string(nsteps) + " post no");
   L.cmd("unfix def");
+  if (mode == "shear_v") L.cmd("velocity all set 0.0 0.0 0.0");
   L.cmd("run 0 post no");
   Response r;
   const char *names[6] = {"sxx", "syy", "szz", "sxy", "sxz", "syz"};
@@ -103,6 +112,18 @@ const Packing FCC{"fcc", "", 3, 3, 3};
 TEST(ElasticModuli, FccForEveryPoissonRatio)
 {
   for (double nu : {0.0, 0.25, 0.4, 0.49, 0.499}) expect_moduli(measure(FCC, nu), nu, 0.005, "fcc");
+}
+
+TEST(ElasticModuli, SimpleShearCarriedByVelocitiesAcrossPeriodicImages)
+{
+  // fix deform remap v: interior pairs see the shear through the atoms' motion, pairs across
+  // the periodic boundary through the tilting images; both must add up to G gamma
+  const double nu = 0.3, G = E_TEST / (2 * (1 + nu));
+  Lammps L;
+  build_scene(L, FCC, nu);
+  const auto r = deform(L, "shear_v", 1e-7);
+  if (rank() == 0) std::printf("moduli shear remap v: G/G0 %.5f\n", r.stress[3] / r.strain[3] / G);
+  EXPECT_NEAR(r.stress[3] / r.strain[3] / G, 1.0, 0.005);
 }
 
 TEST(ElasticModuli, AuxeticMaterials)

@@ -719,7 +719,10 @@ template <int STRESS> void PairMCA::eval(int eflag)
     }
   }
 
-  if (STRESS) finish_averaged_stress(coupling == LAGGED);
+  if (STRESS) {
+    reverse_stress_sums();
+    finish_averaged_stress(coupling == LAGGED);
+  }
 }
 
 /* ----------------------------------------------------------------------
@@ -743,13 +746,17 @@ void PairMCA::add_pair_stress(int i, int j, double qi, double qj, double S, cons
     for (int k = 0; k < 6; k++) stress_sum[j][k] += qj * t6[k];
 }
 
-// lagged_increment: also set the mean-stress increment of the step (lagged coupling)
-void PairMCA::finish_averaged_stress(bool lagged_increment)
+void PairMCA::reverse_stress_sums()
 {
   if (force->newton_pair) {
     commflag = COMM_STRESS;
     comm->reverse_comm(this);
   }
+}
+
+// divides the sums by V_i; lagged_increment: also sets the mean-stress increment of the step
+void PairMCA::finish_averaged_stress(bool lagged_increment)
+{
   double **stress = avec->stress;
   double *dmean = avec->dmean;
   for (int i = 0; i < atom->nlocal; i++) {
@@ -762,10 +769,10 @@ void PairMCA::finish_averaged_stress(bool lagged_increment)
   stress_step = update->ntimestep;
 }
 
-// Residual of the identity (1/V_i) sum_j q_ij S_ij n n = I that (4) relies on, per owned element:
-// the largest deviation of a component (collective). 0 for sc, fcc, hcp interiors; elements at a
-// free surface lack their outer bonds and show it.
-void PairMCA::fabric_residual(double *residual)
+// Sums of q S sym(n (x) T) over the bonds of every owned element in the current geometry, with
+// T the traction of the bond's stresses, or with unit normal stress (fabric: the sum is then
+// sum q S n n). Collective.
+void PairMCA::sum_bond_tensors(bool fabric)
 {
   grow_work_arrays();
   zero_stress_sums();
@@ -784,20 +791,11 @@ void PairMCA::fabric_residual(double *residual)
       const double r = std::sqrt(dot3(d, d));
       const double n[3] = {d[0] / r, d[1] / r, d[2] / r};
       const double qi = surface_distance(r, radius[i], radius[j]);
-      add_pair_stress(i, j, qi, r - qi, h[H_AREA], n, 1.0, zero);
+      if (fabric) add_pair_stress(i, j, qi, r - qi, h[H_AREA], n, 1.0, zero);
+      else add_pair_stress(i, j, qi, r - qi, h[H_AREA], n, h[H_SIGMA], &h[H_TAU]);
     }
   }
-  if (force->newton_pair) {
-    commflag = COMM_STRESS;
-    comm->reverse_comm(this);
-  }
-  for (int i = 0; i < atom->nlocal; i++) {
-    residual[i] = 0.0;
-    const double V = avec->volume[i];
-    if (type_material[atom->type[i]] < 0 || V <= 0.0) continue;
-    for (int k = 0; k < 6; k++)
-      residual[i] = std::max(residual[i], std::fabs(stress_sum[i][k] / V - (k < 3 ? 1.0 : 0.0)));
-  }
+  reverse_stress_sums();
 }
 
 // The averaged stress of the current state, for output (collective). With the lagged coupling
@@ -805,26 +803,23 @@ void PairMCA::fabric_residual(double *residual)
 void PairMCA::update_averaged_stress()
 {
   if (coupling == LAGGED && stress_step == update->ntimestep) return;
-  grow_work_arrays();
-  zero_stress_sums();
-  double **x = atom->x;
-  double *radius = atom->radius;
-  for (int ii = 0; ii < list->inum; ii++) {
-    const int i = list->ilist[ii];
-    const int *touch = fix_history->firstflag[i];
-    const double *allhistory = fix_history->firstvalue[i];
-    for (int jj = 0; jj < list->numneigh[i]; jj++) {
-      const double *h = &allhistory[H_SIZE * jj];
-      if (!touch[jj] || h[H_STATE] != BONDED) continue;
-      const int j = list->firstneigh[i][jj] & NEIGHMASK;
-      const double d[3] = {x[j][0] - x[i][0], x[j][1] - x[i][1], x[j][2] - x[i][2]};
-      const double r = std::sqrt(dot3(d, d));
-      const double n[3] = {d[0] / r, d[1] / r, d[2] / r};
-      const double qi = surface_distance(r, radius[i], radius[j]);
-      add_pair_stress(i, j, qi, r - qi, h[H_AREA], n, h[H_SIGMA], &h[H_TAU]);
-    }
-  }
+  sum_bond_tensors(false);
   finish_averaged_stress(false);
+}
+
+// Residual of the identity (1/V_i) sum_j q_ij S_ij n n = I that (4) relies on, per owned element:
+// the largest deviation of a component (collective). 0 for sc, fcc, hcp interiors; elements at a
+// free surface lack their outer bonds and show it.
+void PairMCA::fabric_residual(double *residual)
+{
+  sum_bond_tensors(true);
+  for (int i = 0; i < atom->nlocal; i++) {
+    residual[i] = 0.0;
+    const double V = avec->volume[i];
+    if (type_material[atom->type[i]] < 0 || V <= 0.0) continue;
+    for (int k = 0; k < 6; k++)
+      residual[i] = std::max(residual[i], std::fabs(stress_sum[i][k] / V - (k < 3 ? 1.0 : 0.0)));
+  }
 }
 
 /* ---------------------------------------------------------------------- */

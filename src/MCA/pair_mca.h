@@ -104,7 +104,9 @@ class PairMCA : public Pair {
   void zero_stress_sums();
   void add_pair_stress(int i, int j, double qi, double qj, double S, const double *n,
                        double sigma, const double *tau);
+  void reverse_stress_sums();
   void finish_averaged_stress(bool lagged_increment);
+  void sum_bond_tensors(bool fabric);
   void count_bonds();
 };
 
