@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
 # Speed benchmark: the same periodic fcc packing (4 n^3 elements, 12 neighbours each) run with
 # pair_style mca, pair_style gran/hooke/history and bond_style bpm/rotational, on 1 and 2 MPI
-# ranks; best of REPEATS runs each. Writes doc/benchmarks.md.
+# ranks; fastest of REPEATS interleaved runs each. Writes doc/benchmarks.md.
 #   bash scripts/benchmark.sh            (n = 20: 32000 elements, 200 steps)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh >/dev/null
-N=${N:-20}; STEPS=${STEPS:-200}; REPEATS=${REPEATS:-3}
+N=${N:-20}; STEPS=${STEPS:-200}; REPEATS=${REPEATS:-5}
 out=doc/benchmarks.md
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 natoms=$((4 * N * N * N))
