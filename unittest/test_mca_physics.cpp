@@ -2,6 +2,7 @@
 // of the stored tangential stress, the averaged stress and the material file parser.
 #include "mca_material.h"
 #include "mca_physics.h"
+#include "mca_plasticity.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -166,6 +167,96 @@ TEST(Materials, BadInputIsRejectedWithTheLine)
     } catch (MaterialError &e) {
       EXPECT_THAT(e.what(), ::testing::ContainsRegex(c.message)) << c.text;
     }
+  }
+}
+
+TEST(Plasticity, HardeningLaws)
+{
+  Hardening h;
+  h.yield0 = 100;
+  EXPECT_DOUBLE_EQ(h.yield_stress(0.3), 100);    // perfectly plastic
+  h.law = Hardening::LINEAR;
+  h.modulus = 50;
+  EXPECT_DOUBLE_EQ(h.yield_stress(0.2), 110);
+  h.law = Hardening::LUDWIK;
+  h.strength = 200;
+  h.exponent = 0.5;
+  EXPECT_DOUBLE_EQ(h.yield_stress(0.04), 140);
+  EXPECT_DOUBLE_EQ(h.slope(0.04), 200 * 0.5 / 0.2);
+  parse_hardening_table("# eps sigma\n0 100\n0.1 150\n0.3 170\n", h);
+  EXPECT_DOUBLE_EQ(h.yield_stress(0.05), 125);
+  EXPECT_DOUBLE_EQ(h.yield_stress(0.2), 160);
+  EXPECT_DOUBLE_EQ(h.yield_stress(1.0), 170);    // constant past the end
+  EXPECT_DOUBLE_EQ(h.slope(0.05), 500);
+}
+
+TEST(Plasticity, RadialReturnLandsOnTheHardenedYieldSurface)
+{
+  const double G = 1000;
+  Hardening lin;
+  lin.law = Hardening::LINEAR;
+  lin.yield0 = 100;
+  lin.modulus = 300;
+  // elastic: no change
+  auto r = radial_return(90, G, 0.0, lin);
+  EXPECT_EQ(r.scale, 1.0);
+  EXPECT_EQ(r.depl, 0.0);
+  // linear hardening: closed form x = (s - s0)/(3G + H)
+  r = radial_return(200, G, 0.0, lin);
+  EXPECT_NEAR(r.depl, 100.0 / 3300.0, 1e-15);
+  EXPECT_NEAR(r.scale * 200, lin.yield_stress(r.depl), 1e-10);
+  // nonlinear law: the consistency condition s - 3G x = sigma_y(epl + x) holds
+  Hardening lud;
+  lud.law = Hardening::LUDWIK;
+  lud.yield0 = 100;
+  lud.strength = 400;
+  lud.exponent = 0.3;
+  r = radial_return(250, G, 0.01, lud);
+  EXPECT_NEAR(250 - 3 * G * r.depl, lud.yield_stress(0.01 + r.depl), 1e-9);
+  EXPECT_NEAR(r.scale * 250, lud.yield_stress(0.01 + r.depl), 1e-9);
+}
+
+TEST(Plasticity, PairCorrectionScalesTheDeviatorAboutTheMean)
+{
+  double sigma = 300, tau[3] = {10, -20, 0};
+  correct_pair_stress(0.5, 100, sigma, tau);
+  EXPECT_DOUBLE_EQ(sigma, 200);
+  EXPECT_DOUBLE_EQ(tau[0], 5);
+  EXPECT_DOUBLE_EQ(tau[1], -10);
+}
+
+TEST(Materials, PlasticKeywordsAndTheirErrors)
+{
+  const auto lib = parse_materials("material a\n density 1\n E 1e9\n nu 0.3\n yield 1e6\n hardening ludwik 2e6 0.4\n");
+  EXPECT_TRUE(lib.find("a")->plastic());
+  EXPECT_EQ(lib.find("a")->plasticity.law, Hardening::LUDWIK);
+  struct Case {
+    const char *text, *message;
+  };
+  const Case cases[] = {
+      {"material a\n density 1\n E 1 \n nu 0.3\n yield 0\n", "yield stress must be > 0"},
+      {"material a\n density 1\n E 1 \n nu 0.3\n yield -5\n", "yield stress must be > 0"},
+      {"material a\n density 1\n E 1 \n nu 0.3\n hardening linear 5\n", "hardening needs a 'yield' stress"},
+      {"material a\n density 1\n E 1 \n nu 0.3\n yield 1\n hardening linear -5\n", "hardening modulus must be >= 0"},
+      {"material a\n density 1\n E 1 \n nu 0.3\n yield 1\n hardening swift 1 2\n", "unknown hardening law 'swift'"},
+      {"material a\n density 1\n E 1 \n nu 0.3\n hardening table /nonexistent.tab\n", "cannot open hardening table /nonexistent.tab"},
+  };
+  for (const auto &c : cases) {
+    try {
+      parse_materials(c.text);
+      ADD_FAILURE() << "accepted: " << c.text;
+    } catch (MaterialError &e) {
+      EXPECT_THAT(e.what(), ::testing::ContainsRegex(c.message)) << c.text;
+    }
+  }
+  Hardening h;
+  for (const char *bad : {"0 100\n0.2 150\n0.1 160\n", "0 100\n0.1 90\n", "0.1 100\n0.2 120\n", "0 100\n"}) {
+    EXPECT_THROW(parse_hardening_table(bad, h), MaterialError) << bad;
+  }
+  try {
+    parse_hardening_table("0 100\n0.2 150\n0.1 160\n", h);
+  } catch (MaterialError &e) {
+    EXPECT_THAT(e.what(), ::testing::ContainsRegex("not monotonic"));
   }
 }
 

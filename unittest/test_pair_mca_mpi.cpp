@@ -2,7 +2,9 @@
 // gives that of newton on, and a restart mid-run continues the run.
 #include "mca_scenes.h"
 
+#include "input.h"
 #include "lammps.h"
+#include "variable.h"
 
 #include <cmath>
 #include <cstdio>
@@ -20,7 +22,8 @@ std::string block_data()
   const std::string data = "mpi_block.data", file = "mpi_steel.mca";
   if (rank() == 0) {
     FILE *fp = std::fopen(file.c_str(), "w");
-    std::fprintf(fp, "# UNITS: si\nmaterial m\n density 7800\n E 2e11\n nu 0.35\n");
+    std::fprintf(fp, "# UNITS: si\nmaterial m\n density 7800\n E 2e11\n nu 0.35\n"
+                     "material p\n density 7800\n E 2e11\n nu 0.35\n yield 5e6\n hardening linear 1e9\n");
     std::fclose(fp);
     Lammps L(true, MPI_COMM_SELF);
     L.cmds({"units si", "atom_style mca", "boundary p f p",
@@ -34,12 +37,12 @@ std::string block_data()
 
 // A block with free surfaces in y (periodic in x and z), bonded, then perturbed so that the
 // motion is not homogeneous: random displacements, a smooth velocity field and spins.
-void perturbed_block(Lammps &L, const std::string &newton)
+void perturbed_block(Lammps &L, const std::string &newton, const std::string &material = "m")
 {
   const std::string data = block_data();
   L.cmds({"units si", "newton " + newton, "atom_style mca", "atom_modify map array",
           "read_data " + data, "comm_modify vel yes", "neighbor 1e-5 bin", "pair_style mca",
-          "pair_coeff * * mpi_steel.mca m", "fix nve all nve/sphere", "timestep 2e-8",
+          "pair_coeff * * mpi_steel.mca " + material, "fix nve all nve/sphere", "timestep 2e-8",
           "thermo 50", "run 0 post no",
           "displace_atoms all random 2e-7 2e-7 2e-7 4711 units box",
           "set group all omega 1000 -500 200",
@@ -67,10 +70,11 @@ void expect_same_trajectory(const std::map<long, std::vector<double>> &a,
   EXPECT_EQ(bad, 0) << what;
 }
 
-std::map<long, std::vector<double>> run_block(MPI_Comm comm, const std::string &newton, int steps)
+std::map<long, std::vector<double>> run_block(MPI_Comm comm, const std::string &newton, int steps,
+                                              const std::string &material = "m")
 {
   Lammps L(true, comm);
-  perturbed_block(L, newton);
+  perturbed_block(L, newton, material);
   L.cmd("run " + std::to_string(steps) + " post no");
   return trajectory_state(L.lmp());
 }
@@ -115,5 +119,43 @@ TEST(PairMCAParallel, RestartContinuesTheRun)
     restarted = trajectory_state(L.lmp());
   }
   expect_same_trajectory(straight, restarted, 1e-9, "restarted vs straight run");
+  if (rank() == 0) std::remove(file.c_str());
+}
+
+TEST(PairMCAParallel, PlasticFlowOnRanksGivesTheSerialTrajectory)
+{
+  const auto serial = run_block(MPI_COMM_SELF, "on", 200, "p");
+  const auto parallel = run_block(MPI_COMM_WORLD, "on", 200, "p");
+  expect_same_trajectory(serial, parallel, 1e-9, "plastic, ranks vs serial");
+  const auto off = run_block(MPI_COMM_WORLD, "off", 200, "p");
+  expect_same_trajectory(serial, off, 1e-9, "plastic, newton off vs serial");
+}
+
+TEST(PairMCAParallel, RestartInPlasticFlowContinuesTheRun)
+{
+  const auto file = temp_path("plastic.restart");
+  std::map<long, std::vector<double>> straight, restarted;
+  double epl_straight = 0, epl_restarted = 0;
+  {
+    Lammps L;
+    perturbed_block(L, "on", "p");
+    L.cmds({"compute e all mca/atom epl", "compute es all reduce sum c_e",
+            "thermo_style custom step c_es", "run 100 post no", "write_restart " + file,
+            "run 100 post no"});
+    straight = trajectory_state(L.lmp());
+    epl_straight = L.lmp()->input->variable->compute_equal("c_es");
+  }
+  ASSERT_GT(epl_straight, 0.0);    // the block flowed
+  {
+    Lammps L;
+    L.cmds({"read_restart " + file, "neighbor 1e-5 bin", "pair_style mca",
+            "pair_coeff * * mpi_steel.mca p", "fix nve all nve/sphere",
+            "compute e all mca/atom epl", "compute es all reduce sum c_e",
+            "thermo_style custom step c_es", "run 100 post no"});
+    restarted = trajectory_state(L.lmp());
+    epl_restarted = L.lmp()->input->variable->compute_equal("c_es");
+  }
+  expect_same_trajectory(straight, restarted, 1e-9, "plastic, restarted vs straight run");
+  EXPECT_NEAR(epl_restarted, epl_straight, 1e-9 * epl_straight);
   if (rank() == 0) std::remove(file.c_str());
 }

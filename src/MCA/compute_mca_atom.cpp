@@ -27,7 +27,7 @@ static const std::map<std::string, ComputeMCAAtom::Quantity> KEYWORDS = {
     {"vol", ComputeMCAAtom::VOLUME},  {"nbond", ComputeMCAAtom::NBOND},
     {"energy", ComputeMCAAtom::ENERGY}, {"epl", ComputeMCAAtom::EPL},
     {"damage", ComputeMCAAtom::DAMAGE}, {"dmean", ComputeMCAAtom::DMEAN},
-    {"resid", ComputeMCAAtom::RESID}};
+    {"resid", ComputeMCAAtom::RESID}, {"yviol", ComputeMCAAtom::YVIOL}};
 
 ComputeMCAAtom::ComputeMCAAtom(LAMMPS *lmp, int narg, char **arg) :
     Compute(lmp, narg, arg), nmax(0), vector(nullptr), array(nullptr), bonds(nullptr), resid(nullptr),
@@ -108,6 +108,7 @@ void ComputeMCAAtom::compute_peratom()
           case DAMAGE: v = avec->damage[i]; break;
           case DMEAN: v = avec->dmean[i]; break;
           case RESID: v = resid[i]; break;
+          case YVIOL: v = pair->yield_violations() ? pair->yield_violations()[i] : 0.0; break;
         }
       }
       if (size_peratom_cols == 0) vector[i] = v;

@@ -4,11 +4,82 @@
 
 #include "mca_material.h"
 
+#include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <map>
 #include <sstream>
 
 using namespace MCA;
+
+double Hardening::yield_stress(double epl) const
+{
+  switch (law) {
+    case LINEAR: return yield0 + modulus * epl;
+    case LUDWIK: return yield0 + strength * std::pow(epl, exponent);
+    case TABLE: {
+      if (epl >= strain.back()) return stress.back();
+      const auto k = std::upper_bound(strain.begin(), strain.end(), epl) - strain.begin();
+      const double t = (epl - strain[k - 1]) / (strain[k] - strain[k - 1]);
+      return stress[k - 1] + t * (stress[k] - stress[k - 1]);
+    }
+    default: return yield0;
+  }
+}
+
+double Hardening::slope(double epl) const
+{
+  switch (law) {
+    case LINEAR: return modulus;
+    case LUDWIK:
+      return epl > 0.0 ? strength * exponent * std::pow(epl, exponent - 1.0)
+                       : (exponent < 1.0 ? 1e300 : (exponent == 1.0 ? strength : 0.0));
+    case TABLE: {
+      if (epl >= strain.back()) return 0.0;
+      const auto k = std::upper_bound(strain.begin(), strain.end(), epl) - strain.begin();
+      return (stress[k] - stress[k - 1]) / (strain[k] - strain[k - 1]);
+    }
+    default: return 0.0;
+  }
+}
+
+void MCA::parse_hardening_table(const std::string &text, Hardening &h)
+{
+  std::istringstream input(text);
+  std::string raw;
+  int lineno = 0;
+  h.strain.clear();
+  h.stress.clear();
+  while (std::getline(input, raw)) {
+    ++lineno;
+    std::istringstream words(raw.substr(0, raw.find('#')));
+    std::vector<std::string> w;
+    for (std::string x; words >> x;) w.push_back(x);
+    if (w.empty()) continue;
+    if (w.size() != 2)
+      throw MaterialError("hardening table line " + std::to_string(lineno) + ": expected 'strain stress'");
+    double e, sy;
+    try {
+      e = std::stod(w[0]);
+      sy = std::stod(w[1]);
+    } catch (std::exception &) {
+      throw MaterialError("hardening table line " + std::to_string(lineno) + ": not a number");
+    }
+    if (h.strain.empty() && e != 0.0)
+      throw MaterialError("hardening table must start at plastic strain 0");
+    if (!h.strain.empty() && e <= h.strain.back())
+      throw MaterialError("hardening table line " + std::to_string(lineno) +
+                          ": plastic strain must increase strictly (not monotonic)");
+    if (sy <= 0.0 || (!h.stress.empty() && sy < h.stress.back()))
+      throw MaterialError("hardening table line " + std::to_string(lineno) +
+                          ": yield stress must be > 0 and must not decrease");
+    h.strain.push_back(e);
+    h.stress.push_back(sy);
+  }
+  if (h.strain.size() < 2) throw MaterialError("hardening table needs at least two rows");
+  h.law = Hardening::TABLE;
+  h.yield0 = h.stress.front();
+}
 
 const Material *MaterialLibrary::find(const std::string &name) const
 {
@@ -53,6 +124,8 @@ struct ElasticInput {
 
 void resolve_elastic(Material &m, const ElasticInput &in)
 {
+  if (m.plasticity.law != Hardening::PERFECT && m.plasticity.yield0 <= 0.0)
+    fail(in.line, "material " + m.name + ": hardening needs a 'yield' stress");
   auto has = [&](const char *k) { return in.given.count(k) > 0; };
   const std::string where = "material " + m.name + ": ";
   if (m.density <= 0.0) fail(in.line, where + "density must be given and > 0");
@@ -73,7 +146,7 @@ void resolve_elastic(Material &m, const ElasticInput &in)
 
 }    // namespace
 
-MaterialLibrary MCA::parse_materials(const std::string &text)
+MaterialLibrary MCA::parse_materials(const std::string &text, const std::string &directory)
 {
   MaterialLibrary lib;
   std::istringstream input(text);
@@ -112,9 +185,44 @@ MaterialLibrary MCA::parse_materials(const std::string &text)
       lib.interfaces.push_back(Interface{w[1], w[2], true});
       block = INTERFACE;
     } else if (block == MATERIAL) {
-      if (w.size() != 2) fail(lineno, "expected 'keyword value' in material " + lib.materials.back().name);
+      Material &m = lib.materials.back();
+      if (w[0] == "hardening") {
+        if (w.size() < 2) fail(lineno, "expected 'hardening linear H', 'hardening ludwik K n' or 'hardening table FILE'");
+        Hardening &h = m.plasticity;
+        if (w[1] == "linear" && w.size() == 3) {
+          h.law = Hardening::LINEAR;
+          h.modulus = number(w[2], lineno, "hardening linear");
+          if (h.modulus < 0.0) fail(lineno, "hardening modulus must be >= 0");
+        } else if (w[1] == "ludwik" && w.size() == 4) {
+          h.law = Hardening::LUDWIK;
+          h.strength = number(w[2], lineno, "hardening ludwik K");
+          h.exponent = number(w[3], lineno, "hardening ludwik n");
+          if (h.strength < 0.0 || h.exponent <= 0.0) fail(lineno, "ludwik hardening needs K >= 0 and n > 0");
+        } else if (w[1] == "table" && w.size() == 3) {
+          const std::string path = (w[2].front() == '/' || directory.empty()) ? w[2] : directory + "/" + w[2];
+          std::ifstream in(path);
+          if (!in) fail(lineno, "cannot open hardening table " + path);
+          std::stringstream buf;
+          buf << in.rdbuf();
+          const double given = h.yield0;
+          try {
+            parse_hardening_table(buf.str(), h);
+          } catch (MaterialError &e) {
+            fail(lineno, std::string(e.what()) + " (" + path + ")");
+          }
+          if (given > 0.0) fail(lineno, "a hardening table gives the yield stress: drop 'yield'");
+        } else {
+          fail(lineno, "unknown hardening law '" + w[1] + "' or wrong number of values");
+        }
+        continue;
+      }
+      if (w.size() != 2) fail(lineno, "expected 'keyword value' in material " + m.name);
       const double v = number(w[1], lineno, w[0]);
-      if (w[0] == "density")
+      if (w[0] == "yield") {
+        if (v <= 0.0) fail(lineno, "yield stress must be > 0");
+        if (m.plasticity.law == Hardening::TABLE) fail(lineno, "a hardening table gives the yield stress: drop 'yield'");
+        m.plasticity.yield0 = v;
+      } else if (w[0] == "density")
         lib.materials.back().density = v;
       else if (w[0] == "E" || w[0] == "nu" || w[0] == "K" || w[0] == "G")
         elastic.given[w[0]] = v;

@@ -7,6 +7,8 @@
      density 7800
      E 2.1e11          (or K and G)
      nu 0.3
+     yield 3.5e8       (von Mises yield stress; omit for an elastic material)
+     hardening linear 1e9     | hardening ludwik K n | hardening table FILE
    interface steel rubber
      bonded no
 ------------------------------------------------------------------------- */
@@ -20,10 +22,23 @@
 
 namespace MCA {
 
+// Yield stress as a function of the accumulated equivalent plastic strain.
+struct Hardening {
+  enum Law { PERFECT, LINEAR, LUDWIK, TABLE } law = PERFECT;
+  double yield0 = 0.0;               // initial yield stress; 0: the material is elastic
+  double modulus = 0.0;              // LINEAR: sigma_y = yield0 + modulus epl
+  double strength = 0.0, exponent = 1.0;    // LUDWIK: sigma_y = yield0 + strength epl^exponent
+  std::vector<double> strain, stress;       // TABLE: piecewise linear, constant past the end
+  double yield_stress(double epl) const;
+  double slope(double epl) const;            // d sigma_y / d epl
+};
+
 struct Material {
   std::string name;
   double density = 0.0;
   double K = 0.0, G = 0.0;    // bulk and shear moduli
+  Hardening plasticity;
+  bool plastic() const { return plasticity.yield0 > 0.0; }
   double E() const { return 9.0 * K * G / (3.0 * K + G); }
   double nu() const { return (3.0 * K - 2.0 * G) / (2.0 * (3.0 * K + G)); }
   double p_modulus() const { return K + 4.0 * G / 3.0; }
@@ -49,8 +64,13 @@ class MaterialError : public std::runtime_error {
 };
 
 // Parses the text of a material file (the UNITS: line is skipped here; the pair style checks
-// it against the run's units). Throws MaterialError on any malformed or inconsistent input.
-MaterialLibrary parse_materials(const std::string &text);
+// it against the run's units). Hardening tables named in it are read from directory (or as
+// given, if absolute). Throws MaterialError on any malformed or inconsistent input.
+MaterialLibrary parse_materials(const std::string &text, const std::string &directory = "");
+
+// Table of (equivalent plastic strain, yield stress) rows, '#' comments; strain from 0 and
+// strictly increasing, stress > 0 and not decreasing.
+void parse_hardening_table(const std::string &text, Hardening &h);
 
 }    // namespace MCA
 

@@ -21,6 +21,7 @@
 #include "update.h"
 
 #include "mca_physics.h"
+#include "mca_plasticity.h"
 
 #include <voro++/voro++.hh>
 
@@ -51,7 +52,8 @@ PairMCA::PairMCA(LAMMPS *lmp) :
     type_bondable(nullptr), maxrad(nullptr), fix_history(nullptr), list_full(nullptr),
     avec(nullptr), dt_critical(0.0), nbonds_total(0), stress_step(-1), nmax(0), atom_work(nullptr),
     stress_sum(nullptr), face_count(nullptr), face_tag(nullptr), face_area(nullptr),
-    commflag(COMM_DMEAN)
+    commflag(COMM_DMEAN), return_scale(nullptr), return_mean(nullptr), trial_intensity(nullptr),
+    yield_violation(nullptr), any_plastic(0), yield_violation_max(0.0)
 {
   if (lmp->citeme) lmp->citeme->add(cite_mca);
   single_enable = 0;
@@ -91,6 +93,10 @@ PairMCA::~PairMCA()
   memory->destroy(face_count);
   memory->destroy(face_tag);
   memory->destroy(face_area);
+  memory->destroy(return_scale);
+  memory->destroy(return_mean);
+  memory->destroy(trial_intensity);
+  memory->destroy(yield_violation);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -168,6 +174,9 @@ void PairMCA::coeff(int narg, char **arg)
     type_a[t] = mean_stress_coefficient(m->K, m->G);
     type_rho[t] = m->density;
   }
+  any_plastic = 0;
+  for (int t = 1; t <= ntypes; t++)
+    if (type_material[t] >= 0 && library.materials[type_material[t]].plastic()) any_plastic = 1;
   int count = 0;
   for (int i = 1; i <= ntypes; i++)
     for (int j = i; j <= ntypes; j++) {
@@ -206,7 +215,8 @@ void PairMCA::read_material_file(const std::string &file)
   text.resize(len);
   MPI_Bcast(text.data(), len, MPI_CHAR, 0, world);
   try {
-    library = parse_materials(text);
+    const auto slash = file.find_last_of('/');
+    library = parse_materials(text, slash == std::string::npos ? "." : file.substr(0, slash));
   } catch (MaterialError &e) {
     error->all(FLERR, "Error in material file {}: {}", file, e.what());
   }
@@ -322,6 +332,15 @@ void PairMCA::grow_work_arrays()
   memory->destroy(face_count);
   memory->destroy(face_tag);
   memory->destroy(face_area);
+  memory->destroy(return_scale);
+  memory->destroy(return_mean);
+  memory->destroy(trial_intensity);
+  memory->destroy(yield_violation);
+  memory->create(return_scale, nmax, "pair:return_scale");
+  memory->create(return_mean, nmax, "pair:return_mean");
+  memory->create(trial_intensity, nmax, "pair:trial_intensity");
+  memory->create(yield_violation, nmax, "pair:yield_violation");
+  for (int i = 0; i < nmax; i++) yield_violation[i] = 0.0;
   memory->create(atom_work, nmax, "pair:atom_work");
   memory->create(stress_sum, nmax, 6, "pair:stress_sum");
   memory->create(face_count, nmax, "pair:face_count");
@@ -608,20 +627,28 @@ void PairMCA::compute(int eflag, int vflag)
 
   mean_stress_increments();
 
-  // the averaged stress enters the dynamics only with the lagged coupling; otherwise it is
-  // evaluated when asked for (compute mca/atom), and the elastic loop does not pay for it
-  if (coupling == LAGGED) eval<1>(eflag);
-  else eval<0>(eflag);
+  // the averaged stress enters the dynamics only with the lagged coupling or plasticity;
+  // otherwise it is evaluated when asked for (compute mca/atom), and the elastic loop does not
+  // pay for it. Plasticity splits the loop: trial stresses, radial return, corrected forces.
+  if (any_plastic) {
+    if (coupling == LAGGED) remember_means();
+    eval<1, 1>(eflag);
+    plastic_return();
+    apply_corrected_forces();
+  } else if (coupling == LAGGED) {
+    remember_means();
+    eval<1, 0>(eflag);
+  } else {
+    eval<0, 0>(eflag);
+  }
 
   if (vflag_fdotr) virial_fdotr_compute();
 }
 
-template <int STRESS> void PairMCA::eval(int eflag)
+template <int STRESS, int TRIAL> void PairMCA::eval(int eflag)
 {
   double **x = atom->x;
-  double **f = atom->f;
   double **omega = atom->omega;
-  double **torque = atom->torque;
   double *radius = atom->radius;
   int *type = atom->type;
   double *dmean = avec->dmean;
@@ -698,31 +725,117 @@ template <int STRESS> void PairMCA::eval(int eflag)
         }
       }
 
-      double F[3], Ft[3], ti[3];
-      for (int k = 0; k < 3; k++) {
-        Ft[k] = S * tau[k];
-        F[k] = S * sigma * n[k] + Ft[k];
-      }
-      cross3(n, Ft, ti);
-      for (int k = 0; k < 3; k++) {
-        f[i][k] += F[k];
-        torque[i][k] += qi * ti[k];
-      }
-      if (newton_pair || j < nlocal) {
-        for (int k = 0; k < 3; k++) {
-          f[j][k] -= F[k];
-          torque[j][k] += qj * ti[k];
-        }
-      }
       if (STRESS) add_pair_stress(i, j, qi, qj, S, n, sigma, tau);
-      if (evflag) ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, F[0], F[1], F[2], -d[0], -d[1], -d[2]);
+      // with plasticity the forces follow the return (apply_corrected_forces)
+      if (!TRIAL) apply_pair_force(i, j, qi, qj, S, n, d, sigma, tau);
     }
   }
 
   if (STRESS) {
     reverse_stress_sums();
-    finish_averaged_stress(coupling == LAGGED);
+    finish_averaged_stress(coupling == LAGGED && !TRIAL);
   }
+}
+
+// force and torque of a bond on both elements (3), and the virial
+inline void PairMCA::apply_pair_force(int i, int j, double qi, double qj, double S, const double *n,
+                                      const double *d, double sigma, const double *tau)
+{
+  double **f = atom->f;
+  double **torque = atom->torque;
+  const int nlocal = atom->nlocal;
+  double F[3], Ft[3], ti[3];
+  for (int k = 0; k < 3; k++) {
+    Ft[k] = S * tau[k];
+    F[k] = S * sigma * n[k] + Ft[k];
+  }
+  cross3(n, Ft, ti);
+  for (int k = 0; k < 3; k++) {
+    f[i][k] += F[k];
+    torque[i][k] += qi * ti[k];
+  }
+  if (force->newton_pair || j < nlocal) {
+    for (int k = 0; k < 3; k++) {
+      f[j][k] -= F[k];
+      torque[j][k] += qj * ti[k];
+    }
+  }
+  if (evflag) ev_tally_xyz(i, j, nlocal, force->newton_pair, 0.0, 0.0, F[0], F[1], F[2], -d[0], -d[1], -d[2]);
+}
+
+// mean stress of each element before the step, for the lagged coupling's increment
+void PairMCA::remember_means()
+{
+  previous_mean.resize(atom->nlocal);
+  for (int i = 0; i < atom->nlocal; i++) previous_mean[i] = mean_stress(avec->stress[i]);
+}
+
+/* ----------------------------------------------------------------------
+   Plasticity (9): radial return of every plastic element from its trial averaged stress; the
+   scale M_i and the trial mean stress go to the ghosts for the pair consistency (10).
+------------------------------------------------------------------------- */
+
+void PairMCA::plastic_return()
+{
+  double **stress = avec->stress;
+  double *epl = avec->epl;
+  for (int i = 0; i < atom->nlocal; i++) {
+    const int t = atom->type[i];
+    return_scale[i] = 1.0;
+    return_mean[i] = mean_stress(stress[i]);
+    trial_intensity[i] = stress_intensity(stress[i]);
+    if (type_material[t] < 0 || avec->volume[i] <= 0.0) continue;
+    const Material &m = library.materials[type_material[t]];
+    if (!m.plastic()) continue;
+    const RadialReturn rr = radial_return(trial_intensity[i], type_G[t], epl[i], m.plasticity);
+    return_scale[i] = rr.scale;
+    epl[i] += rr.depl;
+  }
+  commflag = COMM_RETURN;
+  comm->forward_comm(this);
+}
+
+// (10): each bond takes the smaller M of its elements, about that element's mean stress; then
+// the forces, and the averaged stress after the correction, whose distance from the yield
+// surface measures how far the Wilkins conditions hold
+void PairMCA::apply_corrected_forces()
+{
+  double **x = atom->x;
+  double *radius = atom->radius;
+  zero_stress_sums();
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    int *touch = fix_history->firstflag[i];
+    double *allhistory = fix_history->firstvalue[i];
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      double *h = &allhistory[H_SIZE * jj];
+      if (!touch[jj] || h[H_STATE] != BONDED) continue;
+      const int j = list->firstneigh[i][jj] & NEIGHMASK;
+      const int k = return_scale[i] <= return_scale[j] ? i : j;
+      if (return_scale[k] < 1.0) correct_pair_stress(return_scale[k], return_mean[k], h[H_SIGMA], &h[H_TAU]);
+      const double d[3] = {x[j][0] - x[i][0], x[j][1] - x[i][1], x[j][2] - x[i][2]};
+      const double r = std::sqrt(dot3(d, d));
+      const double n[3] = {d[0] / r, d[1] / r, d[2] / r};
+      const double qi = surface_distance(r, radius[i], radius[j]);
+      add_pair_stress(i, j, qi, r - qi, h[H_AREA], n, h[H_SIGMA], &h[H_TAU]);
+      apply_pair_force(i, j, qi, r - qi, h[H_AREA], n, d, h[H_SIGMA], &h[H_TAU]);
+    }
+  }
+  reverse_stress_sums();
+  finish_averaged_stress(false);
+  double **stress = avec->stress;
+  double worst = 0.0;
+  for (int i = 0; i < atom->nlocal; i++) {
+    yield_violation[i] = 0.0;
+    if (return_scale[i] >= 1.0) continue;
+    const Material &m = library.materials[type_material[atom->type[i]]];
+    const double sy = m.plasticity.yield_stress(avec->epl[i]);
+    yield_violation[i] = (stress_intensity(stress[i]) - sy) / sy;
+    worst = std::max(worst, std::fabs(yield_violation[i]));
+  }
+  if (coupling == LAGGED)
+    for (int i = 0; i < atom->nlocal; i++) avec->dmean[i] = mean_stress(stress[i]) - previous_mean[i];
+  MPI_Allreduce(&worst, &yield_violation_max, 1, MPI_DOUBLE, MPI_MAX, world);
 }
 
 /* ----------------------------------------------------------------------
@@ -762,9 +875,8 @@ void PairMCA::finish_averaged_stress(bool lagged_increment)
   for (int i = 0; i < atom->nlocal; i++) {
     const double V = avec->volume[i];
     if (type_material[atom->type[i]] < 0 || V <= 0.0) continue;
-    const double oldmean = mean_stress(stress[i]);
     for (int k = 0; k < 6; k++) stress[i][k] = stress_sum[i][k] / V;
-    if (lagged_increment) dmean[i] = mean_stress(stress[i]) - oldmean;
+    if (lagged_increment) dmean[i] = mean_stress(stress[i]) - previous_mean[i];
   }
   stress_step = update->ntimestep;
 }
@@ -856,6 +968,9 @@ int PairMCA::pack_forward_comm(int n, int *list_, double *buf, int, int *)
     const int j = list_[ii];
     if (commflag == COMM_DMEAN) {
       buf[m++] = avec->dmean[j];
+    } else if (commflag == COMM_RETURN) {
+      buf[m++] = return_scale[j];
+      buf[m++] = return_mean[j];
     } else {
       buf[m++] = avec->volume[j];
       buf[m++] = face_count[j];
@@ -874,6 +989,9 @@ void PairMCA::unpack_forward_comm(int n, int first, double *buf)
   for (int i = first; i < first + n; i++) {
     if (commflag == COMM_DMEAN) {
       avec->dmean[i] = buf[m++];
+    } else if (commflag == COMM_RETURN) {
+      return_scale[i] = buf[m++];
+      return_mean[i] = buf[m++];
     } else {
       avec->volume[i] = buf[m++];
       face_count[i] = (int) buf[m++];
@@ -909,12 +1027,13 @@ void PairMCA::unpack_reverse_comm(int n, int *list_, double *buf)
 
 double PairMCA::memory_usage()
 {
-  return (double) nmax * (sizeof(double) * (1 + 6 + 2 * MAXFACE) + sizeof(int));
+  return (double) nmax * (sizeof(double) * (5 + 6 + 2 * MAXFACE) + sizeof(int));
 }
 
 void *PairMCA::extract(const char *name, int &dim)
 {
   dim = 0;
   if (strcmp(name, "dt_critical") == 0) return (void *) &dt_critical;
+  if (strcmp(name, "yield_violation_max") == 0) return (void *) &yield_violation_max;
   return nullptr;
 }

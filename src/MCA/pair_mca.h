@@ -57,6 +57,9 @@ class PairMCA : public Pair {
   void update_averaged_stress();
   // per owned element: max |(1/V) sum q S n n - I| over the components (collective)
   void fabric_residual(double *residual);
+  // per owned element: (stress intensity - yield stress)/yield stress after the last return
+  // (0 for elements that did not yield in the last step)
+  const double *yield_violations() const { return yield_violation; }
 
  protected:
   // settings
@@ -90,7 +93,14 @@ class PairMCA : public Pair {
   double **face_tag, **face_area;    // cell faces of each element: partner tag and area
 
   int commflag;
-  enum { COMM_DMEAN, COMM_GEOMETRY, COMM_SCALAR, COMM_STRESS };
+  enum { COMM_DMEAN, COMM_GEOMETRY, COMM_SCALAR, COMM_STRESS, COMM_RETURN };
+
+  // plasticity (9)-(10), per atom (owned + ghost): M_i, trial mean stress and intensity, and
+  // the relative distance of the corrected averaged stress from the yield surface
+  double *return_scale, *return_mean, *trial_intensity, *yield_violation;
+  int any_plastic;
+  double yield_violation_max;    // largest |violation| of the last step, over all ranks
+  std::vector<double> previous_mean;
 
   void allocate();
   void grow_work_arrays();
@@ -100,7 +110,12 @@ class PairMCA : public Pair {
   void compute_cells();
   double face_area_of(int, tagint) const;
   void mean_stress_increments();
-  template <int STRESS> void eval(int eflag);
+  template <int STRESS, int TRIAL> void eval(int eflag);
+  void apply_pair_force(int i, int j, double qi, double qj, double S, const double *n,
+                        const double *d, double sigma, const double *tau);
+  void remember_means();
+  void plastic_return();
+  void apply_corrected_forces();
   void zero_stress_sums();
   void add_pair_stress(int i, int j, double qi, double qj, double S, const double *n,
                        double sigma, const double *tau);

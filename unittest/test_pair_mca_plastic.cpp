@@ -1,0 +1,169 @@
+// Elastic-plastic elements: von Mises with Wilkins' radial return (9) and the pair consistency
+// (10), against the continuum answers of homogeneous loading paths in periodic boxes.
+#include "mca_scenes.h"
+
+#include "domain.h"
+#include "input.h"
+#include "lammps.h"
+#include "variable.h"
+
+#include <cmath>
+#include <cstdio>
+
+using namespace mca_test;
+
+namespace {
+
+// small-strain elastoplasticity: yield at a strain of 5e-4, paths to a few times that (the
+// hypoelastic increments stiffen the response by about 3 eps at finite strain eps)
+constexpr double E = 2e11, NU = 0.3, S0 = 1e8;
+
+std::string plastic_file(const std::string &hardening, const std::string &extra = "")
+{
+  const std::string file = temp_path("plastic.mca");
+  if (rank() == 0) {
+    FILE *fp = std::fopen(file.c_str(), "w");
+    std::fprintf(fp, "# UNITS: si\nmaterial m\n density 7800\n E %g\n nu %g\n yield %g\n%s\n%s",
+                 E, NU, S0, hardening.c_str(), extra.c_str());
+    std::fclose(fp);
+  }
+  MPI_Barrier(MPI_COMM_WORLD);
+  return file;
+}
+
+// periodic fcc block of one plastic material, statically loaded (Cundall damping)
+void plastic_block(Lammps &L, const std::string &file, bool orthogonal = true)
+{
+  L.cmds({"units si", "atom_style mca", "atom_modify map array", "boundary p p p",
+          "lattice fcc " + num(std::sqrt(2.0) * ELEMENT_D),
+          orthogonal ? "region box block 0 3 0 3 0 3" : "region box prism 0 3 0 3 0 3 0 0 0",
+          "create_box 1 box", "create_atoms 1 box", "set type 1 diameter " + num(ELEMENT_D),
+          "comm_modify vel yes", "neighbor 1e-5 bin", "pair_style mca",
+          "pair_coeff * * " + file + " m", "timestep 2e-8", "fix nve all nve/sphere",
+          "fix damp all damping/cundall 0.7 0.7",
+          "compute s all mca/atom sxx syy szz sxy epl yviol",
+          "compute m all reduce ave c_s[1] c_s[2] c_s[3] c_s[4] c_s[5]",
+          "compute v all reduce max c_s[6]",
+          "thermo_style custom step c_m[1] c_m[4] c_m[5]", "thermo 1000", "run 0 post no"});
+}
+
+double value(Lammps &L, const std::string &v)
+{
+  return L.lmp()->input->variable->compute_equal(v);
+}
+
+// uniaxial stress along x: strain rate on x, lateral stresses held at 0 by a barostat
+void uniaxial(Lammps &L, double rate, int steps)
+{
+  L.cmds({"fix pull all deform 1 x erate " + num(rate) + " remap x",
+          "fix lateral all press/berendsen y 0 0 2e-7 z 0 0 2e-7 couple none modulus 1.67e11",
+          "run " + std::to_string(steps) + " post no", "unfix pull", "unfix lateral"});
+}
+
+double analytic_uniaxial(double eps, double H)
+{
+  const double ey = S0 / E;
+  return eps < ey ? E * eps : S0 + E * H / (E + H) * (eps - ey);
+}
+
+}    // namespace
+
+TEST(Plasticity, UniaxialStressWithLinearHardening)
+{
+  const double H = 5e9;
+  Lammps L;
+  plastic_block(L, plastic_file("hardening linear 5e9"));
+  const double lx0 = value(L, "lx");
+  double sigma_max = 0;
+  for (int stage = 1; stage <= 2; stage++) {
+    uniaxial(L, 5.0, 10000);    // to a log strain of 0.001, then 0.002
+    L.cmd("run 0 post no");
+    const double eps = std::log(value(L, "lx") / lx0), sigma = value(L, "c_m[1]");
+    const double expected = analytic_uniaxial(eps, H);
+    if (rank() == 0) std::printf("uniaxial stress eps %.5f: sigma %.6g analytic %.6g (%+.3f%%)\n", eps, sigma, expected, 100 * (sigma / expected - 1));
+    EXPECT_NEAR(sigma / expected, 1.0, 0.01) << "flow stress at strain " << eps;
+    sigma_max = sigma;
+  }
+  // unloading is elastic with the input modulus (the small lateral stresses the barostat leaves
+  // are accounted for through Hooke's law)
+  const double eps1 = std::log(value(L, "lx") / lx0);
+  const double lateral1 = value(L, "c_m[2]") + value(L, "c_m[3]");
+  uniaxial(L, -5.0, 1000);
+  L.cmd("run 0 post no");
+  const double eps2 = std::log(value(L, "lx") / lx0), sigma2 = value(L, "c_m[1]");
+  const double lateral2 = value(L, "c_m[2]") + value(L, "c_m[3]");
+  const double unload_modulus = (sigma_max - sigma2 - NU * (lateral1 - lateral2)) / (eps1 - eps2);
+  if (rank() == 0) std::printf("unloading modulus %.6g (input E %.6g)\n", unload_modulus, E);
+  EXPECT_NEAR(unload_modulus / E, 1.0, 0.01);
+  // reloading: elastic up to the hardened stress, then flow continues from there
+  uniaxial(L, 5.0, 4000);
+  L.cmd("run 0 post no");
+  const double eps3 = std::log(value(L, "lx") / lx0), sigma3 = value(L, "c_m[1]");
+  const double expected3 = sigma_max + E * H / (E + H) * (eps3 - eps1);
+  if (rank() == 0) std::printf("reloaded to eps %.5f: sigma %.6g expected %.6g\n", eps3, sigma3, expected3);
+  EXPECT_NEAR(sigma3 / expected3, 1.0, 0.01);
+}
+
+TEST(Plasticity, TensionAndShearYieldStressesDifferBySqrt3)
+{
+  // perfectly plastic: the plateau stresses of uniaxial tension and simple shear
+  double tension, shear;
+  {
+    Lammps L;
+    plastic_block(L, plastic_file(""));
+    uniaxial(L, 5.0, 15000);
+    L.cmd("run 0 post no");
+    tension = value(L, "c_m[1]");
+  }
+  {
+    Lammps L;
+    plastic_block(L, plastic_file(""), false);
+    L.cmds({"fix shear all deform 1 xy erate 10 remap x", "run 15000 post no", "unfix shear",
+            "run 0 post no"});
+    shear = value(L, "c_m[4]");
+  }
+  if (rank() == 0) std::printf("yield in tension %.6g, in shear %.6g, ratio %.5f (sqrt3 = %.5f)\n", tension, shear, tension / shear, std::sqrt(3.0));
+  EXPECT_NEAR(tension / S0, 1.0, 0.01);
+  EXPECT_NEAR(tension / shear / std::sqrt(3.0), 1.0, 0.01);
+}
+
+TEST(Plasticity, WilkinsConditionsForUnlikeNeighbours)
+{
+  // a random mixture of two plastic materials whose G and K differ by a factor c, sheared: the
+  // averaged stress of a yielding element ends off its yield surface by yviol after (10)
+  for (double contrast : {10.0, 100.0}) {
+    const std::string file = temp_path("mix.mca");
+    if (rank() == 0) {
+      FILE *fp = std::fopen(file.c_str(), "w");
+      std::fprintf(fp, "# UNITS: si\nmaterial hard\n density 7800\n E %g\n nu 0.3\n yield 4e8\n"
+                   "material soft\n density 7800\n E %g\n nu 0.3\n yield %g\n", E, E / contrast, 4e8 / contrast);
+      std::fclose(fp);
+    }
+    MPI_Barrier(MPI_COMM_WORLD);
+    Lammps L;
+    L.cmds({"units si", "atom_style mca", "atom_modify map array", "boundary p p p",
+            "lattice fcc " + num(std::sqrt(2.0) * ELEMENT_D), "region box prism 0 3 0 3 0 3 0 0 0",
+            "create_box 2 box", "create_atoms 1 box", "set type 1 type/fraction 2 0.5 4711",
+            "set group all diameter " + num(ELEMENT_D), "comm_modify vel yes", "neighbor 1e-4 bin",
+            "pair_style mca", "pair_coeff * * " + file + " hard soft", "timestep 2e-8",
+            "fix nve all nve/sphere", "fix damp all damping/cundall 0.7 0.7",
+            "compute s all mca/atom yviol epl", "variable a atom abs(c_s[1])",
+            "compute v all reduce max v_a", "compute e all reduce max c_s[2]",
+            "thermo_style custom step c_v c_e", "thermo 1000", "run 0 post no",
+            "fix shear all deform 1 xy erate 10 remap x", "run 20000 post no"});
+    const double viol = value(L, "c_v"), epl = value(L, "c_e");
+    if (rank() == 0) std::printf("G, K contrast %g: largest |yield violation| %.3e at plastic strain %.4f\n", contrast, viol, epl);
+    EXPECT_GT(epl, 0.0005);    // the mixture did flow
+    EXPECT_LT(viol, 1.0);
+  }
+}
+
+TEST(Plasticity, BadPlasticInputIsAClearError)
+{
+  Lammps L;
+  L.cmds({"units si", "atom_style mca", "lattice fcc " + num(std::sqrt(2.0) * ELEMENT_D),
+          "region box block 0 2 0 2 0 2", "create_box 1 box", "create_atoms 1 box",
+          "comm_modify vel yes", "pair_style mca"});
+  EXPECT_LAMMPS_ERROR(L, "pair_coeff * * " + plastic_file("hardening table missing.tab") + " m",
+                      "cannot open hardening table .*missing.tab");
+}
