@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Speed benchmark: the same periodic fcc packing (4 n^3 elements, 12 neighbours each) run with
-# pair_style mca, pair_style gran/hooke/history and bond_style bpm/rotational, on 1 and 2 MPI
+# pair_style mca (elastic, and elastic-plastic while yielding), pair_style gran/hooke/history and
+# bond_style bpm/rotational, on 1 and 2 MPI
 # ranks; fastest of REPEATS interleaved runs each. Writes doc/benchmarks.md.
 #   bash scripts/benchmark.sh            (n = 20: 32000 elements, 200 steps)
 set -euo pipefail
@@ -35,7 +36,7 @@ run_once() {    # style ranks -> "loop_time|pair/bond/comm/neigh split"
 # machine does not fall on one configuration only; each keeps its fastest run.
 declare -A T S
 for rep in $(seq "$REPEATS"); do
-  for style in mca gran bpm; do
+  for style in mca mcaplastic gran bpm; do
     for ranks in 1 2; do
       r=$(run_once "$style" "$ranks")
       t=${r%%|*}
@@ -46,8 +47,8 @@ for rep in $(seq "$REPEATS"); do
     done
   done
 done
-name() { case $1 in mca) echo "pair_style mca (elastic)";; gran) echo "pair_style gran/hooke/history";; bpm) echo "bond_style bpm/rotational";; esac; }
-for style in mca gran bpm; do
+name() { case $1 in mca) echo "pair_style mca (elastic)";; mcaplastic) echo "pair_style mca (elastic-plastic, yielding)";; gran) echo "pair_style gran/hooke/history";; bpm) echo "bond_style bpm/rotational";; esac; }
+for style in mca mcaplastic gran bpm; do
   for ranks in 1 2; do
     t=${T[$style$ranks]}
     awk -v n="$natoms" -v s="$STEPS" -v t="$t" -v g="${T[gran$ranks]}" -v t1="${T[${style}1]}" \
@@ -56,5 +57,17 @@ for style in mca gran bpm; do
              (ranks == 2 ? sprintf("%.2f", t1/t) : "-"), timesplit }' >>"$out"
   done
 done
-echo >>"$out"
+cat >>"$out" <<'TEXT'
+
+Targets of the elastic core: MCA at least 0.5x the element-step rate of gran/hooke/history on
+one core, and at least 1.8x faster on 2 ranks than on 1. This machine is shared: single runs
+vary by up to 20%, which is why the runs are interleaved and the fastest of each is kept.
+MCA does more per pair than a Hookean contact: two passes over the bonds (the mean-stress
+increment of the step first, then the stresses, eqs. 6-8), a 2x2 split per direction, the
+rotation of the stored tangential stress, and two extra communications per step. Purely elastic
+runs skip the averaged stress (eq. 4) in the force loop and do no plasticity work (compile-time
+specialisation); the averaged stress is evaluated when `compute mca/atom` asks for it. The
+elastic-plastic row has every element yielding: trial pass, radial return (eq. 9), pair
+consistency and force pass (eq. 10), one more communication.
+TEXT
 cat "$out"

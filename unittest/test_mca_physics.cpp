@@ -129,6 +129,22 @@ TEST(Physics, AveragedStressOfFccShellIsIsotropic)
   for (int k = 3; k < 6; k++) EXPECT_NEAR(s6[k], 0.0, 1e-14);
 }
 
+struct RejectedCase {
+  const char *text, *message;
+};
+
+template <size_t N> void expect_rejected(const RejectedCase (&cases)[N])
+{
+  for (const auto &c : cases) {
+    try {
+      parse_materials(c.text);
+      ADD_FAILURE() << "accepted: " << c.text;
+    } catch (MaterialError &e) {
+      EXPECT_THAT(e.what(), ::testing::ContainsRegex(c.message)) << c.text;
+    }
+  }
+}
+
 TEST(Materials, ParsesBothElasticForms)
 {
   const auto lib = parse_materials("# UNITS: si\nmaterial a\n density 2\n E 3\n nu 0.25\n"
@@ -144,10 +160,7 @@ TEST(Materials, ParsesBothElasticForms)
 
 TEST(Materials, BadInputIsRejectedWithTheLine)
 {
-  struct Case {
-    const char *text, *message;
-  };
-  const Case cases[] = {
+  const RejectedCase cases[] = {
       {"material a\n density 1\n E 1\n", "line 1: material a: give the elastic constants"},
       {"material a\n density 1\n E 1\n nu 0.5\n", "nu must be in \\(-1, 0.5\\)"},
       {"material a\n density 1\n E -1\n nu 0.3\n", "E must be > 0"},
@@ -160,14 +173,7 @@ TEST(Materials, BadInputIsRejectedWithTheLine)
       {"material a\n density 1\n E 1\n nu 0.3\ninterface a b\n", "interface names unknown material b"},
       {"# nothing\n", "no material defined"},
   };
-  for (const auto &c : cases) {
-    try {
-      parse_materials(c.text);
-      ADD_FAILURE() << "accepted: " << c.text;
-    } catch (MaterialError &e) {
-      EXPECT_THAT(e.what(), ::testing::ContainsRegex(c.message)) << c.text;
-    }
-  }
+  expect_rejected(cases);
 }
 
 TEST(Plasticity, HardeningLaws)
@@ -230,10 +236,7 @@ TEST(Materials, PlasticKeywordsAndTheirErrors)
   const auto lib = parse_materials("material a\n density 1\n E 1e9\n nu 0.3\n yield 1e6\n hardening ludwik 2e6 0.4\n");
   EXPECT_TRUE(lib.find("a")->plastic());
   EXPECT_EQ(lib.find("a")->plasticity.law, Hardening::LUDWIK);
-  struct Case {
-    const char *text, *message;
-  };
-  const Case cases[] = {
+  const RejectedCase cases[] = {
       {"material a\n density 1\n E 1 \n nu 0.3\n yield 0\n", "yield stress must be > 0"},
       {"material a\n density 1\n E 1 \n nu 0.3\n yield -5\n", "yield stress must be > 0"},
       {"material a\n density 1\n E 1 \n nu 0.3\n hardening linear 5\n", "hardening needs a 'yield' stress"},
@@ -241,14 +244,7 @@ TEST(Materials, PlasticKeywordsAndTheirErrors)
       {"material a\n density 1\n E 1 \n nu 0.3\n yield 1\n hardening swift 1 2\n", "unknown hardening law 'swift'"},
       {"material a\n density 1\n E 1 \n nu 0.3\n hardening table /nonexistent.tab\n", "cannot open hardening table /nonexistent.tab"},
   };
-  for (const auto &c : cases) {
-    try {
-      parse_materials(c.text);
-      ADD_FAILURE() << "accepted: " << c.text;
-    } catch (MaterialError &e) {
-      EXPECT_THAT(e.what(), ::testing::ContainsRegex(c.message)) << c.text;
-    }
-  }
+  expect_rejected(cases);
   Hardening h;
   for (const char *bad : {"0 100\n0.2 150\n0.1 160\n", "0 100\n0.1 90\n", "0.1 100\n0.2 120\n", "0 100\n"}) {
     EXPECT_THROW(parse_hardening_table(bad, h), MaterialError) << bad;

@@ -88,15 +88,7 @@ PairMCA::~PairMCA()
     delete[] type_rho;
     delete[] maxrad;
   }
-  memory->destroy(atom_work);
-  memory->destroy(stress_sum);
-  memory->destroy(face_count);
-  memory->destroy(face_tag);
-  memory->destroy(face_area);
-  memory->destroy(return_scale);
-  memory->destroy(return_mean);
-  memory->destroy(trial_intensity);
-  memory->destroy(yield_violation);
+  destroy_work_arrays();
 }
 
 /* ---------------------------------------------------------------------- */
@@ -323,10 +315,8 @@ void PairMCA::transfer_history(double *source, double *target, int, int)
 
 /* ---------------------------------------------------------------------- */
 
-void PairMCA::grow_work_arrays()
+void PairMCA::destroy_work_arrays()
 {
-  if (atom->nmax <= nmax) return;
-  nmax = atom->nmax;
   memory->destroy(atom_work);
   memory->destroy(stress_sum);
   memory->destroy(face_count);
@@ -336,6 +326,13 @@ void PairMCA::grow_work_arrays()
   memory->destroy(return_mean);
   memory->destroy(trial_intensity);
   memory->destroy(yield_violation);
+}
+
+void PairMCA::grow_work_arrays()
+{
+  if (atom->nmax <= nmax) return;
+  nmax = atom->nmax;
+  destroy_work_arrays();
   memory->create(return_scale, nmax, "pair:return_scale");
   memory->create(return_mean, nmax, "pair:return_mean");
   memory->create(trial_intensity, nmax, "pair:trial_intensity");

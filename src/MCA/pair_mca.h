@@ -104,6 +104,7 @@ class PairMCA : public Pair {
 
   void allocate();
   void grow_work_arrays();
+  void destroy_work_arrays();
   void read_material_file(const std::string &);
   void check_timestep();
   void create_bonds();
