@@ -406,3 +406,23 @@ TEST(ElasticSurfaces, BarInUniaxialTensionHasYoungsModulus)
   if (rank() == 0) std::printf("bar 7x7 planes: E_eff/E = %.4f\n", E_eff / E_TEST);
   EXPECT_NEAR(E_eff / E_TEST, 1.0, 0.01);
 }
+
+TEST(PairMCABonds, InterfaceBlockDecidesWhetherUnlikeMaterialsBond)
+{
+  // two halves of an fcc block: steel_like below, soft above; test_materials.mca declares their
+  // interface 'bonded no', so no bond crosses the plane between them
+  const std::string lib = std::string(MCA_SOURCE_DIR) + "/potentials/test_materials.mca";
+  Lammps L;
+  L.cmds({"units si", "atom_style mca", "atom_modify map array", "boundary p p p",
+          "lattice fcc " + num(std::sqrt(2.0) * ELEMENT_D), "region box block 0 2 0 2 0 4",
+          "create_box 2 box", "create_atoms 1 box", "region top block INF INF INF INF 2 INF",
+          "set region top type 2", "set group all diameter " + num(ELEMENT_D),
+          "comm_modify vel yes", "neighbor 1e-5 bin", "pair_style mca",
+          "pair_coeff * * " + lib + " steel_like soft", "timestep 1e-9",
+          "compute nb all mca/atom nbond", "compute total all reduce sum c_nb",
+          "thermo_style custom step c_total", "run 0 post no"});
+  // 64 elements, 12 bonds each; at each of the two places where the halves meet (z = 2a and,
+  // periodically, z = 0) the 8 elements of the plane on either side lose their 4 crossing bonds
+  const double bond_ends = L.lmp()->input->variable->compute_equal("c_total");
+  EXPECT_DOUBLE_EQ(bond_ends, 64 * 12 - 2 * 2 * 8 * 4);
+}
