@@ -9,9 +9,9 @@
 namespace mca_test {
 
 struct Packing {
-  std::string lattice;    // sc, fcc, hcp
+  std::string lattice;    // sc, fcc, hcp; in 2d (dimension 2, discs): hex, sq
   std::string orient;     // LAMMPS lattice orient keywords, or empty
-  int nx, ny, nz;         // box in lattice units
+  int nx, ny, nz;         // box in lattice units (nz unused in 2d)
 };
 
 constexpr double ELEMENT_D = 1e-3;    // element diameter (m)

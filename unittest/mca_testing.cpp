@@ -109,7 +109,8 @@ MCAFields::MCAFields(LAMMPS_NS::LAMMPS *lmp) :
     dmean((double *) peratom_field(lmp, "mca_dmean")),
     epl((double *) peratom_field(lmp, "mca_epl")),
     volume((double *) peratom_field(lmp, "mca_volume")),
-    damage((double *) peratom_field(lmp, "mca_damage"))
+    damage((double *) peratom_field(lmp, "mca_damage")),
+    szz((double *) peratom_field(lmp, "mca_szz"))
 {
 }
 

@@ -13,8 +13,8 @@ using namespace mca_test;
 
 namespace {
 
-// x v omega radius rmass stress[6] dmean epl volume damage type
-constexpr int NCOLS = 3 + 3 + 3 + 1 + 1 + 6 + 1 + 1 + 1 + 1 + 1;
+// x v omega radius rmass stress[6] dmean epl volume damage type szz
+constexpr int NCOLS = 3 + 3 + 3 + 1 + 1 + 6 + 1 + 1 + 1 + 1 + 1 + 1;
 
 // A deterministic, non-round value for field c of atom t: bit-exact comparisons are meaningful.
 double field_value(long t, int c)
@@ -45,6 +45,7 @@ void build_system(Lammps &L)
     avec->epl[i] = std::fabs(field_value(t, 18));
     avec->volume[i] = 1.0 + std::fabs(field_value(t, 19));
     avec->damage[i] = std::fabs(field_value(t, 20)) / 10.0;
+    avec->szz[i] = field_value(t, 22);
   }
 }
 
@@ -66,6 +67,7 @@ std::vector<double> pack_fields(LAMMPS_NS::LAMMPS *lmp, int n)
     out.push_back(avec->volume[i]);
     out.push_back(avec->damage[i]);
     out.push_back((double) a->type[i]);
+    out.push_back(avec->szz[i]);
   }
   return out;
 }
@@ -188,10 +190,10 @@ TEST(AtomVecMCA, DataFileWithBadValuesIsAnError)
     const char *line, *message;
   };
   const Case cases[] = {
-      {"1 1 -1.0 1.0 1.0 0 0.5 0.5 0.5", "Invalid diameter -1"},
-      {"1 1 1.0 0.0 1.0 0 0.5 0.5 0.5", "Invalid mass 0"},
-      {"1 1 1.0 1.0 -2 0 0.5 0.5 0.5", "Invalid volume -2"},
-      {"1 1 1.0 1.0 1.0 -0.1 0.5 0.5 0.5", "Invalid plastic strain -0.1"},
+      {"1 1 -1.0 1.0 1.0 0 0 0.5 0.5 0.5", "Invalid diameter -1"},
+      {"1 1 1.0 0.0 1.0 0 0 0.5 0.5 0.5", "Invalid mass 0"},
+      {"1 1 1.0 1.0 -2 0 0 0.5 0.5 0.5", "Invalid volume -2"},
+      {"1 1 1.0 1.0 1.0 -0.1 0 0.5 0.5 0.5", "Invalid plastic strain -0.1"},
   };
   int n = 0;
   for (const auto &c : cases) {

@@ -35,6 +35,7 @@ Response deform(Lammps &L, const std::string &mode, double eps, int nsteps = 50)
   const std::string rate = num(eps / (nsteps * dt));
   std::string spec;
   if (mode == "hydro") spec = "x erate " + rate + " y erate " + rate + " z erate " + rate;
+  else if (mode == "biaxial") spec = "x erate " + rate + " y erate " + rate;
   else if (mode == "uniaxial") spec = "x erate " + rate;
   else if (mode == "shear") spec = "xy erate " + rate;
   if (mode == "shear_v") {
@@ -425,4 +426,62 @@ TEST(PairMCABonds, InterfaceBlockDecidesWhetherUnlikeMaterialsBond)
   // periodically, z = 0) the 8 elements of the plane on either side lose their 4 crossing bonds
   const double bond_ends = L.lmp()->input->variable->compute_equal("c_total");
   EXPECT_DOUBLE_EQ(bond_ends, 64 * 12 - 2 * 2 * 8 * 4);
+}
+
+namespace {
+
+// Hooke's law of the 2d approximations: xx and yy stress under uniaxial strain along x, and szz
+struct Planar {
+  double c11, c12, czz;
+};
+
+Planar planar_hooke(double nu, bool plane_stress)
+{
+  const double G = E_TEST / (2 * (1 + nu)), K = E_TEST / (3 * (1 - 2 * nu)), lambda = K - 2 * G / 3;
+  if (plane_stress) {
+    const double c = E_TEST / (1 - nu * nu);
+    return {c, nu * c, 0.0};
+  }
+  return {lambda + 2 * G, lambda, lambda};
+}
+
+}    // namespace
+
+TEST(ElasticModuli2d, PlaneStrainAndPlaneStressOnHexagonalDiscs)
+{
+  for (bool plane_stress : {false, true}) {
+    for (double nu : {0.0, 0.3, 0.45}) {
+      const Planar h = planar_hooke(nu, plane_stress);
+      const double G = E_TEST / (2 * (1 + nu));
+      const std::string settings = plane_stress ? "plane stress" : "plane strain";
+      const Packing hex{"hex", "", 6, 4, 1};
+      Response uni, shear, bi;
+      {
+        Lammps L;
+        build_scene(L, hex, nu, settings);
+        uni = deform(L, "uniaxial", 1e-7);
+      }
+      {
+        Lammps L;
+        build_scene(L, hex, nu, settings);
+        shear = deform(L, "shear", 1e-7);
+      }
+      {
+        Lammps L;
+        build_scene(L, hex, nu, settings);
+        bi = deform(L, "biaxial", 1e-7);
+      }
+      const double e = uni.strain[0], scale = h.c11 * e;
+      if (rank() == 0)
+        std::printf("2d %s nu=%g: sxx/c11e %.5f (syy-c12e)/c11e %.2e (szz-czze)/c11e %.2e G/G0 %.5f biaxial %.5f\n",
+                    settings.c_str(), nu, uni.stress[0] / scale, (uni.stress[1] - h.c12 * e) / scale,
+                    (uni.stress[2] - h.czz * e) / scale, shear.stress[3] / shear.strain[3] / G,
+                    bi.stress[0] / ((h.c11 + h.c12) * bi.strain[0]));
+      EXPECT_NEAR(uni.stress[0] / scale, 1.0, 0.005) << settings << " nu " << nu;
+      EXPECT_NEAR((uni.stress[1] - h.c12 * e) / scale, 0.0, 0.005) << settings << " nu " << nu;
+      EXPECT_NEAR((uni.stress[2] - h.czz * e) / scale, 0.0, 0.005) << settings << " nu " << nu;
+      EXPECT_NEAR(shear.stress[3] / shear.strain[3] / G, 1.0, 0.005) << settings << " nu " << nu;
+      EXPECT_NEAR(bi.stress[0] / ((h.c11 + h.c12) * bi.strain[0]), 1.0, 0.005) << settings << " nu " << nu;
+    }
+  }
 }

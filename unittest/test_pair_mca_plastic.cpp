@@ -167,3 +167,37 @@ TEST(Plasticity, BadPlasticInputIsAClearError)
   EXPECT_LAMMPS_ERROR(L, "pair_coeff * * " + plastic_file("hardening table missing.tab") + " m",
                       "cannot open hardening table .*missing.tab");
 }
+
+TEST(Plasticity, PlaneStrainPureShearYieldsAtTheVonMisesStress)
+{
+  // 2d hexagonal discs in plane strain, perfectly plastic, stretched along x and shortened
+  // along y at equal rates: szz stays at the mean of the in-plane stresses and the flow stress
+  // is (sxx - syy)/2 = yield/sqrt(3)
+  Lammps L;
+  const auto file = plastic_file("");
+  L.cmds({"dimension 2", "units si", "atom_style mca", "atom_modify map array", "boundary p p p",
+          "lattice hex " + num(ELEMENT_D), "region box block 0 6 0 4 -0.5 0.5", "create_box 1 box",
+          "create_atoms 1 box", "set type 1 diameter " + num(ELEMENT_D), "comm_modify vel yes",
+          "neighbor 1e-5 bin", "pair_style mca plane strain", "pair_coeff * * " + file + " m",
+          "timestep 2e-8", "fix nve all nve/sphere disc", "fix damp all damping/cundall 0.7 0.7",
+          "compute s all mca/atom sxx syy szz epl", "compute m all reduce ave c_s[1] c_s[2] c_s[3] c_s[4]",
+          "thermo_style custom step c_m[1] c_m[2] c_m[3]", "thermo 1000", "run 0 post no",
+          "fix pull all deform 1 x erate 5 y erate -5 remap x", "run 15000 post no", "unfix pull",
+          "run 0 post no"});
+  const double sxx = value(L, "c_m[1]"), syy = value(L, "c_m[2]"), szz = value(L, "c_m[3]");
+  const double flow = 0.5 * (sxx - syy);
+  if (rank() == 0) std::printf("plane strain pure shear: (sxx-syy)/2 = %.6g, yield/sqrt3 = %.6g, szz %.4g, (sxx+syy)/2 %.4g, epl %.4g\n", flow, S0 / std::sqrt(3.0), szz, 0.5 * (sxx + syy), value(L, "c_m[4]"));
+  EXPECT_GT(value(L, "c_m[4]"), 1e-3);
+  EXPECT_NEAR(flow / (S0 / std::sqrt(3.0)), 1.0, 0.01);
+  EXPECT_NEAR(szz - 0.5 * (sxx + syy), 0.0, 0.01 * S0);
+}
+
+TEST(Plasticity, PlaneStressPlasticityIsRefused)
+{
+  Lammps L;
+  L.cmds({"dimension 2", "units si", "atom_style mca", "boundary p p p", "lattice hex " + num(ELEMENT_D),
+          "region box block 0 2 0 2 -0.5 0.5", "create_box 1 box", "create_atoms 1 box",
+          "set type 1 diameter " + num(ELEMENT_D), "comm_modify vel yes", "neighbor 1e-5 bin",
+          "pair_style mca plane stress", "pair_coeff * * " + plastic_file("") + " m", "timestep 1e-9"});
+  EXPECT_LAMMPS_ERROR(L, "run 0", "plasticity in plane stress is not implemented yet");
+}

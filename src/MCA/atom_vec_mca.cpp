@@ -13,13 +13,13 @@
 using namespace LAMMPS_NS;
 
 static constexpr const char *MCA_FIELDS[] = {"mca_stress", "mca_dmean", "mca_epl", "mca_volume",
-                                             "mca_damage"};
+                                             "mca_damage", "mca_szz"};
 
 /* ---------------------------------------------------------------------- */
 
 AtomVecMCA::AtomVecMCA(LAMMPS *lmp) :
     AtomVec(lmp), stress(nullptr), dmean(nullptr), epl(nullptr), volume(nullptr),
-    damage(nullptr)
+    damage(nullptr), szz(nullptr)
 {
   mass_type = PER_ATOM;
   molecular = Atom::ATOMIC;
@@ -30,25 +30,26 @@ AtomVecMCA::AtomVecMCA(LAMMPS *lmp) :
   register_field("mca_epl", &epl, 0);
   register_field("mca_volume", &volume, 0);
   register_field("mca_damage", &damage, 0);
+  register_field("mca_szz", &szz, 0);
 
   // Ghosts need geometry and stress (fracture criteria read the partner's averaged stress);
   // per-step values the pair style needs on ghosts are communicated inside its compute().
   fields_grow = {"radius", "rmass", "omega", "torque", "mca_stress", "mca_dmean",
-                 "mca_epl", "mca_volume", "mca_damage"};
+                 "mca_epl", "mca_volume", "mca_damage", "mca_szz"};
   fields_copy = {"radius", "rmass", "omega", "mca_stress", "mca_dmean",
-                 "mca_epl", "mca_volume", "mca_damage"};
+                 "mca_epl", "mca_volume", "mca_damage", "mca_szz"};
   fields_comm_vel = {"omega"};
   fields_reverse = {"torque"};
   fields_border = {"radius", "rmass", "mca_stress", "mca_volume"};
   fields_border_vel = {"radius", "rmass", "omega", "mca_stress", "mca_volume"};
   fields_exchange = fields_copy;
   fields_restart = fields_copy;
-  fields_create = {"radius", "rmass", "omega", "mca_stress", "mca_dmean",
-                   "mca_epl", "mca_volume", "mca_damage"};
-  // Data files hold what is not derived: geometry, mass, plastic strain. The averaged stress,
-  // its increment and the damage follow from the bond state, which fix MCA_BONDS keeps; and
-  // read_data's 256-character line limit leaves no room for them at full precision anyway.
-  fields_data_atom = {"id", "type", "radius", "rmass", "mca_volume", "mca_epl", "x"};
+  fields_create = fields_copy;
+  // Data files hold what is not derived: geometry, mass, plastic strain, the out-of-plane stress
+  // of 2d elements. The averaged stress, its increment and the damage follow from the bond
+  // state, which the pair style keeps; and read_data's 256-character line limit leaves no room
+  // for them at full precision anyway.
+  fields_data_atom = {"id", "type", "radius", "rmass", "mca_volume", "mca_epl", "mca_szz", "x"};
   fields_data_vel = {"id", "v", "omega"};
 }
 
@@ -82,6 +83,7 @@ AtomVecMCA::~AtomVecMCA()
   memory->destroy(epl);
   memory->destroy(volume);
   memory->destroy(damage);
+  memory->destroy(szz);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -111,7 +113,7 @@ void AtomVecMCA::create_atom_post(int ilocal)
 }
 
 /* ----------------------------------------------------------------------
-   Atoms section: atom-ID atom-type diameter mass volume epl x y z
+   Atoms section: atom-ID atom-type diameter mass volume epl szz x y z
 ------------------------------------------------------------------------- */
 
 void AtomVecMCA::data_atom_post(int ilocal)

@@ -7,6 +7,7 @@
 #ifndef LMP_MCA_PHYSICS_H
 #define LMP_MCA_PHYSICS_H
 
+#include <algorithm>
 #include <cmath>
 
 namespace MCA {
@@ -106,12 +107,15 @@ inline void pair_stress_tensor(double S, const double *n, double sigma, const do
 // the tangent plane carry less in-plane force than the same bonds in the bulk (fcc (100) face:
 // 3/4), and a surface layer is too soft in tension and bending. The areas of the faces in the
 // tangent plane (|n.u| < TANGENT_COS, u the outward normal) are scaled by the factor that makes
-// the tangential trace of the element's fabric, (1/V) sum q S n.(I - u u).n, equal to 2 as in
-// the bulk. Exact for the (100) faces of sc (factor 1) and fcc (factor 3/2).
+// the tangential trace of the element's fabric, (1/V) sum q S n.(I - u u).n, equal to its bulk
+// value: 2 in 3d, 1 in 2d (the tangent space of an edge). Exact for the (100) faces of sc
+// (factor 1) and fcc (factor 3/2).
 constexpr double TANGENT_COS = 0.2;
 
-// nfaces faces with weights qS/V and unit normals n (3 per face); u: outward surface normal.
-inline double surface_area_factor(int nfaces, const double *weight, const double *n, const double *u)
+// nfaces faces with weights qS/V and unit normals n (3 per face); u: outward surface normal;
+// dimension: 2 or 3.
+inline double surface_area_factor(int nfaces, const double *weight, const double *n, const double *u,
+                                  int dimension = 3)
 {
   double tangential = 0.0, other = 0.0;
   for (int f = 0; f < nfaces; f++) {
@@ -121,8 +125,20 @@ inline double surface_area_factor(int nfaces, const double *weight, const double
     else other += t;
   }
   if (tangential <= 0.0) return 1.0;
-  const double c = (2.0 - other) / tangential;
+  const double c = (dimension - 1.0 - other) / tangential;
   return c < 1.0 ? 1.0 : (c > 3.0 ? 3.0 : c);
+}
+
+// Largest component of (1/V) sum q S n n - I (Voigt fabric), the identity being the in-plane one
+// in 2d (where no bond has a z component).
+inline double fabric_deviation(const double *fabric, int dimension)
+{
+  double dev = 0.0;
+  for (int k = 0; k < 6; k++) {
+    if (dimension == 2 && (k == 2 || k == 4 || k == 5)) continue;
+    dev = std::max(dev, std::fabs(fabric[k] - (k < 3 ? 1.0 : 0.0)));
+  }
+  return dev;
 }
 
 // Stress intensity (5), the von Mises equivalent stress, of a Voigt tensor.

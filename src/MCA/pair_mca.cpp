@@ -49,6 +49,7 @@ static constexpr const char *DUMMY_FIX_ID = "NEIGH_HISTORY_MCA_DUMMY";
 
 PairMCA::PairMCA(LAMMPS *lmp) :
     Pair(lmp), type_G(nullptr), type_K(nullptr), type_a(nullptr), type_rho(nullptr),
+    type_Kmean(nullptr), type_lambda_zz(nullptr),
     type_bondable(nullptr), maxrad(nullptr), fix_history(nullptr), list_full(nullptr),
     avec(nullptr), dt_critical(0.0), nbonds_total(0), stress_step(-1), nmax(0), atom_work(nullptr),
     stress_sum(nullptr), face_count(nullptr), face_tag(nullptr), face_area(nullptr),
@@ -69,6 +70,8 @@ PairMCA::PairMCA(LAMMPS *lmp) :
   tolerance = 0.01;
   coupling = KINEMATIC;
   dt_factor = 0.4;
+  plane = PLANE_STRAIN;
+  thickness = 1.0;
 
   // placeholder, so that the history fix keeps its place in the fix list (as pair granular)
   fix_dummy = dynamic_cast<FixDummy *>(modify->add_fix(std::string(DUMMY_FIX_ID) + " all DUMMY"));
@@ -86,6 +89,8 @@ PairMCA::~PairMCA()
     delete[] type_K;
     delete[] type_a;
     delete[] type_rho;
+    delete[] type_Kmean;
+    delete[] type_lambda_zz;
     delete[] maxrad;
   }
   destroy_work_arrays();
@@ -106,6 +111,8 @@ void PairMCA::allocate()
   type_K = new double[n]();
   type_a = new double[n]();
   type_rho = new double[n]();
+  type_Kmean = new double[n]();
+  type_lambda_zz = new double[n]();
   maxrad = new double[n]();
 }
 
@@ -128,6 +135,14 @@ void PairMCA::settings(int narg, char **arg)
       if (v == "kinematic") coupling = KINEMATIC;
       else if (v == "lagged") coupling = LAGGED;
       else error->all(FLERR, "Illegal pair_style mca coupling {}: use kinematic or lagged", v);
+    } else if (key == "plane") {
+      const std::string v = arg[iarg + 1];
+      if (v == "strain") plane = PLANE_STRAIN;
+      else if (v == "stress") plane = PLANE_STRESS;
+      else error->all(FLERR, "Illegal pair_style mca plane {}: use strain or stress", v);
+    } else if (key == "thickness") {
+      thickness = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (thickness <= 0.0) error->all(FLERR, "Illegal pair_style mca thickness {}: must be > 0", thickness);
     } else if (key == "dtfactor") {
       dt_factor = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       if (dt_factor <= 0.0) error->all(FLERR, "Illegal pair_style mca dtfactor {}: must be > 0", dt_factor);
@@ -165,6 +180,13 @@ void PairMCA::coeff(int narg, char **arg)
     type_K[t] = m->K;
     type_a[t] = mean_stress_coefficient(m->K, m->G);
     type_rho[t] = m->density;
+    // 2d: the mean stress includes szz; plane strain keeps ezz = 0 (szz grows by lambda tr),
+    // plane stress keeps szz = 0 (ezz = -lambda/(lambda + 2G) tr). The coefficient a of (6)
+    // is the same in both (doc/formalism.md).
+    const double lambda = m->K - 2.0 * m->G / 3.0;
+    const bool planar = domain->dimension == 2;
+    type_Kmean[t] = (planar && plane == PLANE_STRESS) ? m->K * 2.0 * m->G / (lambda + 2.0 * m->G) : m->K;
+    type_lambda_zz[t] = (planar && plane == PLANE_STRAIN) ? lambda : 0.0;
   }
   any_plastic = 0;
   for (int t = 1; t <= ntypes; t++)
@@ -223,7 +245,8 @@ void PairMCA::init_style()
   if (!avec) error->all(FLERR, "Pair style mca requires atom style mca");
   if (!comm->ghost_velocity)
     error->all(FLERR, "Pair style mca requires ghost atoms store velocity: use comm_modify vel yes");
-  if (domain->dimension != 3) error->all(FLERR, "Pair style mca supports 3d only (2d comes with plasticity)");
+  if (domain->dimension == 2 && plane == PLANE_STRESS && any_plastic)
+    error->all(FLERR, "Pair style mca: plasticity in plane stress is not implemented yet (use plane strain)");
 
   neighbor->add_request(this, NeighConst::REQ_SIZE | NeighConst::REQ_HISTORY);
   neighbor->add_request(this, NeighConst::REQ_SIZE | NeighConst::REQ_FULL | NeighConst::REQ_OCCASIONAL)
@@ -458,8 +481,9 @@ void PairMCA::compute_cells()
     }
     const double Ri = radius[i];
     const double L = 2.0 * Ri;
+    const double Lz = domain->dimension == 2 ? 0.5 * thickness : L;    // 2d: a prism
     voro::voronoicell_neighbor cell;
-    cell.init(-L, L, -L, L, -L, L);
+    cell.init(-L, L, -L, L, -Lz, Lz);
     double s[3] = {0.0, 0.0, 0.0};
     const int np = (int) rel.size() / 5;
     for (int p = 0; p < np; p++) {
@@ -505,7 +529,8 @@ void PairMCA::compute_cells()
       face_area[i][nf] = areas[f];
       nf++;
     }
-    const double factor = surface ? surface_area_factor(nf, weights.data(), normals.data(), u) : 1.0;
+    const double factor =
+        surface ? surface_area_factor(nf, weights.data(), normals.data(), u, domain->dimension) : 1.0;
     double fabric[6] = {0, 0, 0, 0, 0, 0};
     const double zero[3] = {0, 0, 0};
     for (int f = 0; f < nf; f++) {
@@ -519,11 +544,7 @@ void PairMCA::compute_cells()
     }
     face_count[i] = nf;
     // residual of (1/V) sum q S n n = I, for interior elements (open faces make it differ)
-    if (slen <= 0.5) {
-      double res = 0.0;
-      for (int k = 0; k < 6; k++) res = std::max(res, std::fabs(fabric[k] - (k < 3 ? 1.0 : 0.0)));
-      max_residual = std::max(max_residual, res);
-    }
+    if (slen <= 0.5) max_residual = std::max(max_residual, fabric_deviation(fabric, domain->dimension));
   }
 
   commflag = COMM_GEOMETRY;
@@ -571,10 +592,13 @@ void PairMCA::mean_stress_increments()
 {
   const int nlocal = atom->nlocal;
   double *dmean = avec->dmean;
+  const bool planar = domain->dimension == 2;
   if (coupling == LAGGED && update->setupflag) {
     // the previous step's increment was applied already; a setup call must not add it again
     for (int i = 0; i < nlocal; i++) dmean[i] = 0.0;
-  } else if (coupling == KINEMATIC) {
+  }
+  // the strain trace of the step: the kinematic coupling needs it, and so does szz in 2d
+  if (coupling == KINEMATIC || planar) {
     double **x = atom->x;
     double *radius = atom->radius;
     const int nall = nlocal + atom->nghost;
@@ -605,8 +629,9 @@ void PairMCA::mean_stress_increments()
     }
     for (int i = 0; i < nlocal; i++) {
       const int t = atom->type[i];
-      dmean[i] = (type_material[t] >= 0 && avec->volume[i] > 0.0)
-          ? type_K[t] * atom_work[i] / avec->volume[i] : 0.0;
+      const double trace = (type_material[t] >= 0 && avec->volume[i] > 0.0) ? atom_work[i] / avec->volume[i] : 0.0;
+      if (coupling == KINEMATIC) dmean[i] = type_Kmean[t] * trace;
+      if (planar) avec->szz[i] += type_lambda_zz[t] * trace;
     }
   }
   commflag = COMM_DMEAN;
@@ -787,6 +812,8 @@ void PairMCA::plastic_return()
     const RadialReturn rr = radial_return(trial_intensity[i], type_G[t], epl[i], m.plasticity);
     return_scale[i] = rr.scale;
     epl[i] += rr.depl;
+    // 2d plane strain: the out-of-plane stress returns with the in-plane pairs (9)
+    if (domain->dimension == 2) avec->szz[i] = (avec->szz[i] - return_mean[i]) * rr.scale + return_mean[i];
   }
   commflag = COMM_RETURN;
   comm->forward_comm(this);
@@ -867,12 +894,14 @@ void PairMCA::reverse_stress_sums()
 // divides the sums by V_i; lagged_increment: also sets the mean-stress increment of the step
 void PairMCA::finish_averaged_stress(bool lagged_increment)
 {
+  const bool planar = domain->dimension == 2;
   double **stress = avec->stress;
   double *dmean = avec->dmean;
   for (int i = 0; i < atom->nlocal; i++) {
     const double V = avec->volume[i];
     if (type_material[atom->type[i]] < 0 || V <= 0.0) continue;
     for (int k = 0; k < 6; k++) stress[i][k] = stress_sum[i][k] / V;
+    if (planar) stress[i][2] = avec->szz[i];
     if (lagged_increment) dmean[i] = mean_stress(stress[i]) - previous_mean[i];
   }
   stress_step = update->ntimestep;
@@ -926,8 +955,9 @@ void PairMCA::fabric_residual(double *residual)
     residual[i] = 0.0;
     const double V = avec->volume[i];
     if (type_material[atom->type[i]] < 0 || V <= 0.0) continue;
-    for (int k = 0; k < 6; k++)
-      residual[i] = std::max(residual[i], std::fabs(stress_sum[i][k] / V - (k < 3 ? 1.0 : 0.0)));
+    double fabric[6];
+    for (int k = 0; k < 6; k++) fabric[k] = stress_sum[i][k] / V;
+    residual[i] = fabric_deviation(fabric, domain->dimension);
   }
 }
 

@@ -45,6 +45,7 @@ class PairMCA : public Pair {
   enum { H_DOLD = 0, H_SIGMA = 3, H_TAU = 4, H_AREA = 7, H_STATE = 8, H_WORK = 9, H_SIZE = 10 };
   enum { UNBONDED = 0, BONDED = 1 };
   enum { KINEMATIC, LAGGED };
+  enum { PLANE_STRAIN, PLANE_STRESS };
 
   double critical_timestep() const { return dt_critical; }
   bigint bond_count() const { return nbonds_total; }
@@ -66,12 +67,17 @@ class PairMCA : public Pair {
   double tolerance;      // relative gap (of the smaller diameter) within which pairs bond
   int coupling;          // mean-stress coupling: KINEMATIC (this step) or LAGGED (paper)
   double dt_factor;      // critical step = dt_factor * d_min / c_p,max
+  int plane;             // 2d: PLANE_STRAIN or PLANE_STRESS
+  double thickness;      // 2d: thickness of the discs (cells are prisms of this height)
 
   // materials
   std::string material_file;
   MCA::MaterialLibrary library;
   std::vector<int> type_material;    // material index per atom type (-1: NULL)
   double *type_G, *type_K, *type_a, *type_rho;
+  // mean-stress increment per unit volumetric (in 2d: in-plane) strain increment, and the
+  // out-of-plane stress increment per in-plane strain increment (2d plane strain: lambda)
+  double *type_Kmean, *type_lambda_zz;
   int **type_bondable;
   double *maxrad;
 
