@@ -1,14 +1,16 @@
 #!/usr/bin/env bash
 # Validation: thick-walled cylinder under internal pressure (plane strain, elastic-perfectly
 # plastic) at three resolutions, against Hill's solution; error and run time of each. Writes
-# doc/validation_cylinder.md and examples/thick_cylinder/cylinder.png.
+# doc/validation_cylinder.md and examples/thick_cylinder/cylinder.png. ANALYSE_ONLY=1 redoes the
+# report from the runs already there.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh >/dev/null
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 cd examples/thick_cylinder
-rm -f times.txt cylinder_ra*.txt
+[ -n "${ANALYSE_ONLY:-}" ] || rm -f times.txt cyl_ra*_*.dump
 for ra in ${RESOLUTIONS:-5 10 20}; do
+  [ -n "${ANALYSE_ONLY:-}" ] && break
   echo "[mca] thick cylinder, inner radius $ra elements" >&2
   start=$(date +%s.%N)
   mpirun -np 2 ../../build/lmp -in in.cylinder -var ra "$ra" -log log.cylinder_ra$ra -screen none
@@ -21,11 +23,17 @@ done
   echo
   echo "Produced by \`bash scripts/validate-cylinder.sh\` (examples/thick_cylinder). Plane strain,"
   echo "E = 200 GPa, nu = 0.3, von Mises yield 100 MPa without hardening, outer radius b = 2a, hexagonally"
-  echo "packed discs of diameter d, internal pressure raised linearly to 75 MPa over 5000 a/d steps"
-  echo "with Cundall damping. Reference: Hill's solution, first yield at k (1 - a^2/b^2), front at c"
+  echo "packed discs of diameter d, internal pressure raised to 75 MPa in 40 steps, each relaxed"
+  echo "over 200 a/d time steps with Cundall damping. Reference: Hill's solution, first yield at"
+  echo "k (1 - a^2/b^2), front at c"
   echo "when p = k (1 - c^2/b^2 + 2 ln(c/a)), k = yield/sqrt(3) (exact for the von Mises cylinder when"
-  echo "szz is the mean of the in-plane stresses in the plastic zone). The front is the largest radius"
-  echo "of a yielded element centre, so it advances one element layer at a time."
+  echo "szz is the mean of the in-plane stresses in the plastic zone). How first yield and the"
+  echo "front are read from the elements: examples/thick_cylinder/analyse.py. Yielding in the ring is"
+  echo "patchy (the hexagonal packing is not radially symmetric), so the front is the radius of the"
+  echo "annulus the yielded elements would fill; elements inside it that have not yielded make it lag,"
+  echo "and p(c) comes out high. The elements of the inner surface lack their inner bonds; the error of"
+  echo "the first yield (read from the single most stressed element) scatters with the surface"
+  echo "geometry. Both errors fall with resolution; a = 40 d and beyond are left for the validation suite."
   echo
   /usr/bin/python3 analyse.py
   echo

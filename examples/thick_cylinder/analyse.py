@@ -1,8 +1,13 @@
 #!/usr/bin/python3
 """Thick-walled cylinder (plane strain, von Mises, elastic-perfectly plastic) against Hill's
-solution: first-yield pressure k (1 - a^2/b^2) and the pressure at which the plastic front reaches
-radius c, p(c) = k (1 - c^2/b^2 + 2 ln(c/a)), k = yield/sqrt(3). Reads cylinder_ra*.txt (and
-times.txt: 'ra elements seconds'), writes cylinder.png and prints a markdown table."""
+solution: first yield at p_e = k (1 - a^2/b^2), and the plastic front at radius c when
+p = k (1 - c^2/b^2 + 2 ln(c/a)), k = yield/sqrt(3). Reads the cyl_raN_LL.dump files of
+in.cylinder (and times.txt: 'ra elements seconds'), writes cylinder.png, prints a markdown table.
+
+First yield: in the elastic range the largest stress intensity grows in proportion to p, so
+p_e = p / max(sint)/yield at the last elastic load level. Front: yielding is patchy (the
+hexagonal packing is not radially symmetric), so c is the outer radius of the annulus from a
+whose area the yielded elements fill, c = sqrt(a^2 + N_yielded A_cell / pi)."""
 import glob
 import re
 import sys
@@ -11,8 +16,14 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
-yield_stress, d = 1.0e8, 1e-3
+yield_stress, d, pmax, nlevels = 1.0e8, 1e-3, 7.5e7, 40
 k = yield_stress / np.sqrt(3.0)
+
+
+def hill(c, a, b):
+    return k * (1 - c**2 / b**2 + 2 * np.log(c / a))
+
+
 times = {}
 try:
     for line in open("times.txt"):
@@ -21,28 +32,35 @@ try:
 except FileNotFoundError:
     pass
 
-rows = []
+resolutions = sorted({int(re.findall(r"cyl_ra(\d+)_", f)[0]) for f in glob.glob("cyl_ra*_*.dump")})
 plt.figure(figsize=(6.5, 4.2))
 cs = np.linspace(1.0, 2.0, 101)
-plt.plot(cs, (1 - cs**2 / 4 + 2 * np.log(cs)), "k-", label="Hill (plane strain, von Mises)")
-for name in sorted(glob.glob("cylinder_ra*.txt"), key=lambda s: int(re.findall(r"\d+", s)[0])):
-    ra = int(re.findall(r"\d+", name)[0])
+plt.plot(cs, hill(cs, 1.0, 2.0) / k, "k-", label="Hill (plane strain, von Mises)")
+rows = []
+for ra in resolutions:
     a, b = ra * d, 2 * ra * d
-    data = np.loadtxt(name)
-    p, front, epl = data[:, 0], data[:, 1], data[:, 2]
-    yielded = np.nonzero(epl > 0)[0]
-    p_first = p[yielded[0]] if len(yielded) else np.nan
-    p_first_theory = k * (1 - a * a / (b * b))
-    # the front is the largest radius of a yielded element centre: it moves in steps of a layer
-    target = 1.4 * a
-    reached = np.nonzero(front >= target)[0]
-    p_c = p[reached[0]] if len(reached) else np.nan
-    c_reached = front[reached[0]] if len(reached) else np.nan
-    p_c_theory = k * (1 - c_reached**2 / b**2 + 2 * np.log(c_reached / a))
-    plastic = front > 0
-    plt.plot(front[plastic] / a, p[plastic] / k, ".", ms=3, label=f"MCA, a = {ra} d")
+    p_first, fronts = np.nan, []
+    for level in range(1, nlevels + 1):
+        data = np.loadtxt(f"cyl_ra{ra}_{level:02d}.dump", skiprows=9)
+        r = np.hypot(data[:, 1], data[:, 2])
+        epl, sint = data[:, 3], data[:, 4]
+        p = level / nlevels * pmax
+        if not np.any(epl > 0):
+            p_first = p * yield_stress / sint.max()
+            continue
+        # yielding in the ring is patchy (the hexagonal packing is not radially symmetric): the
+        # front is the radius of the annulus whose area the yielded elements fill
+        cell_area = np.sqrt(3.0) / 2.0 * d * d
+        c = np.sqrt(a * a + np.count_nonzero(epl > 0) * cell_area / np.pi)
+        if c > a:
+            fronts.append((c, p))
+    fronts = np.array(fronts)
+    errors = [p / hill(c, a, b) - 1 for c, p in fronts if 1.2 * a <= c <= 1.8 * a]
+    if len(fronts):
+        plt.plot(fronts[:, 0] / a, fronts[:, 1] / k, "o", ms=3, label=f"MCA, a = {ra} d")
     n, t = times.get(ra, (0, float("nan")))
-    rows.append((ra, n, t, p_first / p_first_theory - 1, c_reached / a, p_c / p_c_theory - 1))
+    rows.append((ra, n, t, p_first / (k * (1 - a * a / (b * b))) - 1,
+                 np.mean(errors) if errors else np.nan, np.max(np.abs(errors)) if errors else np.nan))
 plt.xlabel("plastic front radius c / a")
 plt.ylabel("internal pressure p / k")
 plt.title("Thick-walled cylinder b = 2a: pressure against plastic front", fontsize=10)
@@ -51,8 +69,8 @@ plt.grid(alpha=0.3)
 plt.tight_layout()
 plt.savefig("cylinder.png", dpi=120)
 
-print("| inner radius a (elements) | elements | run time (s, 2 ranks) | first-yield pressure error | front reached c/a | p(c) error |")
+print("| inner radius a (elements) | elements | run time (s, 2 ranks) | first-yield pressure error | p(c) error, mean over 1.2a <= c <= 1.8a | largest |")
 print("|---|---|---|---|---|---|")
-for ra, n, t, e1, c, e2 in rows:
-    print(f"| {ra} | {n} | {t:.1f} | {100*e1:+.1f}% | {c:.3f} | {100*e2:+.1f}% |")
+for ra, n, t, e1, e2, e3 in rows:
+    print(f"| {ra} | {n} | {t:.1f} | {100*e1:+.1f}% | {100*e2:+.1f}% | {100*e3:.1f}% |")
 sys.exit(0)
