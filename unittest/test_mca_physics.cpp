@@ -225,10 +225,30 @@ TEST(Plasticity, RadialReturnLandsOnTheHardenedYieldSurface)
 TEST(Plasticity, PairCorrectionScalesTheDeviatorAboutTheMean)
 {
   double sigma = 300, tau[3] = {10, -20, 0};
-  correct_pair_stress(0.5, 100, sigma, tau);
+  correct_pair_stress(0.5, 1.0, 100, sigma, tau);
   EXPECT_DOUBLE_EQ(sigma, 200);
   EXPECT_DOUBLE_EQ(tau[0], 5);
   EXPECT_DOUBLE_EQ(tau[1], -10);
+}
+
+TEST(Plasticity, PlaneStressReturnKeepsSzzZeroOnTheYieldSurface)
+{
+  const double E = 1000, nu = 0.3, G = E / (2 * (1 + nu));
+  Hardening h;
+  h.law = Hardening::LINEAR;
+  h.yield0 = 1;
+  h.modulus = 20;
+  // pure shear: no in-plane mean, the return is radial and depl = (sint - sy)/(3G + H)
+  auto r = plane_stress_return(0, 0, 2.0 / std::sqrt(3.0), G, E, nu, 0.0, h);
+  EXPECT_NEAR(r.depl, (2.0 - 1.0) / (3 * G + 20), 1e-12);
+  EXPECT_NEAR(r.beta * 2.0, h.yield_stress(r.depl), 1e-10);
+  // uniaxial stress trial 3 (yield 1): the returned state is on the hardened surface
+  r = plane_stress_return(3, 0, 0, G, E, nu, 0.0, h);
+  const double hm = 1.5, dev = 1.5;    // (sxx+syy)/2 and (sxx-syy)/2 of the trial
+  const double sxx = r.beta * dev + r.alpha * hm, syy = -r.beta * dev + r.alpha * hm;
+  const double sint = std::sqrt(sxx * sxx - sxx * syy + syy * syy);    // von Mises, szz = 0
+  EXPECT_NEAR(sint, h.yield_stress(r.depl), 1e-9);
+  EXPECT_LT(r.beta, r.alpha);    // the mean relaxes less than the deviator
 }
 
 TEST(Materials, PlasticKeywordsAndTheirErrors)

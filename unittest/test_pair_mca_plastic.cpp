@@ -192,12 +192,46 @@ TEST(Plasticity, PlaneStrainPureShearYieldsAtTheVonMisesStress)
   EXPECT_NEAR(szz - 0.5 * (sxx + syy), 0.0, 0.01 * S0);
 }
 
-TEST(Plasticity, PlaneStressPlasticityIsRefused)
+TEST(Plasticity, PlaneStressUniaxialTensionAndShear)
 {
-  Lammps L;
-  L.cmds({"dimension 2", "units si", "atom_style mca", "boundary p p p", "lattice hex " + num(ELEMENT_D),
-          "region box block 0 2 0 2 -0.5 0.5", "create_box 1 box", "create_atoms 1 box",
-          "set type 1 diameter " + num(ELEMENT_D), "comm_modify vel yes", "neighbor 1e-5 bin",
-          "pair_style mca plane stress", "pair_coeff * * " + plastic_file("") + " m", "timestep 1e-9"});
-  EXPECT_LAMMPS_ERROR(L, "run 0", "plasticity in plane stress is not implemented yet");
+  // 2d plane stress (szz = 0 through the return): uniaxial stress along x (the barostat holds
+  // syy at 0) follows the 1d hardening curve, and simple shear flows at yield/sqrt(3)
+  const double H = 5e9;
+  const auto scene = [&](Lammps &L, const std::string &hardening, bool prism) {
+    L.cmds({"dimension 2", "units si", "atom_style mca", "atom_modify map array", "boundary p p p",
+            "lattice hex " + num(ELEMENT_D),
+            prism ? "region box prism 0 6 0 4 -0.5 0.5 0 0 0" : "region box block 0 6 0 4 -0.5 0.5",
+            "create_box 1 box", "create_atoms 1 box", "set type 1 diameter " + num(ELEMENT_D),
+            "comm_modify vel yes", "neighbor 1e-5 bin", "pair_style mca plane stress",
+            "pair_coeff * * " + plastic_file(hardening) + " m", "timestep 2e-8",
+            "fix nve all nve/sphere disc", "fix damp all damping/cundall 0.7 0.7",
+            "compute s all mca/atom sxx syy szz sxy epl",
+            "compute m all reduce ave c_s[1] c_s[2] c_s[3] c_s[4] c_s[5]",
+            "thermo_style custom step c_m[1] c_m[2] c_m[4]", "thermo 1000", "run 0 post no"});
+  };
+  {
+    Lammps L;
+    scene(L, "hardening linear 5e9", false);
+    const double lx0 = value(L, "lx");
+    L.cmds({"fix pull all deform 1 x erate 5 remap x",
+            "fix lateral all press/berendsen y 0 0 2e-7 modulus 1.67e11", "run 20000 post no",
+            "unfix pull", "unfix lateral", "run 0 post no"});
+    const double eps = std::log(value(L, "lx") / lx0), sigma = value(L, "c_m[1]");
+    const double expected = analytic_uniaxial(eps, H);
+    if (rank() == 0)
+      std::printf("plane stress uniaxial eps %.5f: sigma %.6g analytic %.6g (%+.3f%%), syy %.3g szz %.3g\n", eps,
+                  sigma, expected, 100 * (sigma / expected - 1), value(L, "c_m[2]"), value(L, "c_m[3]"));
+    EXPECT_GT(value(L, "c_m[5]"), 1e-3);
+    EXPECT_NEAR(sigma / expected, 1.0, 0.01);
+    EXPECT_EQ(value(L, "c_m[3]"), 0.0);
+  }
+  {
+    Lammps L;
+    scene(L, "", true);
+    L.cmds({"fix shear all deform 1 xy erate 10 remap x", "run 15000 post no", "unfix shear",
+            "run 0 post no"});
+    const double tau = value(L, "c_m[4]");
+    if (rank() == 0) std::printf("plane stress shear flow %.6g, yield/sqrt3 %.6g\n", tau, S0 / std::sqrt(3.0));
+    EXPECT_NEAR(tau / (S0 / std::sqrt(3.0)), 1.0, 0.01);
+  }
 }

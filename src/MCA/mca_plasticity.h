@@ -42,11 +42,52 @@ inline RadialReturn radial_return(double sint, double G, double epl, const Harde
   return {h.yield_stress(epl + x) / sint, x};
 }
 
-// Corrected pair stresses (9)/(10): the deviatoric part scaled by the smaller M of the two
-// elements, around the mean stress of the element that has it (k), so that both sides stay equal.
-inline void correct_pair_stress(double scale_k, double mean_k, double &sigma, double *tau)
+// Return of a 2d plane-stress element (szz = 0 kept): the in-plane stress after the return is
+// beta (sigma - h I) + alpha h I, h = (sxx + syy)/2, with beta = 1/(1 + 2G dl) and
+// alpha = 1/(1 + E dl/(3(1 - nu))), where the plastic multiplier dl solves
+//   sint(dl) = sigma_y(epl + 2/3 dl sint(dl)),
+//   sint(dl)^2 = 3/2 [ (sxx+syy)^2 alpha^2 / 6 + ((sxx-syy)^2/2 + 2 sxy^2) beta^2 ]
+// (von Mises in plane stress, the flow normal to the yield surface with szz = 0).
+struct PlaneStressReturn {
+  double beta, alpha;    // scales of the in-plane deviator and of the in-plane mean
+  double depl;           // increment of the equivalent plastic strain
+};
+
+inline PlaneStressReturn plane_stress_return(double sxx, double syy, double sxy, double G, double E,
+                                             double nu, double epl, const Hardening &h)
 {
-  sigma = (sigma - mean_k) * scale_k + mean_k;
+  const double sum2 = (sxx + syy) * (sxx + syy), dif2 = 0.5 * (sxx - syy) * (sxx - syy) + 2.0 * sxy * sxy;
+  auto state = [&](double dl, double &sint, double &beta, double &alpha) {
+    beta = 1.0 / (1.0 + 2.0 * G * dl);
+    alpha = 1.0 / (1.0 + E * dl / (3.0 * (1.0 - nu)));
+    sint = std::sqrt(1.5 * (sum2 * alpha * alpha / 6.0 + dif2 * beta * beta));
+  };
+  double sint, beta, alpha;
+  state(0.0, sint, beta, alpha);
+  if (sint <= h.yield_stress(epl)) return {1.0, 1.0, 0.0};
+  // g(dl) = sint(dl) - sigma_y(epl + 2/3 dl sint(dl)) falls from > 0; bracket and bisect
+  auto g = [&](double dl) {
+    state(dl, sint, beta, alpha);
+    return sint - h.yield_stress(epl + 2.0 / 3.0 * dl * sint);
+  };
+  double lo = 0.0, hi = 1.0 / G;
+  while (g(hi) > 0.0) hi *= 2.0;
+  for (int iter = 0; iter < 200 && hi - lo > 1e-15 * hi; iter++) {
+    const double mid = 0.5 * (lo + hi);
+    if (g(mid) > 0.0) lo = mid;
+    else hi = mid;
+  }
+  const double dl = 0.5 * (lo + hi);
+  state(dl, sint, beta, alpha);
+  return {beta, alpha, 2.0 / 3.0 * dl * sint};
+}
+
+// Corrected pair stresses (9)/(10): the deviatoric part scaled by the smaller scale of the two
+// elements (k), about the mean stress of k, which is itself scaled by alpha_k (1, except in 2d
+// plane stress), so that both sides stay equal.
+inline void correct_pair_stress(double scale_k, double alpha_k, double mean_k, double &sigma, double *tau)
+{
+  sigma = (sigma - mean_k) * scale_k + alpha_k * mean_k;
   for (int c = 0; c < 3; c++) tau[c] *= scale_k;
 }
 

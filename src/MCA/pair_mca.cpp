@@ -53,7 +53,8 @@ PairMCA::PairMCA(LAMMPS *lmp) :
     type_bondable(nullptr), maxrad(nullptr), fix_history(nullptr), list_full(nullptr),
     avec(nullptr), dt_critical(0.0), nbonds_total(0), stress_step(-1), nmax(0), atom_work(nullptr),
     stress_sum(nullptr), face_count(nullptr), face_tag(nullptr), face_area(nullptr),
-    commflag(COMM_DMEAN), return_scale(nullptr), return_mean(nullptr), trial_intensity(nullptr),
+    commflag(COMM_DMEAN), return_scale(nullptr), return_mean(nullptr), return_alpha(nullptr),
+    trial_intensity(nullptr),
     yield_violation(nullptr), any_plastic(0), yield_violation_max(0.0)
 {
   if (lmp->citeme) lmp->citeme->add(cite_mca);
@@ -245,8 +246,6 @@ void PairMCA::init_style()
   if (!avec) error->all(FLERR, "Pair style mca requires atom style mca");
   if (!comm->ghost_velocity)
     error->all(FLERR, "Pair style mca requires ghost atoms store velocity: use comm_modify vel yes");
-  if (domain->dimension == 2 && plane == PLANE_STRESS && any_plastic)
-    error->all(FLERR, "Pair style mca: plasticity in plane stress is not implemented yet (use plane strain)");
 
   neighbor->add_request(this, NeighConst::REQ_SIZE | NeighConst::REQ_HISTORY);
   neighbor->add_request(this, NeighConst::REQ_SIZE | NeighConst::REQ_FULL | NeighConst::REQ_OCCASIONAL)
@@ -347,6 +346,7 @@ void PairMCA::destroy_work_arrays()
   memory->destroy(face_area);
   memory->destroy(return_scale);
   memory->destroy(return_mean);
+  memory->destroy(return_alpha);
   memory->destroy(trial_intensity);
   memory->destroy(yield_violation);
 }
@@ -358,6 +358,7 @@ void PairMCA::grow_work_arrays()
   destroy_work_arrays();
   memory->create(return_scale, nmax, "pair:return_scale");
   memory->create(return_mean, nmax, "pair:return_mean");
+  memory->create(return_alpha, nmax, "pair:return_alpha");
   memory->create(trial_intensity, nmax, "pair:trial_intensity");
   memory->create(yield_violation, nmax, "pair:yield_violation");
   for (int i = 0; i < nmax; i++) yield_violation[i] = 0.0;
@@ -803,12 +804,23 @@ void PairMCA::plastic_return()
   double *epl = avec->epl;
   for (int i = 0; i < atom->nlocal; i++) {
     const int t = atom->type[i];
-    return_scale[i] = 1.0;
+    return_scale[i] = return_alpha[i] = 1.0;
     return_mean[i] = mean_stress(stress[i]);
     trial_intensity[i] = stress_intensity(stress[i]);
     if (type_material[t] < 0 || avec->volume[i] <= 0.0) continue;
     const Material &m = library.materials[type_material[t]];
     if (!m.plastic()) continue;
+    if (domain->dimension == 2 && plane == PLANE_STRESS) {
+      // szz stays 0: the in-plane mean relaxes too (alpha), about the in-plane mean
+      const double *s = stress[i];
+      const PlaneStressReturn ps =
+          plane_stress_return(s[0], s[1], s[3], type_G[t], m.E(), m.nu(), epl[i], m.plasticity);
+      return_scale[i] = ps.beta;
+      return_alpha[i] = ps.alpha;
+      return_mean[i] = 0.5 * (s[0] + s[1]);
+      epl[i] += ps.depl;
+      continue;
+    }
     const RadialReturn rr = radial_return(trial_intensity[i], type_G[t], epl[i], m.plasticity);
     return_scale[i] = rr.scale;
     epl[i] += rr.depl;
@@ -836,7 +848,8 @@ void PairMCA::apply_corrected_forces()
       if (!touch[jj] || h[H_STATE] != BONDED) continue;
       const int j = list->firstneigh[i][jj] & NEIGHMASK;
       const int k = return_scale[i] <= return_scale[j] ? i : j;
-      if (return_scale[k] < 1.0) correct_pair_stress(return_scale[k], return_mean[k], h[H_SIGMA], &h[H_TAU]);
+      if (return_scale[k] < 1.0)
+        correct_pair_stress(return_scale[k], return_alpha[k], return_mean[k], h[H_SIGMA], &h[H_TAU]);
       const double d[3] = {x[j][0] - x[i][0], x[j][1] - x[i][1], x[j][2] - x[i][2]};
       const double r = std::sqrt(dot3(d, d));
       const double n[3] = {d[0] / r, d[1] / r, d[2] / r};
@@ -997,6 +1010,7 @@ int PairMCA::pack_forward_comm(int n, int *list_, double *buf, int, int *)
       buf[m++] = avec->dmean[j];
     } else if (commflag == COMM_RETURN) {
       buf[m++] = return_scale[j];
+      buf[m++] = return_alpha[j];
       buf[m++] = return_mean[j];
     } else {
       buf[m++] = avec->volume[j];
@@ -1018,6 +1032,7 @@ void PairMCA::unpack_forward_comm(int n, int first, double *buf)
       avec->dmean[i] = buf[m++];
     } else if (commflag == COMM_RETURN) {
       return_scale[i] = buf[m++];
+      return_alpha[i] = buf[m++];
       return_mean[i] = buf[m++];
     } else {
       avec->volume[i] = buf[m++];

@@ -101,9 +101,10 @@ class PairMCA : public Pair {
   int commflag;
   enum { COMM_DMEAN, COMM_GEOMETRY, COMM_SCALAR, COMM_STRESS, COMM_RETURN };
 
-  // plasticity (9)-(10), per atom (owned + ghost): M_i, trial mean stress and intensity, and
-  // the relative distance of the corrected averaged stress from the yield surface
-  double *return_scale, *return_mean, *trial_intensity, *yield_violation;
+  // plasticity (9)-(10), per atom (owned + ghost): M_i, the mean stress it scales about and the
+  // scale of that mean (1 except in 2d plane stress), the trial intensity, and the relative
+  // distance of the corrected averaged stress from the yield surface
+  double *return_scale, *return_mean, *return_alpha, *trial_intensity, *yield_violation;
   int any_plastic;
   double yield_violation_max;    // largest |violation| of the last step, over all ranks
   std::vector<double> previous_mean;
