@@ -235,3 +235,37 @@ TEST(Plasticity, PlaneStressUniaxialTensionAndShear)
     EXPECT_NEAR(tau / (S0 / std::sqrt(3.0)), 1.0, 0.01);
   }
 }
+
+TEST(Plasticity, TabulatedHardeningFromAFile)
+{
+  // a table that states the linear law of 5 GPa must give the linear law's flow stress
+  const std::string table = "hardening_linear.tab";
+  if (rank() == 0) {
+    FILE *fp = std::fopen(table.c_str(), "w");
+    std::fprintf(fp, "# plastic strain, yield stress (Pa)\n0 %g\n0.01 %g\n1.0 %g\n", S0, S0 + 5e9 * 0.01, S0 + 5e9);
+    std::fclose(fp);
+  }
+  MPI_Barrier(MPI_COMM_WORLD);
+  double flow[2];
+  const std::string laws[2] = {"hardening linear 5e9", "hardening table " + table};
+  for (int k = 0; k < 2; k++) {
+    const std::string file = temp_path("law" + std::to_string(k) + ".mca");
+    if (rank() == 0) {
+      FILE *fp = std::fopen(file.c_str(), "w");
+      // a table gives the yield stress itself: no 'yield' line with it
+      std::fprintf(fp, "# UNITS: si\nmaterial m\n density 7800\n E %g\n nu %g\n%s%s\n", E, NU,
+                   k == 0 ? "yield 1e8\n" : "", laws[k].c_str());
+      std::fclose(fp);
+    }
+    MPI_Barrier(MPI_COMM_WORLD);
+    Lammps L;
+    plastic_block(L, file);
+    uniaxial(L, 5.0, 10000);
+    L.cmd("run 0 post no");
+    flow[k] = value(L, "c_m[1]");
+  }
+  if (rank() == 0) std::printf("flow stress linear %.9g, table %.9g\n", flow[0], flow[1]);
+  EXPECT_GT(flow[0], S0);
+  EXPECT_NEAR(flow[1] / flow[0], 1.0, 1e-9);
+  if (rank() == 0) std::remove(table.c_str());
+}
