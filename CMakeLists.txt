@@ -54,6 +54,11 @@ configure_file(scripts/lmp.in "${CMAKE_BINARY_DIR}/lmp" @ONLY
                FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE
                                 WORLD_READ WORLD_EXECUTE)
 
+# build/mca-python: python3 with the LAMMPS Python module, for scripts that load the plugin.
+configure_file(scripts/mca-python.in "${CMAKE_BINARY_DIR}/mca-python" @ONLY
+               FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE
+                                WORLD_READ WORLD_EXECUTE)
+
 option(MCA_BUILD_TESTS "Build the unit tests" ON)
 if(MCA_BUILD_TESTS)
   enable_testing()

@@ -57,3 +57,9 @@ add_test(NAME lmp_autoload_np2
                  -log none -in ${CMAKE_CURRENT_SOURCE_DIR}/in.plugin_autoload)
 set_tests_properties(lmp_autoload_np2 PROPERTIES ENVIRONMENT "${MCA_TEST_ENV}" PROCESSORS 2
                      PASS_REGULAR_EXPRESSION "atoms: 64" FAIL_REGULAR_EXPRESSION "ERROR")
+
+# the LAMMPS Python module drives the plugin (examples/python)
+add_test(NAME python_module_example
+         COMMAND ${CMAKE_BINARY_DIR}/mca-python ${PROJECT_SOURCE_DIR}/examples/python/bulk_modulus.py)
+set_tests_properties(python_module_example PROPERTIES ENVIRONMENT "${MCA_TEST_ENV}"
+                     PASS_REGULAR_EXPRESSION "ratio (0\\.999[89]|1\\.000[01])" FAIL_REGULAR_EXPRESSION "Error|ERROR")
