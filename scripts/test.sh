@@ -1,7 +1,10 @@
 #!/usr/bin/env bash
 # The test suite: installs and builds what it needs (LAMMPS is cached outside the clone), then
-# runs every unit test, serial and under mpirun, through CTest.
+# runs every unit test, serial and under mpirun, through CTest. MCA_COMPILED_IN=1 also builds
+# LAMMPS with the MCA styles compiled in (scripts/build-compiled-in.sh, a few minutes the first
+# time) and runs its smoke test.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh
 ctest --test-dir build --output-on-failure -j 1 "$@"
+if [ -n "${MCA_COMPILED_IN:-}" ]; then bash scripts/build-compiled-in.sh; fi
