@@ -485,3 +485,60 @@ TEST(ElasticModuli2d, PlaneStrainAndPlaneStressOnHexagonalDiscs)
     }
   }
 }
+
+TEST(PairMCABonds, UnlikeElementsConserveMomentumAndAngularMomentum)
+{
+  // a free fcc block of two materials (G, K ten times apart) with diameters scattered by +-10%:
+  // the splits (7)-(8) give both elements of a pair the same stresses, and the torques act at
+  // q_ij and q_ji with q_ij + q_ji = r, so linear and angular momentum stay at their initial
+  // values
+  const std::string file = temp_path("two.mca");
+  if (rank() == 0) {
+    FILE *fp = std::fopen(file.c_str(), "w");
+    std::fprintf(fp, "# UNITS: si\nmaterial hard\n density 7800\n E 2e11\n nu 0.3\n"
+                     "material soft\n density 2000\n E 2e10\n nu 0.45\n");
+    std::fclose(fp);
+  }
+  MPI_Barrier(MPI_COMM_WORLD);
+  Lammps L;
+  L.cmds({"units si", "atom_style mca", "atom_modify map array", "boundary f f f",
+          "lattice fcc " + num(std::sqrt(2.0) * ELEMENT_D), "region box block -2 6 -2 6 -2 6",
+          "region body block 0 4 0 4 0 4", "create_box 2 box", "create_atoms 1 region body",
+          "set type 1 type/fraction 2 0.4 4711", "variable dia atom " + num(ELEMENT_D) + "*(0.9+0.2*random(0,1,815))",
+          "set group all diameter v_dia", "comm_modify vel yes", "neighbor 2e-4 bin",
+          "pair_style mca tolerance 0.15", "pair_coeff * * " + file + " hard soft",
+          "fix nve all nve/sphere", "timestep 5e-9",
+          "compute nb all mca/atom nbond", "compute bonds all reduce sum c_nb",
+          "compute erot all erotate/sphere",
+          "variable px equal mass(all)*vcm(all,x)", "variable py equal mass(all)*vcm(all,y)",
+          "variable lz equal angmom(all,z)", "thermo_style custom step c_bonds v_px v_lz",
+          "thermo 100", "run 0 post no",
+          "displace_atoms all random 5e-6 5e-6 5e-6 4711 units box",
+          "set group all omega 2000 -1000 500", "run 0 post no"});
+  auto *var = L.lmp()->input->variable;
+  EXPECT_GT(var->compute_equal("c_bonds"), 1000.0);
+  // total angular momentum about the centre of mass: orbital (angmom) plus the elements' spin
+  // (nve/sphere: I = 0.4 m r^2)
+  L.cmds({"compute om all property/atom omegax omegay omegaz",
+          "variable spinx atom 0.4*mass*radius^2*c_om[1]", "variable spiny atom 0.4*mass*radius^2*c_om[2]",
+          "variable spinz atom 0.4*mass*radius^2*c_om[3]", "compute sx all reduce sum v_spinx",
+          "compute sy all reduce sum v_spiny", "compute sz all reduce sum v_spinz",
+          "variable Lx equal angmom(all,x)+c_sx", "variable Ly equal angmom(all,y)+c_sy",
+          "variable Lz equal angmom(all,z)+c_sz", "variable v2 atom mass*(vx*vx+vy*vy+vz*vz)",
+          "compute mv2 all reduce sum v_v2", "thermo_style custom step c_bonds v_Lx v_Ly v_Lz c_mv2",
+          "run 0 post no"});
+  const double L0[3] = {var->compute_equal("v_Lx"), var->compute_equal("v_Ly"), var->compute_equal("v_Lz")};
+  const double Lscale = std::sqrt(L0[0] * L0[0] + L0[1] * L0[1] + L0[2] * L0[2]);
+  L.cmd("run 300 post no");
+  const double L1[3] = {var->compute_equal("v_Lx"), var->compute_equal("v_Ly"), var->compute_equal("v_Lz")};
+  for (int k = 0; k < 3; k++) EXPECT_NEAR(L1[k], L0[k], 1e-9 * Lscale) << "angular momentum " << k;
+  // linear momentum: the centre of mass stays at rest, against the speeds the forces produce
+  double vcm = 0;
+  for (const char *q : {"vcm(all,x)", "vcm(all,y)", "vcm(all,z)"}) vcm += std::fabs(var->compute_equal(q));
+  const double vrms = std::sqrt(var->compute_equal("c_mv2") / var->compute_equal("mass(all)"));
+  EXPECT_GT(vrms, 0.0);
+  EXPECT_LT(vcm, 1e-9 * vrms) << "centre-of-mass speed against the rms speed";
+  if (rank() == 0)
+    std::printf("unlike elements: |dL|/|L| %.2e, vcm/vrms %.2e\n",
+                std::fabs(L1[2] - L0[2]) / Lscale, vcm / vrms);
+}
