@@ -13,12 +13,7 @@ namespace mca_test {
 std::string material_file(double E, double nu, const std::string &name)
 {
   const std::string file = temp_path(name + ".mca");
-  if (rank() == 0) {
-    FILE *fp = std::fopen(file.c_str(), "w");
-    std::fprintf(fp, "# UNITS: si\nmaterial m\n  density 7800\n  E %.17g\n  nu %.17g\n", E, nu);
-    std::fclose(fp);
-  }
-  MPI_Barrier(MPI_COMM_WORLD);
+  write_file(file, format("# UNITS: si\nmaterial m\n  density 7800\n  E %.17g\n  nu %.17g\n", E, nu));
   return file;
 }
 

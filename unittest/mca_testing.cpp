@@ -4,6 +4,7 @@
 #include "exceptions.h"
 #include "input.h"
 
+#include <cstdarg>
 #include <cstdio>
 #include <cstdlib>
 
@@ -125,6 +126,32 @@ std::string temp_path(const std::string &name)
 {
   const auto *info = ::testing::UnitTest::GetInstance()->current_test_info();
   return std::string(info->test_suite_name()) + "_" + info->name() + "_" + name;
+}
+
+std::string format(const char *fmt, ...)
+{
+  va_list args, copy;
+  va_start(args, fmt);
+  va_copy(copy, args);
+  std::string out(std::vsnprintf(nullptr, 0, fmt, copy), '\0');
+  va_end(copy);
+  std::vsnprintf(out.data(), out.size() + 1, fmt, args);
+  va_end(args);
+  return out;
+}
+
+std::string write_file(const std::string &path, const std::string &text)
+{
+  if (rank() == 0) {
+    FILE *fp = std::fopen(path.c_str(), "w");
+    if (!fp) ADD_FAILURE() << "cannot write " << path;
+    else {
+      std::fputs(text.c_str(), fp);
+      std::fclose(fp);
+    }
+  }
+  MPI_Barrier(MPI_COMM_WORLD);
+  return path;
 }
 
 }    // namespace mca_test

@@ -53,7 +53,13 @@ struct MCAFields {
 // A number written for an input line without loss (std::to_string keeps 6 decimals only).
 std::string num(double v);
 
-std::string temp_path(const std::string &name);    // per-test file in the working folder
+std::string temp_path(const std::string &name);
+
+// printf-style formatting into a string
+std::string format(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
+
+// Writes text to path on rank 0 and waits for all ranks; returns path.
+std::string write_file(const std::string &path, const std::string &text);    // per-test file in the working folder
 
 }    // namespace mca_test
 

@@ -171,13 +171,8 @@ TEST(AtomVecMCA, FieldsMigrateWithAtomsAndReachGhosts)
 TEST(AtomVecMCA, DataFileWithMissingColumnsIsAnError)
 {
   const auto file = temp_path("short.data");
-  if (rank() == 0) {
-    FILE *fp = std::fopen(file.c_str(), "w");
-    std::fprintf(fp, "test\n\n1 atoms\n1 atom types\n0 1 xlo xhi\n0 1 ylo yhi\n0 1 zlo zhi\n\n"
-                     "Atoms # mca\n\n1 1 1.0 1.0 0.5 0.5 0.5\n");
-    std::fclose(fp);
-  }
-  MPI_Barrier(MPI_COMM_WORLD);
+  write_file(file, format("test\n\n1 atoms\n1 atom types\n0 1 xlo xhi\n0 1 ylo yhi\n0 1 zlo zhi\n\n"
+                     "Atoms # mca\n\n1 1 1.0 1.0 0.5 0.5 0.5\n"));
   Lammps L;
   L.cmd("atom_style mca");
   EXPECT_LAMMPS_ERROR(L, "read_data " + file, "Incorrect format in Atoms section of data file");
@@ -198,13 +193,8 @@ TEST(AtomVecMCA, DataFileWithBadValuesIsAnError)
   int n = 0;
   for (const auto &c : cases) {
     const auto file = temp_path("bad" + std::to_string(n++) + ".data");
-    if (rank() == 0) {
-      FILE *fp = std::fopen(file.c_str(), "w");
-      std::fprintf(fp, "test\n\n1 atoms\n1 atom types\n0 1 xlo xhi\n0 1 ylo yhi\n0 1 zlo zhi\n\n"
-                       "Atoms # mca\n\n%s\n", c.line);
-      std::fclose(fp);
-    }
-    MPI_Barrier(MPI_COMM_WORLD);
+    write_file(file, format("test\n\n1 atoms\n1 atom types\n0 1 xlo xhi\n0 1 ylo yhi\n0 1 zlo zhi\n\n"
+                       "Atoms # mca\n\n%s\n", c.line));
     if (nranks() == 1) {    // error->one on the owning rank only: checked serially
       Lammps L;
       L.cmd("atom_style mca");

@@ -328,14 +328,7 @@ TEST(PairMCAInput, BadInputIsAClearError)
                         "Cannot open pair_style mca material file");
   }
   const auto write = [](const std::string &name, const std::string &text) {
-    const auto f = temp_path(name);
-    if (rank() == 0) {
-      FILE *fp = std::fopen(f.c_str(), "w");
-      std::fputs(text.c_str(), fp);
-      std::fclose(fp);
-    }
-    MPI_Barrier(MPI_COMM_WORLD);
-    return f;
+    return write_file(temp_path(name), text);
   };
   {
     Lammps L;
@@ -493,13 +486,8 @@ TEST(PairMCABonds, UnlikeElementsConserveMomentumAndAngularMomentum)
   // q_ij and q_ji with q_ij + q_ji = r, so linear and angular momentum stay at their initial
   // values
   const std::string file = temp_path("two.mca");
-  if (rank() == 0) {
-    FILE *fp = std::fopen(file.c_str(), "w");
-    std::fprintf(fp, "# UNITS: si\nmaterial hard\n density 7800\n E 2e11\n nu 0.3\n"
-                     "material soft\n density 2000\n E 2e10\n nu 0.45\n");
-    std::fclose(fp);
-  }
-  MPI_Barrier(MPI_COMM_WORLD);
+  write_file(file, format("# UNITS: si\nmaterial hard\n density 7800\n E 2e11\n nu 0.3\n"
+                     "material soft\n density 2000\n E 2e10\n nu 0.45\n"));
   Lammps L;
   L.cmds({"units si", "atom_style mca", "atom_modify map array", "boundary f f f",
           "lattice fcc " + num(std::sqrt(2.0) * ELEMENT_D), "region box block -2 6 -2 6 -2 6",

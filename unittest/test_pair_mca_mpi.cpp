@@ -19,12 +19,11 @@ namespace {
 // (create_atoms numbers atoms differently on different rank counts).
 std::string block_data()
 {
-  const std::string data = "mpi_block.data", file = "mpi_steel.mca";
+  const std::string data = "mpi_block.data";
+  write_file("mpi_steel.mca", "# UNITS: si\nmaterial m\n density 7800\n E 2e11\n nu 0.35\n"
+                              "material p\n density 7800\n E 2e11\n nu 0.35\n yield 5e6\n"
+                              " hardening linear 1e9\n");
   if (rank() == 0) {
-    FILE *fp = std::fopen(file.c_str(), "w");
-    std::fprintf(fp, "# UNITS: si\nmaterial m\n density 7800\n E 2e11\n nu 0.35\n"
-                     "material p\n density 7800\n E 2e11\n nu 0.35\n yield 5e6\n hardening linear 1e9\n");
-    std::fclose(fp);
     Lammps L(true, MPI_COMM_SELF);
     L.cmds({"units si", "atom_style mca", "boundary p f p",
             "lattice fcc " + num(std::sqrt(2.0) * ELEMENT_D), "region box block 0 4 -1 5 0 4",

@@ -21,13 +21,8 @@ constexpr double E = 2e11, NU = 0.3, S0 = 1e8;
 std::string plastic_file(const std::string &hardening, const std::string &extra = "")
 {
   const std::string file = temp_path("plastic.mca");
-  if (rank() == 0) {
-    FILE *fp = std::fopen(file.c_str(), "w");
-    std::fprintf(fp, "# UNITS: si\nmaterial m\n density 7800\n E %g\n nu %g\n yield %g\n%s\n%s",
-                 E, NU, S0, hardening.c_str(), extra.c_str());
-    std::fclose(fp);
-  }
-  MPI_Barrier(MPI_COMM_WORLD);
+  write_file(file, format("# UNITS: si\nmaterial m\n density 7800\n E %g\n nu %g\n yield %g\n%s\n%s",
+                 E, NU, S0, hardening.c_str(), extra.c_str()));
   return file;
 }
 
@@ -133,13 +128,8 @@ TEST(Plasticity, WilkinsConditionsForUnlikeNeighbours)
   // averaged stress of a yielding element ends off its yield surface by yviol after (10)
   for (double contrast : {10.0, 100.0}) {
     const std::string file = temp_path("mix.mca");
-    if (rank() == 0) {
-      FILE *fp = std::fopen(file.c_str(), "w");
-      std::fprintf(fp, "# UNITS: si\nmaterial hard\n density 7800\n E %g\n nu 0.3\n yield 4e8\n"
-                   "material soft\n density 7800\n E %g\n nu 0.3\n yield %g\n", E, E / contrast, 4e8 / contrast);
-      std::fclose(fp);
-    }
-    MPI_Barrier(MPI_COMM_WORLD);
+    write_file(file, format("# UNITS: si\nmaterial hard\n density 7800\n E %g\n nu 0.3\n yield 4e8\n"
+                   "material soft\n density 7800\n E %g\n nu 0.3\n yield %g\n", E, E / contrast, 4e8 / contrast));
     Lammps L;
     L.cmds({"units si", "atom_style mca", "atom_modify map array", "boundary p p p",
             "lattice fcc " + num(std::sqrt(2.0) * ELEMENT_D), "region box prism 0 3 0 3 0 3 0 0 0",
@@ -240,24 +230,14 @@ TEST(Plasticity, TabulatedHardeningFromAFile)
 {
   // a table that states the linear law of 5 GPa must give the linear law's flow stress
   const std::string table = "hardening_linear.tab";
-  if (rank() == 0) {
-    FILE *fp = std::fopen(table.c_str(), "w");
-    std::fprintf(fp, "# plastic strain, yield stress (Pa)\n0 %g\n0.01 %g\n1.0 %g\n", S0, S0 + 5e9 * 0.01, S0 + 5e9);
-    std::fclose(fp);
-  }
-  MPI_Barrier(MPI_COMM_WORLD);
+  write_file(table, format("# plastic strain, yield stress (Pa)\n0 %g\n0.01 %g\n1.0 %g\n", S0, S0 + 5e9 * 0.01, S0 + 5e9));
   double flow[2];
   const std::string laws[2] = {"hardening linear 5e9", "hardening table " + table};
   for (int k = 0; k < 2; k++) {
     const std::string file = temp_path("law" + std::to_string(k) + ".mca");
-    if (rank() == 0) {
-      FILE *fp = std::fopen(file.c_str(), "w");
-      // a table gives the yield stress itself: no 'yield' line with it
-      std::fprintf(fp, "# UNITS: si\nmaterial m\n density 7800\n E %g\n nu %g\n%s%s\n", E, NU,
-                   k == 0 ? "yield 1e8\n" : "", laws[k].c_str());
-      std::fclose(fp);
-    }
-    MPI_Barrier(MPI_COMM_WORLD);
+    // a table gives the yield stress itself: no 'yield' line with it
+    write_file(file, format("# UNITS: si\nmaterial m\n density 7800\n E %g\n nu %g\n%s%s\n", E, NU,
+                   k == 0 ? "yield 1e8\n" : "", laws[k].c_str()));
     Lammps L;
     plastic_block(L, file);
     uniaxial(L, 5.0, 10000);
