@@ -22,10 +22,15 @@ inline double mean_stress_coefficient(double K, double G)
 
 // Distance from the centre of element i to its interaction surface with j: the radical plane
 // of the two spheres (the Laguerre face), so q_ij + q_ji = r and q_ij = R_i for spheres in
-// contact.
+// contact. The first form takes 1/r, which the force loop has at hand.
+inline double surface_distance(double r, double rinv, double Ri, double Rj)
+{
+  return 0.5 * (r * r + Ri * Ri - Rj * Rj) * rinv;
+}
+
 inline double surface_distance(double r, double Ri, double Rj)
 {
-  return 0.5 * (r * r + Ri * Ri - Rj * Rj) / r;
+  return surface_distance(r, 1.0 / r, Ri, Rj);
 }
 
 // The splits (7) and (8) of a pair's relative displacement between its two elements, such that

@@ -619,7 +619,7 @@ void PairMCA::mean_stress_increments()
         const double r = std::sqrt(dot3(d, d)), rinv = 1.0 / r;
         const double dr = r - std::sqrt(dot3(&h[H_DOLD], &h[H_DOLD]));
         const double w = h[H_AREA] * dr * rinv;
-        const double qi = 0.5 * (r * r + radius[i] * radius[i] - radius[j] * radius[j]) * rinv;
+        const double qi = surface_distance(r, rinv, radius[i], radius[j]);
         atom_work[i] += qi * w;
         if (newton_pair || j < nlocal) atom_work[j] += (r - qi) * w;
       }
@@ -704,7 +704,7 @@ template <int STRESS, int TRIAL> void PairMCA::eval(int eflag)
       double *dold = &h[H_DOLD];
       const double rold = std::sqrt(dot3(dold, dold)), roldinv = 1.0 / rold;
       const double nold[3] = {dold[0] * roldinv, dold[1] * roldinv, dold[2] * roldinv};
-      const double qi = 0.5 * (r * r + radius[i] * radius[i] - radius[j] * radius[j]) * rinv;
+      const double qi = surface_distance(r, rinv, radius[i], radius[j]);
       const double qj = r - qi;
 
       // relative displacement of the two sides of the interaction surface over the step; the
