@@ -70,23 +70,25 @@ TEST(Physics, SurfaceDistanceIsRadicalPlane)
 
 TEST(Physics, RotateWithPairIsARotation)
 {
-  // a pair turning by a per-step angle: the in-plane tangential part turns with it, the
-  // out-of-plane part stays, to third order in the angle
-  const double a[3] = {1, 0, 0};
-  const double angle = 0.01, c = std::cos(angle), s = std::sin(angle);
-  const double b[3] = {c, s, 0};
-  double v[3] = {0, 2, 1};
-  rotate_with_pair(a, b, 0.0, v);
-  EXPECT_NEAR(v[0], -2 * s, 1e-8);
-  EXPECT_NEAR(v[1], 2 * c, 1e-8);
-  EXPECT_NEAR(v[2], 1, 1e-8);
-  EXPECT_NEAR(dot3(v, b), 0.0, 1e-15);
-  // spin about the pair axis
-  const double psi = 1e-3;
+  // a pair turning by an angle: the in-plane tangential part turns with it, the out-of-plane
+  // part stays, exactly (the old axis is given unscaled, with its length)
+  const double a[3] = {2.5, 0, 0}, la = 2.5;
+  for (const double angle : {0.01, 1.0}) {
+    const double c = std::cos(angle), s = std::sin(angle);
+    const double b[3] = {c, s, 0};
+    double v[3] = {0, 2, 1};
+    rotate_with_pair(a, la, b, 0.0, v);
+    EXPECT_NEAR(v[0], -2 * s, 1e-14);
+    EXPECT_NEAR(v[1], 2 * c, 1e-14);
+    EXPECT_NEAR(v[2], 1, 1e-14);
+    EXPECT_NEAR(dot3(v, b), 0.0, 1e-15);
+  }
+  // spin about the pair axis, by the angle to its third order (psi^3/12 = 8e-11)
+  const double psi = 1e-3, axis[3] = {1, 0, 0};
   double w[3] = {0, 1, 0};
-  rotate_with_pair(a, a, psi, w);
-  EXPECT_NEAR(w[1], std::cos(psi), 1e-9);
-  EXPECT_NEAR(w[2], std::sin(psi), 1e-9);
+  rotate_with_pair(axis, 1.0, axis, psi, w);
+  EXPECT_NEAR(w[1], std::cos(psi), 1e-12);
+  EXPECT_NEAR(w[2], std::sin(psi), 1e-10);
 }
 
 TEST(Physics, SurfaceAreaFactorIsExactForCubicFaces)
@@ -364,42 +366,41 @@ TEST(Fracture, CriteriaOfASingleBond)
   // frame tensor is sigma n n + sym(n tau): intensity sqrt(sigma^2 + 3 tau^2)
   const double n[3] = {1.0, 0.0, 0.0}, zero[3] = {0, 0, 0};
   const double sbar[6] = {0, 0, 0, 0, 0, 0};
-  int mode;
   FractureCriterion mises;
   mises.kind = FractureCriterion::MISES;
   mises.tensile = 1e8;
-  EXPECT_NEAR(failure_ratio(mises, sbar, n, 1e8, zero, mode), 1.0, 1e-14);
-  EXPECT_EQ(mode, TENSILE);
+  EXPECT_NEAR(failure_ratio(mises, sbar, n, 1e8, zero), 1.0, 1e-14);
+  EXPECT_EQ(break_mode(mises, 1e8, zero), TENSILE);
   const double shear[3] = {0.0, 1e8 / std::sqrt(3.0), 0.0};
-  EXPECT_NEAR(failure_ratio(mises, sbar, n, 0.0, shear, mode), 1.0, 1e-14);
-  EXPECT_EQ(mode, SHEAR);
+  EXPECT_NEAR(failure_ratio(mises, sbar, n, 0.0, shear), 1.0, 1e-14);
+  EXPECT_EQ(break_mode(mises, 0.0, shear), SHEAR);
 
   FractureCriterion dp;
   dp.kind = FractureCriterion::DRUCKER;
   dp.tensile = 1e7;
   dp.compressive = 1e8;
-  EXPECT_NEAR(failure_ratio(dp, sbar, n, 1e7, zero, mode), 1.0, 1e-14);    // uniaxial tension
+  EXPECT_NEAR(failure_ratio(dp, sbar, n, 1e7, zero), 1.0, 1e-14);    // uniaxial tension
   const double uniaxial_compression[6] = {-1e8, 0, 0, 0, 0, 0};
-  EXPECT_NEAR(failure_ratio(dp, uniaxial_compression, n, -1e8, zero, mode), 1.0, 1e-14);
+  EXPECT_NEAR(failure_ratio(dp, uniaxial_compression, n, -1e8, zero), 1.0, 1e-14);
   // pure shear: sigma_eq = (sc + st) sqrt3 tau / (2 sc)
   const double tau_dp = 2 * 1e8 * 1e7 / ((1e8 + 1e7) * std::sqrt(3.0));
   const double shear_dp[3] = {0, 0, tau_dp};
-  EXPECT_NEAR(failure_ratio(dp, sbar, n, 0.0, shear_dp, mode), 1.0, 1e-14);
+  EXPECT_NEAR(failure_ratio(dp, sbar, n, 0.0, shear_dp), 1.0, 1e-14);
   // equal strengths: Drucker-Prager is Huber-Mises
   dp.compressive = dp.tensile = 1e8;
   const double mixed[3] = {0, 3e7, 2e7};
-  EXPECT_NEAR(failure_ratio(dp, sbar, n, 4e7, mixed, mode), failure_ratio(mises, sbar, n, 4e7, mixed, mode), 1e-14);
+  EXPECT_NEAR(failure_ratio(dp, sbar, n, 4e7, mixed), failure_ratio(mises, sbar, n, 4e7, mixed), 1e-14);
 
   FractureCriterion plain;
   plain.kind = FractureCriterion::NORMAL;
   plain.tensile = 2e7;
   plain.shear = 5e7;
-  EXPECT_NEAR(failure_ratio(plain, sbar, n, 1e7, mixed, mode), std::sqrt(13.0) * 1e7 / 5e7, 1e-14);
-  EXPECT_EQ(mode, SHEAR);
-  EXPECT_NEAR(failure_ratio(plain, sbar, n, 3e7, zero, mode), 1.5, 1e-14);
-  EXPECT_EQ(mode, TENSILE);
-  EXPECT_LT(failure_ratio(plain, sbar, n, -1e12, zero, mode), 1.0);    // compression never breaks it
-  EXPECT_EQ(failure_ratio(FractureCriterion{}, sbar, n, 1e12, shear, mode), 0.0);
+  EXPECT_NEAR(failure_ratio(plain, sbar, n, 1e7, mixed), std::sqrt(13.0) * 1e7 / 5e7, 1e-14);
+  EXPECT_EQ(break_mode(plain, 1e7, mixed), SHEAR);
+  EXPECT_NEAR(failure_ratio(plain, sbar, n, 3e7, zero), 1.5, 1e-14);
+  EXPECT_EQ(break_mode(plain, 3e7, zero), TENSILE);
+  EXPECT_LT(failure_ratio(plain, sbar, n, -1e12, zero), 1.0);    // compression never breaks it
+  EXPECT_EQ(failure_ratio(FractureCriterion{}, sbar, n, 1e12, shear), 0.0);
 }
 
 TEST(Friction, CoulombAndDieterichLaws)

@@ -50,23 +50,25 @@ struct FractureCriterion {
 };
 
 // How a bond failed, for crack pictures: TENSILE if the pair's normal stress was at least its
-// tangential stress (an opening crack), SHEAR otherwise.
+// tangential stress (an opening crack; for NORMAL, if the normal stress was nearer its strength),
+// SHEAR otherwise. Asked only of bonds that break.
 enum BreakMode { TENSILE = 1, SHEAR = 2 };
+
+inline int break_mode(const FractureCriterion &c, double sigma, const double *tau)
+{
+  const double tmag = std::sqrt(dot3(tau, tau));
+  if (c.kind == FractureCriterion::NORMAL) return sigma / c.tensile >= tmag / c.shear ? TENSILE : SHEAR;
+  return sigma >= tmag ? TENSILE : SHEAR;
+}
 
 // Equivalent stress over strength of one side of a pair (>= 1: the bond breaks). sbar: the
 // averaged stress of that side's element; n: pair normal; sigma, tau: the pair's stresses.
-// mode is set to the failure mode the values indicate.
 inline double failure_ratio(const FractureCriterion &c, const double *sbar, const double *n,
-                            double sigma, const double *tau, int &mode)
+                            double sigma, const double *tau)
 {
-  const double tmag = std::sqrt(dot3(tau, tau));
-  mode = sigma >= tmag ? TENSILE : SHEAR;
-  if (c.kind == FractureCriterion::NORMAL) {
-    const double rn = sigma / c.tensile, rt = tmag / c.shear;
-    mode = rn >= rt ? TENSILE : SHEAR;
-    return std::max(rn, rt);
-  }
   if (c.kind == FractureCriterion::NONE) return 0.0;
+  if (c.kind == FractureCriterion::NORMAL)
+    return std::max(sigma / c.tensile, std::sqrt(dot3(tau, tau)) / c.shear);
   double T[6];
   pair_frame_stress(sbar, n, sigma, tau, T);
   const double sint = stress_intensity(T);

@@ -61,33 +61,21 @@ inline void cross3(const double *a, const double *b, double *c)
   c[2] = a[0] * b[1] - a[1] * b[0];
 }
 
-// Rotation of v by a small rotation given by its Gibbs vector g (tan(angle/2) times the unit
-// axis): v' = v + f g x (v + g x v) with f = 2/(1 + g.g), here 2(1 - g.g), which keeps the map
-// a rotation to O(g^4) per step and costs no division.
-inline void rotate_gibbs(const double *g, double *v)
+// Turn v, a vector tangential to the pair axis a (of any length la), with the pair whose unit
+// axis is now b: by the smallest rotation taking a to b, which for v normal to a is
+// v - (b.v) (a/la + b) / (1 + a.b/la), exactly; then about b by the angle spin, through the
+// Gibbs vector s b (s = spin/2 for tan(spin/2), an angle error of spin^3/12): v + f (s b x v -
+// s^2 v) for v normal to b, with f = 2/(1 + s^2) taken as 2(1 - s^2), a rotation to O(s^4). Keeps a stored tangential
+// stress attached to a pair that turns as a rigid body (objectivity), and leaves v tangential to
+// b. Taking la and the unscaled a spares the force loop a division.
+inline void rotate_with_pair(const double *a, double la, const double *b, double spin, double *v)
 {
-  double gv[3], w[3], gw[3];
-  cross3(g, v, gv);
-  for (int k = 0; k < 3; k++) w[k] = v[k] + gv[k];
-  cross3(g, w, gw);
-  const double f = 2.0 * (1.0 - dot3(g, g));
-  for (int k = 0; k < 3; k++) v[k] += f * gw[k];
-}
-
-// Turn v with a pair whose unit axis went from a to b in one step: by the smallest rotation
-// taking a to b (Gibbs vector a x b / (1 + a.b)), then about b by the angle spin (Gibbs vector
-// tan(spin/2) b, taken as spin/2 b). Both are exact to third order in the step's angle. Keeps a
-// stored tangential stress attached to a pair that turns as a rigid body (objectivity), and
-// leaves v tangential to b.
-inline void rotate_with_pair(const double *a, const double *b, double spin, double *v)
-{
-  double g[3];
-  cross3(a, b, g);
-  const double c = 1.0 / (1.0 + dot3(a, b));
-  for (int k = 0; k < 3; k++) g[k] *= c;
-  rotate_gibbs(g, v);
-  for (int k = 0; k < 3; k++) g[k] = 0.5 * spin * b[k];
-  rotate_gibbs(g, v);
+  const double c = dot3(b, v) / (la + dot3(a, b));
+  for (int k = 0; k < 3; k++) v[k] -= c * (a[k] + la * b[k]);
+  const double s = 0.5 * spin, f = 2.0 * (1.0 - s * s);
+  double bv[3];
+  cross3(b, v, bv);
+  for (int k = 0; k < 3; k++) v[k] += f * (s * bv[k] - s * s * v[k]);
   // remove the round-off normal component
   const double vn = dot3(v, b);
   for (int k = 0; k < 3; k++) v[k] -= vn * b[k];

@@ -45,8 +45,9 @@ struct PairGeometry {
   {
     for (int k = 0; k < 3; k++) d[k] = x[j][k] - x[i][k];
     r = std::sqrt(dot3(d, d));
-    for (int k = 0; k < 3; k++) n[k] = d[k] / r;
-    qi = surface_distance(r, radius[i], radius[j]);
+    const double rinv = 1.0 / r;
+    for (int k = 0; k < 3; k++) n[k] = d[k] * rinv;
+    qi = surface_distance(r, rinv, radius[i], radius[j]);
   }
 };
 
@@ -543,6 +544,7 @@ void PairMCA::create_bonds()
       double *h = &allhistory[H_SIZE * jj];
       for (int k = 0; k < H_SIZE; k++) h[k] = 0.0;
       for (int k = 0; k < 3; k++) h[H_DOLD + k] = d[k];
+      h[H_ROLD] = r;
       h[H_AREA] = area;
       h[H_STATE] = BONDED;
       touch[jj] = 1;
@@ -793,12 +795,12 @@ void PairMCA::mean_stress_increments()
         if (h[H_STATE] == SEPARATED) continue;    // bonds and contacts carry the strain
         const int j = jlist[jj] & NEIGHMASK;
         const double d[3] = {x[j][0] - x[i][0], x[j][1] - x[i][1], x[j][2] - x[i][2]};
-        const double r = std::sqrt(dot3(d, d)), rinv = 1.0 / r;
-        const double dr = r - std::sqrt(dot3(&h[H_DOLD], &h[H_DOLD]));
+        const double rsq = dot3(d, d), dr = std::sqrt(rsq) - h[H_ROLD];
         // each side takes its share of dr as a spring of length q and p-wave modulus M in series
-        // with the other: q_i/r of dr for like materials, little for a stiff side
-        const double qi = surface_distance(r, rinv, radius[i], radius[j]);
-        const double ci = qi * type_pmod[type[j]], cj = (r - qi) * type_pmod[type[i]];
+        // with the other: q_i/r of dr for like materials, little for a stiff side. The shares are
+        // taken in units of 2 r q_i = r^2 + R_i^2 - R_j^2, which needs no 1/r.
+        const double qi2r = rsq + radius[i] * radius[i] - radius[j] * radius[j];
+        const double ci = qi2r * type_pmod[type[j]], cj = (2.0 * rsq - qi2r) * type_pmod[type[i]];
         const double w = h[H_AREA] * dr / (ci + cj);
         atom_work[i] += ci * w;
         if (newton_pair || j < nlocal) atom_work[j] += cj * w;
@@ -904,11 +906,11 @@ template <int STRESS, int TRIAL, int CONTACTS> void PairMCA::eval(int eflag)
         if (r >= r0) continue;
         // closes again: the normal stress grows from zero at the distance r0
         for (int k = 0; k < 3; k++) dold[k] = d[k] * r0 * rinv;
+        h[H_ROLD] = r0;
         h[H_STATE] = CONTACT;
         h[H_THETA] = pair_friction[type_index(itype, jtype)].initial_state();
       }
-      const double rold = std::sqrt(dot3(dold, dold)), roldinv = 1.0 / rold;
-      const double nold[3] = {dold[0] * roldinv, dold[1] * roldinv, dold[2] * roldinv};
+      const double rold = h[H_ROLD];
       const double qi = surface_distance(r, rinv, radius[i], radius[j]);
       const double qj = r - qi;
 
@@ -928,7 +930,7 @@ template <int STRESS, int TRIAL, int CONTACTS> void PairMCA::eval(int eflag)
       // stored tangential stress turns with the pair (rigid rotation adds no stress)
       double *tau = &h[H_TAU];
       double wsum[3] = {omega[i][0] + omega[j][0], omega[i][1] + omega[j][1], omega[i][2] + omega[j][2]};
-      rotate_with_pair(nold, n, 0.5 * dot3(wsum, n) * dt_turn, tau);
+      rotate_with_pair(dold, rold, n, 0.5 * dot3(wsum, n) * dt_turn, tau);
 
       const double S = h[H_AREA];
       const double sigma_old = h[H_SIGMA];
@@ -941,6 +943,7 @@ template <int STRESS, int TRIAL, int CONTACTS> void PairMCA::eval(int eflag)
         tau_mid[k] = 0.5 * (tau_mid[k] + tau[k]);
         dold[k] = d[k];
       }
+      h[H_ROLD] = r;
       const double sigma_trial = h[H_SIGMA];
       if (CONTACTS && h[H_STATE] == CONTACT) {
         if (!update_contact(i, j, h, r, kt)) continue;    // opened: no force
@@ -982,6 +985,7 @@ void PairMCA::start_contact(int i, int j, double *h, const double *d, double r)
   const double r0 = radius[i] + radius[j];
   for (int k = 0; k < H_SIZE; k++) h[k] = 0.0;
   for (int k = 0; k < 3; k++) h[H_DOLD + k] = d[k] * r0 / r;
+  h[H_ROLD] = r0;
   h[H_AREA] = std::min(volume[i] / (2.0 * radius[i]), volume[j] / (2.0 * radius[j]));
   h[H_STATE] = CONTACT;
   h[H_RZERO] = r0;
@@ -1062,12 +1066,11 @@ void PairMCA::break_bonds_and_apply_forces()
       if (h[H_STATE] == BONDED) {
         const FractureCriterion &ci = side_criterion[type_index(type[i], type[j])];
         const FractureCriterion &cj = side_criterion[type_index(type[j], type[i])];
-        int mode_i = 0, mode_j = 0;
-        const double fi = failure_ratio(ci, stress[i], n, h[H_SIGMA], &h[H_TAU], mode_i);
-        const double fj = failure_ratio(cj, stress[j], n, h[H_SIGMA], &h[H_TAU], mode_j);
+        const double fi = failure_ratio(ci, stress[i], n, h[H_SIGMA], &h[H_TAU]);
+        const double fj = failure_ratio(cj, stress[j], n, h[H_SIGMA], &h[H_TAU]);
         if (fi >= 1.0 || fj >= 1.0) {
-          if (fi >= fj) break_bond(i, j, h, n, qi, r, ci.kind, mode_i);
-          else break_bond(i, j, h, n, qi, r, cj.kind, mode_j);
+          const FractureCriterion &c = fi >= fj ? ci : cj;
+          break_bond(i, j, h, n, qi, r, c.kind, break_mode(c, h[H_SIGMA], &h[H_TAU]));
           if (h[H_STATE] == SEPARATED) continue;
         }
       }
@@ -1208,12 +1211,13 @@ void PairMCA::plastic_return()
 // (10): each bond and contact takes the smaller M of its elements, about that element's mean
 // stress; then the forces (unless the fracture pass applies them), and the averaged stress after
 // the correction, whose distance from the yield surface measures how far the Wilkins conditions
-// hold
+// hold. The owned sums of the trial pass are kept and only the corrected pairs add their change,
+// so pairs of two elastic elements cost nothing here unless the forces are applied.
 void PairMCA::apply_corrected_forces(bool forces)
 {
   double **x = atom->x;
   double *radius = atom->radius;
-  zero_stress_sums();
+  zero_stress_sums(atom->nlocal);
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
     int *touch = fix_history->firstflag[i];
@@ -1223,13 +1227,18 @@ void PairMCA::apply_corrected_forces(bool forces)
       if (!touch[jj] || h[H_STATE] == SEPARATED) continue;
       const int j = list->firstneigh[i][jj] & NEIGHMASK;
       const int k = return_scale[i] <= return_scale[j] ? i : j;
-      if (return_scale[k] < 1.0) {
-        correct_pair_stress(return_scale[k], return_alpha[k], return_mean[k], h[H_SIGMA], &h[H_TAU]);
-        if (h[H_STATE] == CONTACT) h[H_SIGMA] = std::min(h[H_SIGMA], 0.0);    // no tension
-      }
+      const bool corrected = return_scale[k] < 1.0;
+      if (!corrected && !forces) continue;
       const PairGeometry g(x, radius, i, j);
       const double *d = g.d, *n = g.n, r = g.r, qi = g.qi;
-      add_pair_stress(i, j, qi, r - qi, h[H_AREA], n, h[H_SIGMA], &h[H_TAU]);
+      if (corrected) {
+        double *tau = &h[H_TAU];
+        const double sigma_trial = h[H_SIGMA], tau_trial[3] = {tau[0], tau[1], tau[2]};
+        correct_pair_stress(return_scale[k], return_alpha[k], return_mean[k], h[H_SIGMA], tau);
+        if (h[H_STATE] == CONTACT) h[H_SIGMA] = std::min(h[H_SIGMA], 0.0);    // no tension
+        const double dtau[3] = {tau[0] - tau_trial[0], tau[1] - tau_trial[1], tau[2] - tau_trial[2]};
+        add_pair_stress(i, j, qi, r - qi, h[H_AREA], n, h[H_SIGMA] - sigma_trial, dtau);
+      }
       if (forces) apply_pair_force(i, j, qi, r - qi, h[H_AREA], n, d, h[H_SIGMA], &h[H_TAU]);
     }
   }
@@ -1254,21 +1263,27 @@ void PairMCA::apply_corrected_forces(bool forces)
    averaged stress (4): sums of q S sym(n (x) T) over the bonds of each element, divided by V
 ------------------------------------------------------------------------- */
 
-void PairMCA::zero_stress_sums()
+// from: the first atom index to zero (atom->nlocal: the ghosts only)
+void PairMCA::zero_stress_sums(int from)
 {
   const int nall = atom->nlocal + atom->nghost;
-  for (int i = 0; i < nall; i++)
+  for (int i = from; i < nall; i++)
     for (int k = 0; k < 6; k++) stress_sum[i][k] = 0.0;
 }
 
-void PairMCA::add_pair_stress(int i, int j, double qi, double qj, double S, const double *n,
-                              double sigma, const double *tau)
+// inlined into the pair loops: as a call, its small temporaries went through the stack with
+// stalled store forwarding, which cost more than the rest of the trial pass
+inline void PairMCA::add_pair_stress(int i, int j, double qi, double qj, double S, const double *n,
+                                     double sigma, const double *tau)
 {
   double t6[6];
   pair_stress_tensor(S, n, sigma, tau, t6);
-  for (int k = 0; k < 6; k++) stress_sum[i][k] += qi * t6[k];
-  if (force->newton_pair || j < atom->nlocal)
-    for (int k = 0; k < 6; k++) stress_sum[j][k] += qj * t6[k];
+  double *si = stress_sum[i];
+  for (int k = 0; k < 6; k++) si[k] += qi * t6[k];
+  if (force->newton_pair || j < atom->nlocal) {
+    double *sj = stress_sum[j];
+    for (int k = 0; k < 6; k++) sj[k] += qj * t6[k];
+  }
 }
 
 void PairMCA::reverse_stress_sums()

@@ -41,13 +41,13 @@ class PairMCA : public Pair {
   double memory_usage() override;
   void *extract(const char *, int &) override;
 
-  // per-pair history layout in FixNeighHistory: pair vector of the last step, normal and
-  // tangential stress, area, state, stored work (bonds) or elastic energy (contacts); for
-  // unbonded pairs the centre distance of zero normal stress, the Dieterich state and the time
-  // held under bond-forming conditions
+  // per-pair history layout in FixNeighHistory: pair vector of the last step and its length,
+  // normal and tangential stress, area, state, stored work (bonds) or elastic energy (contacts);
+  // for unbonded pairs the centre distance of zero normal stress, the Dieterich state and the
+  // time held under bond-forming conditions
   enum {
-    H_DOLD = 0, H_SIGMA = 3, H_TAU = 4, H_AREA = 7, H_STATE = 8, H_WORK = 9, H_RZERO = 10,
-    H_THETA = 11, H_CLOCK = 12, H_SIZE = 13
+    H_DOLD = 0, H_ROLD = 3, H_SIGMA = 4, H_TAU = 5, H_AREA = 8, H_STATE = 9, H_WORK = 10,
+    H_RZERO = 11, H_THETA = 12, H_CLOCK = 13, H_SIZE = 14
   };
   // pair states: a bond, an unbonded pair in contact, an unbonded pair apart
   enum { BONDED = 1, CONTACT = 2, SEPARATED = 3 };
@@ -160,7 +160,7 @@ class PairMCA : public Pair {
   void remember_means();
   void plastic_return();
   void apply_corrected_forces(bool forces);
-  void zero_stress_sums();
+  void zero_stress_sums(int from = 0);
   void add_pair_stress(int i, int j, double qi, double qj, double S, const double *n,
                        double sigma, const double *tau);
   void reverse_stress_sums();
