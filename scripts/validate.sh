@@ -2,16 +2,22 @@
 # Validation suite: problems with known answers at several resolutions, MCA side by side with
 # LAMMPS' granular (hertz/material + mindlin) and bonded-particle (bpm/rotational, bpm/spring with
 # volume/factor) models, each calibrated to the same target material. Error against run time:
-#   1. elastic moduli K, G, E, nu of a periodic block, regular fcc and random packings, nu = 0.3 and 0.45
+#   1. elastic moduli K, G, E, nu of a periodic block, regular fcc and random packings, nu = 0.3 and
+#      0.45; and of compacted polydisperse packings (MCA, examples/packing)
 #   2. P- and S-wave speeds (standing plane waves), and a pulse in a free thin bar (MCA, examples/wave_bar)
 #   3. cantilever tip deflection against Timoshenko beam theory
-#   4. stress concentration at a hole in a plate, 2d plane stress (Kirsch; MCA, examples/plate_hole)
+#   4. stress concentration at a hole in a plate, 2d plane stress (Kirsch; MCA: examples/plate_hole,
+#      the DEM models: validation/in.plate_hole)
 #   5. the same MCA scenes with the unit of length scaled by 1000 (d = 1 m instead of 1 mm)
+#   6. uniaxial-stress hardening curves, linear and Ludwik hardening, with unloading (MCA)
+#   7. thick-walled cylinder (scripts/validate-cylinder.sh) and 8. Brazilian disc
+#      (scripts/validate-brazilian.sh), whose own pages the report summarises
 # Writes doc/validation.md and doc/validation_*.png (validation/analyse.py); the logs go to
 # validation/runs/. Every run's CPU time (user + sys of mpirun and all ranks, /usr/bin/time) and
 # its wall time are recorded in validation/runs/times.txt.
-#   bash scripts/validate.sh                 (7-12 minutes on 2 cores shared with other jobs)
+#   bash scripts/validate.sh                 (about 45 minutes on 2 cores, 7 and 8 included)
 #   NP=1 bash scripts/validate.sh            (ranks per run, default 2)
+#   SKIP_OWN_PAGES=1 bash scripts/validate.sh  (without 7 and 8: their pages are kept as they are)
 #   ANALYSE_ONLY=1 bash scripts/validate.sh  (redo the report from the runs already there)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -36,6 +42,14 @@ run() {    # NAME DIR lammps-args... : one run, its log in $runs/NAME.log, its t
   rm -f "$runs/$name.time"
 }
 
+own_pages() {    # 7, 8: the studies with their own pages (ANALYSE_ONLY passes on to them)
+  [ -n "${SKIP_OWN_PAGES:-}" ] && return
+  echo "[validate] thick-walled cylinder (scripts/validate-cylinder.sh)" >&2
+  bash scripts/validate-cylinder.sh >/dev/null
+  echo "[validate] Brazilian disc (scripts/validate-brazilian.sh)" >&2
+  bash scripts/validate-brazilian.sh >/dev/null
+}
+
 start=$(date +%s)
 if [ -z "${ANALYSE_ONLY:-}" ]; then
   rm -rf "$runs"
@@ -48,6 +62,11 @@ if [ -z "${ANALYSE_ONLY:-}" ]; then
     for n in 3 5 7; do run "moduli_${m}_random_n${n}_nu0.3" validation -in in.moduli "${v[@]}" -var method $m -var packing random -var n $n -var nu 0.3; done
     run "moduli_${m}_fcc_n3_nu0.45" validation -in in.moduli "${v[@]}" -var method $m -var packing fcc -var n 3 -var nu 0.45
     run "moduli_${m}_random_n5_nu0.45" validation -in in.moduli "${v[@]}" -var method $m -var packing random -var n 5 -var nu 0.45
+  done
+  for N in 500 2000 8000; do
+    run "packing_N$N" examples/packing -in in.packing -var N $N -var out "$runs/packing_N$N.data"
+    run "poly_mca_N$N" examples/packing -in in.use_packing -var data "$runs/packing_N$N.data" \
+      -var scan "$runs/scan_N$N.txt" -var resid "$runs/resid_N$N.dump"
   done
   # 2. plane waves, and the pulse in a free bar (MCA)
   for m in $METHODS; do
@@ -64,6 +83,9 @@ if [ -z "${ANALYSE_ONLY:-}" ]; then
   # 4. plate with a hole (MCA)
   for a in 3 6 12; do
     run "plate_a$a" examples/plate_hole -in in.plate_hole -var a $a
+    for m in hertz bpmrot bpmspring; do
+      run "plate_${m}_a$a" "$runs" -in "$root/validation/in.plate_hole" "${v[@]}" -var method $m -var a $a
+    done
   done
   # 5. unit of length: the same MCA scenes with d = 1 m
   run cantilever_mca_m2_d1 validation -in in.cantilever "${v[@]}" -var method mca -var m 2 -var d 1
@@ -71,7 +93,17 @@ if [ -z "${ANALYSE_ONLY:-}" ]; then
   mv examples/plate_hole/plate_a3_d1.dump examples/plate_hole/plate_a3_d1.txt "$runs/"
   run wavebar_d1 examples/wave_bar -in in.wave_bar -var d 1 -var out bar_vx_d1.txt
   mv examples/wave_bar/bar_vx_d1.txt "$runs/wavebar_d1_vx.txt"
+  # 6. hardening curves
+  for mat in linear ludwik; do
+    run "hardening_${mat}_fcc_n3" validation -in in.hardening "${v[@]}" -var packing fcc -var n 3 -var mat $mat
+    for n in 3 5; do
+      run "hardening_${mat}_random_n$n" validation -in in.hardening "${v[@]}" -var packing random -var n $n -var mat $mat
+    done
+  done
+  own_pages
   echo "$(( $(date +%s) - start ))" >"$runs/elapsed.txt"
+else
+  own_pages
 fi
 (cd examples/wave_bar && /usr/bin/python3 plot.py >/dev/null)
 (cd examples/plate_hole && /usr/bin/python3 plot.py plate_a3.dump plate_a6.dump plate_a12.dump >/dev/null)

@@ -182,6 +182,40 @@ for nu0 in (0.3, 0.45):
     w("")
 
 
+# compacted polydisperse packings (MCA only): examples/packing, steel_s355 (E = 210 GPa, nu = 0.3)
+poly = []
+for name in sorted((t for t in times if t.startswith("poly_mca_N")), key=lambda s: int(s.split("N")[-1])):
+    N = int(name.split("N")[-1])
+    f = open(os.path.join(RUNS, f"scan_N{N}.txt")).read().split()
+    z, K, G = float(f[1]), float(f[7]), float(f[8])
+    pk = log_lines(f"packing_N{N}", "PACKING")
+    phi = float(re.search(r"solid fraction (\S+),", " ".join(pk[-1])).group(1)) if pk else float("nan")
+    K0p, G0p = 2.1e11 / (3 * 0.4), 2.1e11 / 2.6
+    Kabs, Gabs = K * K0p, G * G0p
+    Ep = 9 * Kabs * Gabs / (3 * Kabs + Gabs) / 2.1e11
+    nup = (3 * Kabs - 2 * Gabs) / (2 * (3 * Kabs + Gabs))
+    cpu, loop = cost(name)
+    mcpu, mloop = cost(f"packing_N{N}")
+    poly.append(dict(N=N, phi=phi, z=z, K=K, G=G, E=Ep, nu=nup, cpu=cpu, loop=loop, make=mcpu))
+if poly:
+    w("Compacted polydisperse packings (MCA only; `examples/packing`, doc/howto_packing.md): N spheres")
+    w("of diameters uniform in 0.7-1.3 mm inserted at random into a periodic cube and compacted")
+    w("without friction to a solid fraction near 0.65, read into atom_style mca and bonded with")
+    w("tolerance 0.5 (nearly all Laguerre faces); hydrostatic and simple shear strains of 1e-5, each")
+    w("relaxed with Cundall damping. Target steel_s355 of potentials/materials.mca (E = 210 GPa,")
+    w("nu = 0.3). The DEM models are not run on these packings: their calibrations (above) hold for")
+    w("the lattice's single bond length, and their documentation gives none for a polydisperse one.")
+    w("'making' is the CPU time of the compaction (LAMMPS granular), 'CPU' that of the bonding and")
+    w("the two loadings.")
+    w("")
+    w("| N | solid fraction | bonds per element | K/K0 | G/G0 | E/E0 | nu | making (CPU s) | CPU (s) | loop (s) |")
+    w("|---|---|---|---|---|---|---|---|---|---|")
+    for r in poly:
+        w(f"| {r['N']} | {r['phi']:.4f} | {r['z']:.2f} | {r['K']:.5f} | {r['G']:.5f} | {r['E']:.5f} | "
+          f"{r['nu']:.4f} | {r['make']:.1f} | {r['cpu']:.1f} | {r['loop']:.1f} |")
+    w("")
+
+
 def summary(m, nu0, packing):
     rs = [r for r in moduli if r["method"] == m and r["nu0"] == nu0 and r["packing"] == packing]
     return rs[-1] if rs else None
@@ -235,6 +269,11 @@ for m in METHODS:
             ax[0].plot([r["cpu"] for r in rs], [max(abs(r["E"] - 1), 1e-7) for r in rs], **kw)
             ax[1].plot([r["cpu"] for r in rs], [max(abs(r["nu"] - nu0), 1e-7) for r in rs], **kw,
                        label=f"{m}, {p}, target nu {nu0}")
+if poly:
+    kw = dict(marker="D", color=COLORS["mca"], ls="-.", ms=6)
+    ax[0].plot([r["cpu"] for r in poly], [max(abs(r["E"] - 1), 1e-7) for r in poly], **kw)
+    ax[1].plot([r["cpu"] for r in poly], [max(abs(r["nu"] - 0.3), 1e-7) for r in poly], **kw,
+               label="mca, compacted polydisperse, target nu 0.3")
 ax[0].set_ylabel("|E / E0 - 1|")
 ax[1].set_ylabel("|nu - nu0|")
 for a in ax:
@@ -428,56 +467,84 @@ w("")
 # ---- 4. Kirsch ------------------------------------------------------------------------------
 plate = load_module(os.path.join(ROOT, "examples", "plate_hole", "plot.py"), "plate_plot")
 kir = []
-for name in sorted((t for t in times if t.startswith("plate_a")), key=lambda s: (s.endswith("_d1"), int(re.findall(r"\d+", s)[0]))):
-    f = (os.path.join(RUNS, "plate_a3_d1.dump") if name.endswith("_d1") else
-         os.path.join(ROOT, "examples", "plate_hole", name + ".dump"))
+for name in sorted((t for t in times if t.startswith("plate_")), key=lambda s: (s.endswith("_d1"), int(re.findall(r"_a(\d+)", s)[0]))):
+    parts = name.split("_")
+    method = "mca" if parts[1].startswith("a") else parts[1]
+    if name.endswith("_d1"):
+        f = os.path.join(RUNS, "plate_a3_d1.dump")
+    elif method == "mca":
+        f = os.path.join(ROOT, "examples", "plate_hole", name + ".dump")
+    else:
+        f = os.path.join(RUNS, name + ".dump")
     r = plate.analyse(f)
     r["cpu"], r["loop"] = cost(name)
-    r["name"] = name
+    r["name"], r["method"] = name, method
     kir.append(r)
-w("## 4. Stress concentration at a hole (Kirsch), MCA only")
+kir_main = [r for r in kir if not r["name"].endswith("_d1")]
+w("## 4. Stress concentration at a hole (Kirsch)")
 w("")
-w("`examples/plate_hole`: 2d plane stress, square plate of width 16 a of hexagonally packed discs,")
-w("hole of radius a (a_eff: the radius of a hole of the deleted elements' area), uniform traction S")
-w("on both ends, started from the uniaxial-stress solution and relaxed for four periods of the")
-w("plate's first extensional mode with critical viscous damping. Reference: Heywood's finite-width")
-w("formula Kt = [2 + (1 - D/W)^3]/(1 - D/W) (3.05 at D/W = 1/8; Kirsch's 3 for W -> infinity). Kt")
-w("is sxx/S on the vertical axis extrapolated to the hole edge (parabola through the first three")
-w("element rows); the first row is also compared with the Kirsch field at its own height (scaled by")
-w("Kt/3). The granular and BPM models were not run on this problem (time).")
+w("`examples/plate_hole` (MCA) and `validation/in.plate_hole` (the same plate, loading and")
+w("relaxation for every method; `method_post.lmp` with `dim 2` for the DEM calibrations): 2d plane")
+w("stress, square plate of width 16 a of hexagonally packed discs (thickness d), hole of radius a")
+w("(a_eff: the radius of a hole of the deleted elements' area), uniform traction S on both ends")
+w("(10 MPa for MCA, 1 MPa for the DEM models, whose granular contacts stiffen with their overlap),")
+w("started from the uniaxial-stress solution and relaxed for four periods of the plate's first")
+w("extensional mode with critical viscous damping. The element stress is MCA's averaged stress, or")
+w("the per-atom virial (`compute stress/atom`) over the element's volume sqrt(3)/2 d^3 for the DEM")
+w("models. The granular plate uses the cohesive dmt model, as the cantilever does. Reference:")
+w("Heywood's finite-width formula Kt = [2 + (1 - D/W)^3]/(1 - D/W) (3.05 at D/W = 1/8; Kirsch's 3")
+w("for W -> infinity). Kt is sxx/S on the vertical axis extrapolated to the hole edge (parabola")
+w("through the first three element rows); the first row is also compared with the Kirsch field at")
+w("its own height (scaled by Kt/3). The 2d calibrations give the hexagonal layer the target's")
+w("plane-stress E and nu = 0.3 for bpm/rotational and bpm/spring; the granular layer has nu = 0.047")
+w("(kt/kn fixed by the grains' Poisson ratio), which changes Kirsch's answer little (the plane")
+w("solution does not depend on nu).")
 w("")
-w("| a / d | elements | D/W | Kt reference | Kt MCA (extrapolated) | error | first row: y/a | sxx/S | reference there | CPU (s) | loop (s) |")
-w("|---|---|---|---|---|---|---|---|---|---|---|")
-for r in kir:
-    if r["name"].endswith("_d1"):
-        continue
-    w(f"| {r['a']:g} | {r['elements']} | {2 * r['a_eff'] / r['width']:.4f} | {r['kt_ref']:.4f} | {r['kt']:.4f} | "
-      f"{100 * (r['kt'] / r['kt_ref'] - 1):+.1f}% | {r['first_y'] / r['a_eff']:.3f} | {r['first']:.4f} | "
-      f"{r['first_ref']:.4f} | {r['cpu']:.1f} | {r['loop']:.1f} |")
+w("| method | a / d | elements | D/W | Kt reference | Kt (extrapolated) | error | first row: y/a | sxx/S | reference there | CPU (s) | loop (s) |")
+w("|---|---|---|---|---|---|---|---|---|---|---|---|")
+for mth in METHODS:
+    for r in kir_main:
+        if r["method"] != mth:
+            continue
+        w(f"| {mth} | {r['a']:g} | {r['elements']} | {2 * r['a_eff'] / r['width']:.4f} | {r['kt_ref']:.4f} | {r['kt']:.4f} | "
+          f"{100 * (r['kt'] / r['kt_ref'] - 1):+.1f}% | {r['first_y'] / r['a_eff']:.3f} | {r['first']:.4f} | "
+          f"{r['first_ref']:.4f} | {r['cpu']:.1f} | {r['loop']:.1f} |")
 w("")
-w("The stress concentration is smeared over the first element rows: the first row carries much less")
-w("than the continuum there and the rows further out more (the net section still carries the load).")
-kerr = [abs(r["kt"] / r["kt_ref"] - 1) for r in kir if not r["name"].endswith("_d1")]
-w(f"The error {'falls' if all(b < a for a, b in zip(kerr, kerr[1:])) else 'does not fall steadily'} "
-  "with resolution. Free-surface elements are the weak point of the formalism")
-w("(doc/pair_style_mca.md)@UNIT_KIRSCH@.")
+w("The stress concentration is smeared over the first element rows by every method: the first row")
+w("carries much less than the continuum there and the rows further out more (the net section still")
+w("carries the load).")
+kerr = [abs(r["kt"] / r["kt_ref"] - 1) for r in kir_main if r["method"] == "mca"]
+w(f"MCA's error {'falls' if all(b < a for a, b in zip(kerr, kerr[1:])) else 'does not fall steadily'} "
+  "with resolution. Free-surface elements are the weak point of all the methods (for MCA:")
+w("doc/pair_style_mca.md)@UNIT_KIRSCH@.")
+best = {}
+for r in kir_main:
+    e = abs(r["kt"] / r["kt_ref"] - 1)
+    if r["a"] == max(q["a"] for q in kir_main):
+        best[r["method"]] = e
+if best:
+    w("At the finest plate (a = " + f"{max(q['a'] for q in kir_main):g} d) the errors are " +
+      ", ".join(f"{100 * best[m]:.1f}% ({m})" for m in METHODS if m in best) + ".")
 w("")
 fig, ax = plt.subplots(figsize=(6.5, 4.3))
-rs = [r for r in kir if not r["name"].endswith("_d1")]
-ax.plot([r["cpu"] for r in rs], [abs(r["kt"] / r["kt_ref"] - 1) for r in rs], "o-", color=COLORS["mca"],
-        label="mca, Kt extrapolated to the edge")
-ax.plot([r["cpu"] for r in rs], [abs(r["first"] / r["first_ref"] - 1) for r in rs], "s--",
-        color=COLORS["mca"], mfc="none", label="mca, first element row")
-for r in rs:
-    ax.annotate(f"a = {r['a']:g} d", (r["cpu"], abs(r["kt"] / r["kt_ref"] - 1)), fontsize=7,
-                textcoords="offset points", xytext=(3, 3))
+for mth in METHODS:
+    rs = [r for r in kir_main if r["method"] == mth]
+    if not rs:
+        continue
+    ax.plot([r["cpu"] for r in rs], [abs(r["kt"] / r["kt_ref"] - 1) for r in rs], "o-", color=COLORS[mth],
+            label=f"{mth}, Kt extrapolated to the edge")
+    ax.plot([r["cpu"] for r in rs], [abs(r["first"] / r["first_ref"] - 1) for r in rs], "s--",
+            color=COLORS[mth], mfc="none", label=f"{mth}, first element row")
+    for r in rs:
+        ax.annotate(f"{r['a']:g}", (r["cpu"], abs(r["kt"] / r["kt_ref"] - 1)), fontsize=7,
+                    textcoords="offset points", xytext=(3, 3))
 ax.set_xscale("log")
 ax.set_yscale("log")
 ax.set_xlabel("CPU time of the run (s)")
 ax.set_ylabel("relative error")
-ax.set_title("Plate with a hole, plane stress (Kirsch, finite width)", fontsize=10)
+ax.set_title("Plate with a hole, plane stress (Kirsch, finite width); labels: a / d", fontsize=10)
 ax.grid(alpha=0.3, which="both")
-ax.legend(fontsize=8)
+ax.legend(fontsize=7)
 plt.tight_layout()
 plt.savefig(os.path.join(DOC, "validation_kirsch.png"), dpi=110)
 plt.close()
@@ -523,10 +590,150 @@ if unit_diff > 1e-3:
 else:
     w(f"The results agree to {100 * unit_diff:.2g}% or better.")
 w("")
+# ---- 6. hardening curves ------------------------------------------------------------------
+HARD = {"linear": dict(s0=2.5e7, law=lambda p: 2.5e7 + 3.5e9 * p, text="sigma_y = 25 MPa + 3.5 GPa eps_p"),
+        "ludwik": dict(s0=2.5e7, law=lambda p: 2.5e7 + 2.0e8 * np.sqrt(max(p, 0.0)),
+                       text="sigma_y = 25 MPa + 200 MPa eps_p^0.5")}
+
+
+def uniaxial_reference(strains, law):
+    """1d elastic-plastic path with isotropic hardening (exact for any increment of a monotonic
+    segment): the uniaxial stress and plastic strain at each strain of the run"""
+    sig, ep, e_prev, out = 0.0, 0.0, 0.0, []
+    for e in strains:
+        trial = sig + E0 * (e - e_prev)
+        if abs(trial) > law(ep):
+            lo, hi = 0.0, abs(trial) / E0    # |trial| - E dp = law(ep + dp): bisection
+            for _ in range(100):
+                dp = 0.5 * (lo + hi)
+                if abs(trial) - E0 * dp > law(ep + dp):
+                    lo = dp
+                else:
+                    hi = dp
+            dp = 0.5 * (lo + hi)
+            sig = np.sign(trial) * (abs(trial) - E0 * dp)
+            ep += dp
+        else:
+            sig = trial
+        e_prev = e
+        out.append((sig, ep))
+    return np.array(out)
+
+
+hard = []
+for name in sorted(t for t in times if t.startswith("hardening_")):
+    _, mat, packing, n = name.split("_")
+    h = log_lines(name, "HARDENING")[0]
+    c = log_lines(name, "CURVE")
+    stage = [l[1] for l in c]
+    d = np.array([[float(v) for v in l[2:7]] for l in c])
+    eps, sxx, syy, szz, epl = d.T
+    ref = uniaxial_reference(eps, HARD[mat]["law"])
+    s0 = HARD[mat]["s0"]
+    plastic = epl > 1e-6
+    flowing = np.array([st != "unload" for st in stage]) & plastic
+    flowing[1:] &= np.diff(epl) > 0    # still flowing (not on the elastic reloading branch)
+    flowing[0] = False
+    seq = sxx - 0.5 * (syy + szz)
+    law_err = np.abs(seq[flowing] / np.array([HARD[mat]["law"](p) for p in epl[flowing]]) - 1)
+    curve_err = np.abs(seq - ref[:, 0]) / s0
+    cpu, loop = cost(name)
+    hard.append(dict(name=name, mat=mat, packing=packing, n=int(n[1:]), natoms=int(h[4]), eps=eps, sxx=sxx,
+                     ref=ref, seq=seq, epl=epl, law=law_err.max() if law_err.size else float("nan"),
+                     curve=curve_err.max(), lateral=np.abs(0.5 * (syy + szz)).max() / np.abs(sxx).max(),
+                     eplerr=abs(epl[-1] / ref[-1, 1] - 1), cpu=cpu, loop=loop))
+if hard:
+    w("## 6. Uniaxial-stress hardening curves (MCA)")
+    w("")
+    w("`validation/in.hardening`: periodic block of n x n x n fcc cells (regular, or displaced at random")
+    w("by up to 3% of d before bonding, as in section 1), von Mises plasticity with Wilkins' radial")
+    w("return, E = 70 GPa, nu = 0.3, yield at 25 MPa (strain 3.6e-4), linear hardening (" +
+      HARD["linear"]["text"] + ") or Ludwik's (" + HARD["ludwik"]["text"] + "). fix deform")
+    w("stretches x at 2.5/s (1e-7 per step, quasi-static: Cundall damping), `fix press/berendsen`")
+    w("holds the lateral stresses at zero; loaded to a true strain of 0.004, unloaded by 0.0005, reloaded")
+    w("to 0.0065. Stress from the box virial, plastic strain the mean of `compute mca/atom epl`.")
+    w("Reference: the exact 1d elastic-plastic path with the same strains (uniaxial stress,")
+    w("isotropic hardening). 'curve' is the largest deviation of the equivalent stress sxx - (syy + szz)/2")
+    w("(which the small lateral stresses the barostat leaves do not shift in plastic flow, and shift by")
+    w("0.4 of them in elastic states) from the reference over the whole path, in units of the initial")
+    w("yield stress; 'law' the largest relative deviation of the equivalent stress from the hardening")
+    w("law at the elements' mean plastic strain while they flow;")
+    w("'final eps_p' the plastic strain at the end against the reference; 'lateral' the largest lateral")
+    w("stress the barostat leaves, relative to the largest sxx.")
+    w("")
+    w("| hardening | packing | n | elements | curve | law | final eps_p | lateral | CPU (s) | loop (s) |")
+    w("|---|---|---|---|---|---|---|---|---|---|")
+    for r in hard:
+        w(f"| {r['mat']} | {r['packing']} | {r['n']} | {r['natoms']} | {100 * r['curve']:.2f}% | "
+          f"{100 * r['law']:.2f}% | {100 * r['eplerr']:+.2f}% | {100 * r['lateral']:.2f}% | {r['cpu']:.1f} | {r['loop']:.1f} |")
+    w("")
+    fig, ax = plt.subplots(1, 2, figsize=(11, 4.3))
+    for mat, col in (("linear", "C0"), ("ludwik", "C1")):
+        rs = [r for r in hard if r["mat"] == mat]
+        if not rs:
+            continue
+        ax[0].plot(rs[0]["eps"] * 1e3, rs[0]["ref"][:, 0] / 1e6, "-", color="k", lw=0.8)
+        for r, mk in zip(rs, ("o", "^", "s")):
+            ax[0].plot(r["eps"] * 1e3, r["seq"] / 1e6, mk, color=col, ms=3, mfc="none",
+                       label=f"{mat}, {r['packing']} n = {r['n']}")
+            ax[1].plot(r["cpu"], max(r["curve"], 1e-6), mk, color=col, ms=7, mfc="none",
+                       label=f"{mat}, {r['packing']} n = {r['n']}")
+    ax[0].set_xlabel("true strain (1e-3)")
+    ax[0].set_ylabel("sxx - (syy + szz)/2 (MPa)")
+    ax[0].set_title("uniaxial stress: MCA (markers) and the exact path (lines)", fontsize=9)
+    ax[0].legend(fontsize=7)
+    ax[1].set_xscale("log")
+    ax[1].set_yscale("log")
+    ax[1].set_xlabel("CPU time of the run (s)")
+    ax[1].set_ylabel("max |equivalent stress - reference| / initial yield")
+    ax[1].legend(fontsize=7)
+    for a in ax:
+        a.grid(alpha=0.3, which="both")
+    plt.tight_layout()
+    plt.savefig(os.path.join(DOC, "validation_hardening.png"), dpi=110)
+    plt.close()
+    worst = max(r["curve"] for r in hard)
+    w(f"The hardening curves follow the exact path within {100 * worst:.2f}% of the yield stress on")
+    w("both packings, through unloading (elastic, with the input E) and reloading (elastic up to the")
+    w("hardened yield stress, flow from there).")
+    w("")
+    w("![hardening curves](validation_hardening.png)")
+    w("")
+
+
+# ---- 7, 8. the studies with their own pages --------------------------------------------------
+def first_table(path):
+    if not os.path.exists(path):
+        return []
+    lines, rows = open(path).read().splitlines(), []
+    for l in lines:
+        if l.startswith("|"):
+            rows.append(l)
+        elif rows:
+            break
+    return rows
+
+
+for title, page, what in (("7. Thick-walled cylinder (elastic-perfectly plastic)", "validation_cylinder.md",
+                           "`bash scripts/validate-cylinder.sh`: plane strain, internal pressure, against Hill's solution"),
+                          ("8. Brazilian disc (fracture)", "validation_brazilian.md",
+                           "`bash scripts/validate-brazilian.sh`: Drucker-Prager bonds, flattened disc between rigid platens")):
+    rows = first_table(os.path.join(DOC, page))
+    if not rows:
+        continue
+    w(f"## {title}")
+    w("")
+    w(f"{what} (MCA only; run by this suite unless SKIP_OWN_PAGES is set). Its first table, from")
+    w(f"[{page}]({page}), which has the method, the reference and the other tables:")
+    w("")
+    out.extend(rows)
+    w("")
+
 w("## Not done")
 w("")
-w("- Kirsch problem with the granular and BPM models (MCA only).")
-w("- A compacted polydisperse packing; the random packing is fcc with random displacements.")
+w("- The DEM models on the compacted polydisperse packings (no documented calibration for them).")
+w("- The elastic-plastic and fracture problems with the DEM models (they have no plasticity, and")
+w("  their fracture criteria are not those of the references).")
 w("- Calibrations other than the documented/affine ones (e.g. fitting kn to the [100] modulus of")
 w("  the lattice, or to a measured random-packing modulus).")
 
@@ -561,10 +768,20 @@ for m in METHODS:
     if rs:
         row[m] = f"{100 * (rs[-1]['w'] / rs[-1]['wT'] - 1):+.1f}% at {2 * rs[-1]['m'] + 1} planes ({rs[-1]['cpu']:.0f} s)"
 summ.append("| cantilever tip deflection | " + cell(row) + " |")
-rs = [r for r in kir if not r["name"].endswith("_d1")]
-if rs:
-    summ.append(f"| Kirsch Kt, a = {rs[-1]['a']:g} d | {100 * (rs[-1]['kt'] / rs[-1]['kt_ref'] - 1):+.1f}% "
-                f"({rs[-1]['cpu']:.0f} s) | - | - | - |")
+row = {}
+for m in METHODS:
+    rs = [r for r in kir_main if r["method"] == m]
+    if rs:
+        row[m] = f"{100 * (rs[-1]['kt'] / rs[-1]['kt_ref'] - 1):+.1f}% at a = {rs[-1]['a']:g} d ({rs[-1]['cpu']:.0f} s)"
+summ.append("| Kirsch Kt | " + cell(row) + " |")
+if poly:
+    r = poly[-1]
+    summ.append(f"| moduli, compacted polydisperse packing N = {r['N']} | K {100 * (r['K'] - 1):+.2f}%, "
+                f"G {100 * (r['G'] - 1):+.2f}%, nu {r['nu']:.3f} ({r['cpu']:.0f} s) | - | - | - |")
+if hard:
+    r = max(hard, key=lambda q: q["curve"])
+    summ.append(f"| uniaxial hardening curves, largest deviation / yield stress | {100 * r['curve']:.2f}% "
+                f"({r['mat']}, {r['packing']} n = {r['n']}) | - | - | - |")
 if bar_rows:
     summ.append(f"| pulse in a free bar, speed / sqrt(E/rho) | {bar_rows[0][1] / bar.c0:.4f} ({bar_rows[0][3]:.0f} s) | - | - | - |")
 summ += ["", "MCA is exact for homogeneous deformation and waves (no free surface) on regular and random",
