@@ -2,8 +2,9 @@
 # Speed benchmark: the same periodic fcc packing (4 n^3 elements, 12 neighbours each) run with
 # pair_style mca (elastic; elastic-plastic while yielding; elastic-plastic with fracture, contacts
 # and welding), pair_style gran/hooke/history, pair_style granular hertz/material,
-# bond_style bpm/rotational and pair_style peri/lps, on 1 and 2 MPI ranks; fastest of REPEATS
-# interleaved runs each, and memory per element. Writes doc/benchmarks.md.
+# bond_style bpm/rotational and pair_style peri/lps, on 1 and 2 MPI ranks, and as two serial runs
+# at once (the machine's bound for 2 ranks); fastest of REPEATS interleaved runs each, memory per
+# element, and the targets checked. Writes doc/benchmarks.md.
 #   bash scripts/benchmark.sh            (n = 20: 32000 elements, 200 steps)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -39,8 +40,12 @@ memory_mb() {    # style n -> LAMMPS' per-rank memory estimate at setup (1 rank,
   echo "Memory is the slope of LAMMPS' memory estimate between 4 x 12^3 and 4 x $N^3 elements (1 rank):"
   echo "what each further element costs, neighbor lists and per-pair history included."
   echo
-  echo "| style | ranks | loop time (s) | element-steps/s | vs gran/hooke/history, same ranks | speed-up 1 -> 2 ranks | bytes/element | time split |"
-  echo "|---|---|---|---|---|---|---|---|"
+  echo "The column 'bound' is 2 T1 / T(2 x 1), T(2 x 1) being the loop time of two independent 1-rank runs"
+  echo "made at the same time: the speed-up that 2 ranks could reach on this machine if their"
+  echo "parallel algorithm cost nothing, since they share its memory bandwidth and caches."
+  echo
+  echo "| style | ranks | loop time (s) | element-steps/s | vs gran/hooke/history, same ranks | speed-up 1 -> 2 ranks | bound | bytes/element | time split |"
+  echo "|---|---|---|---|---|---|---|---|---|"
 } >"$out"
 
 # Repetitions are interleaved over all styles and rank counts, so that a slow spell of a shared
@@ -56,6 +61,14 @@ for rep in $(seq "$REPEATS"); do
       fi
       echo "[mca-bench] run $rep: $style on $ranks rank(s): $t s" >&2
     done
+    # two independent serial runs at once: what the machine allows 2 ranks at best (shared
+    # memory bandwidth and caches), whatever the parallel algorithm
+    a=$(mktemp); b=$(mktemp)
+    run_once "$style" 1 >"$a" & run_once "$style" 1 >"$b" & wait
+    t=$(awk -F'|' 'NR == 1 {t = $1} NR == 2 && $1 > t {t = $1} END {print t}' "$a" "$b")
+    rm -f "$a" "$b"
+    if [ -z "${T[${style}c]:-}" ] || awk "BEGIN {exit !($t < ${T[${style}c]})}"; then T[${style}c]=$t; fi
+    echo "[mca-bench] run $rep: $style, two serial runs at once: $t s" >&2
   done
 done
 name() {
@@ -76,26 +89,54 @@ for style in $STYLES; do
   for ranks in 1 2; do
     t=${T[$style$ranks]}
     awk -v n="$natoms" -v s="$STEPS" -v t="$t" -v g="${T[gran$ranks]}" -v t1="${T[${style}1]}" \
-        -v name="$(name $style)" -v ranks="$ranks" -v timesplit="${S[$style$ranks]}" -v bytes="$bytes" 'BEGIN {
-      printf "| %s | %d | %.3f | %.3g | %.2f | %s | %s | %s |\n", name, ranks, t, n*s/t, g/t,
-             (ranks == 2 ? sprintf("%.2f", t1/t) : "-"), (ranks == 1 ? bytes : "-"), timesplit }' >>"$out"
+        -v tc="${T[${style}c]}" -v name="$(name $style)" -v ranks="$ranks" -v timesplit="${S[$style$ranks]}" \
+        -v bytes="$bytes" 'BEGIN {
+      printf "| %s | %d | %.3f | %.3g | %.2f | %s | %s | %s | %s |\n", name, ranks, t, n*s/t, g/t,
+             (ranks == 2 ? sprintf("%.2f", t1/t) : "-"), (ranks == 2 ? sprintf("%.2f", 2*t1/tc) : "-"),
+             (ranks == 1 ? bytes : "-"), timesplit }' >>"$out"
   done
 done
+# the issue's targets, checked on the numbers above
+awk -v n="$natoms" -v s="$STEPS" \
+    -v m1="${T[mca1]}" -v m2="${T[mca2]}" -v p1="${T[mcaplastic1]}" -v p2="${T[mcaplastic2]}" \
+    -v f1="${T[mcafracture1]}" -v f2="${T[mcafracture2]}" -v g1="${T[gran1]}" -v b1="${T[bpm1]}" \
+    -v b2="${T[bpm2]}" -v mc="${T[mcac]}" -v pc="${T[mcaplasticc]}" -v fc="${T[mcafracturec]}" 'function verdict(ok) { return ok ? "met" : "NOT met" }
+  BEGIN {
+    printf "\nTargets, from the numbers above:\n\n"
+    printf "- MCA elastic at least 0.5x gran/hooke/history per element-step (1 rank): %.2fx, %s.\n", g1/m1, verdict(g1/m1 >= 0.5)
+    slow1 = f1 > p1 ? f1 : p1; slow1 = slow1 > m1 ? slow1 : m1
+    slow2 = f2 > p2 ? f2 : p2; slow2 = slow2 > m2 ? slow2 : m2
+    printf "- Every MCA variant faster than bpm/rotational: the slowest is %.2fx as fast on 1 rank and %.2fx on 2, %s.\n", b1/slow1, b2/slow2, verdict(b1/slow1 > 1 && b2/slow2 > 1)
+    e1 = m1/(2*m2); e2 = p1/(2*p2); e3 = f1/(2*f2)
+    printf "- Parallel efficiency at least 90%% on 2 ranks: elastic %.0f%%, elastic-plastic %.0f%%, with fracture %.0f%%, %s.\n", 100*e1, 100*e2, 100*e3, verdict(e1 >= 0.9 && e2 >= 0.9 && e3 >= 0.9)
+    printf "  Against what two serial runs at once reach on this machine (column bound): %.0f%%, %.0f%%, %.0f%%.\n", 100*mc/(2*m2), 100*pc/(2*p2), 100*fc/(2*f2)
+  }' >>"$out"
 cat >>"$out" <<'TEXT'
 
-Targets of the elastic core: MCA at least 0.5x the element-step rate of gran/hooke/history on
-one core, and at least 1.8x faster on 2 ranks than on 1. This machine is shared: single runs
-vary by up to 20%, which is why the runs are interleaved and the fastest of each is kept.
-MCA does more per pair than a Hookean contact: two passes over the bonds (the mean-stress
-increment of the step first, then the stresses, eqs. 6-8), a 2x2 split per direction, the
-rotation of the stored tangential stress, and two extra communications per step. Purely elastic
-runs skip the averaged stress (eq. 4) in the force loop and do no plasticity work (compile-time
-specialisation); the averaged stress is evaluated when `compute mca/atom` asks for it. The
-elastic-plastic row has every element yielding: trial pass, radial return (eq. 9), pair
-consistency and force pass (eq. 10), one more communication. The fracture row adds the check of
-every bond on both sides (eqs. 11-12, one more pass and one communication of the averaged
-stress), contact detection of unbonded pairs, Coulomb friction and welding; its strength is set
-so that most bonds break and weld again during the run (the counts are in the thermo output).
+This machine is a virtual one with 2 cores whose speed changes from run to run (up to 20% for
+one run, and the two cores need not be equally fast at a given moment), which is why the runs are
+interleaved and the fastest of each is kept; the 1 -> 2 rank speed-ups are the most sensitive to
+it. `Pair` includes the waiting of the faster rank at the pair style's own communications.
+
+What MCA does per step (where the time goes: doc/profile.md, `bash scripts/profile.sh`):
+- Elastic: two passes over the bonds, because eq. 6 needs the mean-stress increment of both
+  elements of a pair in the same step: first the strain trace of each element (one square root
+  and one division per bond), a reverse and a forward communication of one value per element;
+  then the stresses (the 2x2 splits of eqs. 7-8, the stored tangential stress turned with the
+  pair), forces and torques. The averaged stress (eq. 4) is not formed in the loop: it is
+  evaluated when `compute mca/atom` asks for it.
+- Elastic-plastic (every element yielding in this scene): the second pass forms the trial
+  averaged stresses; the radial return (eq. 9) per element; one forward communication; a third
+  pass corrects the pairs of yielding elements (eq. 10) and applies the forces. Pairs of two
+  elastic elements cost nothing in the third pass beyond their forces.
+- With fracture, contacts and welding: the corrected averaged stresses go to the ghosts, and a
+  fourth pass checks every bond on both sides (eqs. 11-12) before its forces are applied; broken
+  bonds are contacts with Coulomb friction and may weld again. The strength is set so that most
+  bonds break and weld again during the run (the counts are in the thermo output).
+- A purely elastic scene compiles none of the plastic, fracture or contact code into its loop
+  (template parameters of the force loop), and contact detection of unbonded pairs runs only in
+  scenes that can have contacts.
+
 Comparable packings: gran/hooke/history, hertz/material and bpm/rotational see the same 12
 neighbours per element; peri/lps gets a horizon of 1.05 d, so its family is the same 12
 (peridynamics is normally run with some 3 lattice spacings, i.e. many more).

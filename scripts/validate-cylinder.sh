@@ -24,16 +24,18 @@ done
   echo "Produced by \`bash scripts/validate-cylinder.sh\` (examples/thick_cylinder). Plane strain,"
   echo "E = 200 GPa, nu = 0.3, von Mises yield 100 MPa without hardening, outer radius b = 2a, hexagonally"
   echo "packed discs of diameter d, internal pressure raised to 75 MPa in 40 steps, each relaxed"
-  echo "over 200 a/d time steps with Cundall damping. Reference: Hill's solution, first yield at"
-  echo "k (1 - a^2/b^2), front at c"
-  echo "when p = k (1 - c^2/b^2 + 2 ln(c/a)), k = yield/sqrt(3) (exact for the von Mises cylinder when"
+  echo "over 200 a/d time steps with viscous damping critical for the ring's breathing mode (on the"
+  echo "first level the energy is static to 5 digits by then at a = 5 d and 10 d). Reference: Hill's"
+  echo "solution, first yield at k (1 - a^2/b^2), front at c when p = k (1 - c^2/b^2 + 2 ln(c/a)),"
+  echo "k = yield/sqrt(3) (exact for the von Mises cylinder when"
   echo "szz is the mean of the in-plane stresses in the plastic zone). How first yield and the"
   echo "front are read from the elements: examples/thick_cylinder/analyse.py. Yielding in the ring is"
   echo "patchy (the hexagonal packing is not radially symmetric), so the front is the radius of the"
   echo "annulus the yielded elements would fill; elements inside it that have not yielded make it lag,"
   echo "and p(c) comes out high. The elements of the inner surface lack their inner bonds; the error of"
   echo "the first yield (read from the single most stressed element) scatters with the surface"
-  echo "geometry. Both errors fall with resolution; a = 40 d and beyond are left for the validation suite."
+  echo "geometry: it does not fall steadily with resolution. The error of p(c) falls from a = 10 d to"
+  echo "20 d; a = 40 d (some 17 000 elements, about 8 times the run time of a = 20 d) was not run."
   echo
   /usr/bin/python3 analyse.py
   echo

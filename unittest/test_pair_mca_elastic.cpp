@@ -368,6 +368,13 @@ TEST(PairMCAInput, BadInputIsAClearError)
     EXPECT_LAMMPS_ERROR(L, "run 0", "Pair style mca requires atom style mca");
   }
   {
+    Lammps L;    // a duplicated element
+    scene(L);
+    L.cmds({"create_atoms 1 single 0 0 0 units box", "set type 1 diameter " + num(ELEMENT_D),
+            "pair_style mca", "pair_coeff * * " + lib + " steel_like soft", "timestep 1e-9"});
+    EXPECT_LAMMPS_ERROR(L, "run 0", "elements (1 and 33|33 and 1) are at the same position");
+  }
+  {
     Lammps L;    // a skin too small to see the pairs that should bond
     scene(L);
     L.cmds({"neighbor 1e-7 bin", "pair_style mca", "pair_coeff * * " + lib + " steel_like soft",

@@ -188,8 +188,8 @@ for name in sorted((t for t in times if t.startswith("poly_mca_N")), key=lambda 
     N = int(name.split("N")[-1])
     f = open(os.path.join(RUNS, f"scan_N{N}.txt")).read().split()
     z, K, G = float(f[1]), float(f[7]), float(f[8])
-    pk = log_lines(f"packing_N{N}", "PACKING")
-    phi = float(re.search(r"solid fraction (\S+),", " ".join(pk[-1])).group(1)) if pk else float("nan")
+    pk = [" ".join(l) for l in log_lines(f"packing_N{N}", "PACKING") if l[1] == str(N)]
+    phi = float(re.search(r"solid fraction (\S+),", pk[-1]).group(1)) if pk else float("nan")
     K0p, G0p = 2.1e11 / (3 * 0.4), 2.1e11 / 2.6
     Kabs, Gabs = K * K0p, G * G0p
     Ep = 9 * Kabs * Gabs / (3 * Kabs + Gabs) / 2.1e11

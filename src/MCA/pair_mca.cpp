@@ -606,6 +606,7 @@ void PairMCA::compute_cells()
       if (!type_bondable[type[i]][type[j]]) continue;
       double d[3] = {x[j][0] - x[i][0], x[j][1] - x[i][1], x[j][2] - x[i][2]};
       const double r = std::sqrt(dot3(d, d));
+      if (r < COINCIDENT * radius[i]) coincident_error(i, j);
       if (r - radius[i] - radius[j] > tolerance * 2.0 * std::min(radius[i], radius[j])) continue;
       rel.insert(rel.end(), {d[0], d[1], d[2], radius[j], (double) tag[j]});
     }
@@ -890,6 +891,7 @@ template <int STRESS, int TRIAL, int CONTACTS> void PairMCA::eval(int eflag)
         const double d0[3] = {x[j][0] - x[i][0], x[j][1] - x[i][1], x[j][2] - x[i][2]};
         const double rsq = dot3(d0, d0), rsum = radius[i] + radius[j];
         if (rsq >= rsum * rsum) continue;
+        if (rsq < COINCIDENT * COINCIDENT * radius[i] * radius[i]) coincident_error(i, j);
         start_contact(i, j, h, d0, std::sqrt(rsq));
         touch[jj] = 1;
       }
@@ -971,6 +973,16 @@ template <int STRESS, int TRIAL, int CONTACTS> void PairMCA::eval(int eflag)
     reverse_stress_sums();
     finish_averaged_stress(coupling == LAGGED && !TRIAL);
   }
+}
+
+// two elements at (nearly) the same position have no pair direction: a duplicated atom in the
+// input, or a run that has blown up
+void PairMCA::coincident_error(int i, int j) const
+{
+  const double *xi = atom->x[i];
+  error->one(FLERR, "Pair style mca: elements {} and {} are at the same position ({:.8g} {:.8g} {:.8g}); "
+             "delete one of them (delete_atoms overlap) or reduce the time step",
+             atom->tag[i], atom->tag[j], xi[0], xi[1], xi[2]);
 }
 
 /* ----------------------------------------------------------------------

@@ -150,6 +150,9 @@ class PairMCA : public Pair {
   double face_area_of(int, tagint) const;
   void mean_stress_increments();
   template <int STRESS, int TRIAL, int CONTACTS> void eval(int eflag);
+  // centre distance, relative to the radius, below which two elements count as coincident
+  static constexpr double COINCIDENT = 1e-6;
+  void coincident_error(int i, int j) const;
   void start_contact(int i, int j, double *h, const double *d, double r);
   bool update_contact(int i, int j, double *h, double r, double kn);
   double slip(double *h, double kn, const MCA::FrictionLaw &friction);

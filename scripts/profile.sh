@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# Where the time of the benchmark scene goes: perf's sampled share of each function (1 rank, the
+# whole run, setup included) for the pair_style mca variants of bench/in.bench. Installs perf from
+# Debian if it is missing; perf needs kernel.perf_event_paranoid <= 2 (the default) to sample its
+# own processes. Writes doc/profile.md.
+#   bash scripts/profile.sh                 (STYLES="mca mcaplastic mcafracture", N=20, STEPS=400)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/build.sh >/dev/null
+if ! command -v perf >/dev/null; then
+  apt-get install -y -qq linux-perf >/dev/null
+fi
+STYLES=${STYLES:-mca mcaplastic mcafracture}
+N=${N:-20}; STEPS=${STEPS:-400}
+settings=$(bash scripts/lammps.sh | tail -n 1)
+eval "export $settings"
+out=doc/profile.md
+data=$(mktemp -d)
+{
+  echo "# Profile of the pair loop"
+  echo
+  echo "Produced by \`bash scripts/profile.sh\`: \`perf record\` of \`bench/in.bench\` (periodic fcc,"
+  echo "$((4 * N * N * N)) elements, $STEPS steps, 1 rank), the share of the samples of each function"
+  echo "above 1% (setup included: cell construction and the first bonding are the voro++ and"
+  echo "compute_cells rows). The inlined physics (mca_physics.h, mca_fracture.h, mca_plasticity.h)"
+  echo "counts in the pair-loop function that calls it."
+} >"$out"
+for style in $STYLES; do
+  (cd bench && LAMMPS_PLUGIN_PATH=../build perf record -q -o "$data/$style.data" "$LAMMPS_BUILD/lmp" \
+     -in in.bench -var style "$style" -var n "$N" -var steps "$STEPS" -log none -echo none >/dev/null 2>&1)
+  {
+    echo
+    echo "## $style"
+    echo
+    echo "| share | function |"
+    echo "|---|---|"
+    perf report -i "$data/$style.data" --no-children --sort symbol --stdio 2>/dev/null |
+      awk '/^ +[0-9.]+%/ { p = $1; sub("%", "", p); if (p + 0 < 1.0) exit;
+             $1 = ""; $2 = ""; sub(/^ +/, ""); printf "| %s%% | `%s` |\n", p, $0 }'
+  } >>"$out"
+done
+rm -rf "$data"
+cat "$out"
