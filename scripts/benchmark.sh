@@ -2,9 +2,8 @@
 # Speed benchmark: the same periodic fcc packing (4 n^3 elements, 12 neighbours each) run with
 # pair_style mca (elastic; elastic-plastic while yielding; elastic-plastic with fracture, contacts
 # and welding), pair_style gran/hooke/history, pair_style granular hertz/material,
-# bond_style bpm/rotational and pair_style peri/lps, on 1 and 2 MPI ranks, and as two serial runs
-# at once (the machine's bound for 2 ranks); fastest of REPEATS interleaved runs each, memory per
-# element, and the targets checked. Writes doc/benchmarks.md.
+# bond_style bpm/rotational and pair_style peri/lps, on 1 and 2 MPI ranks; fastest of REPEATS
+# interleaved runs each, memory per element, and the targets checked. Writes doc/benchmarks.md.
 #   bash scripts/benchmark.sh            (n = 20: 32000 elements, 200 steps)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -40,12 +39,8 @@ memory_mb() {    # style n -> LAMMPS' per-rank memory estimate at setup (1 rank,
   echo "Memory is the slope of LAMMPS' memory estimate between 4 x 12^3 and 4 x $N^3 elements (1 rank):"
   echo "what each further element costs, neighbor lists and per-pair history included."
   echo
-  echo "The column 'bound' is 2 T1 / T(2 x 1), T(2 x 1) being the loop time of two independent 1-rank runs"
-  echo "made at the same time: the speed-up that 2 ranks could reach on this machine if their"
-  echo "parallel algorithm cost nothing, since they share its memory bandwidth and caches."
-  echo
-  echo "| style | ranks | loop time (s) | element-steps/s | vs gran/hooke/history, same ranks | speed-up 1 -> 2 ranks | bound | bytes/element | time split |"
-  echo "|---|---|---|---|---|---|---|---|---|"
+  echo "| style | ranks | loop time (s) | element-steps/s | vs gran/hooke/history, same ranks | speed-up 1 -> 2 ranks | bytes/element | time split |"
+  echo "|---|---|---|---|---|---|---|---|"
 } >"$out"
 
 # Repetitions are interleaved over all styles and rank counts, so that a slow spell of a shared
@@ -61,14 +56,6 @@ for rep in $(seq "$REPEATS"); do
       fi
       echo "[mca-bench] run $rep: $style on $ranks rank(s): $t s" >&2
     done
-    # two independent serial runs at once: what the machine allows 2 ranks at best (shared
-    # memory bandwidth and caches), whatever the parallel algorithm
-    a=$(mktemp); b=$(mktemp)
-    run_once "$style" 1 >"$a" & run_once "$style" 1 >"$b" & wait
-    t=$(awk -F'|' 'NR == 1 {t = $1} NR == 2 && $1 > t {t = $1} END {print t}' "$a" "$b")
-    rm -f "$a" "$b"
-    if [ -z "${T[${style}c]:-}" ] || awk "BEGIN {exit !($t < ${T[${style}c]})}"; then T[${style}c]=$t; fi
-    echo "[mca-bench] run $rep: $style, two serial runs at once: $t s" >&2
   done
 done
 name() {
@@ -89,18 +76,16 @@ for style in $STYLES; do
   for ranks in 1 2; do
     t=${T[$style$ranks]}
     awk -v n="$natoms" -v s="$STEPS" -v t="$t" -v g="${T[gran$ranks]}" -v t1="${T[${style}1]}" \
-        -v tc="${T[${style}c]}" -v name="$(name $style)" -v ranks="$ranks" -v timesplit="${S[$style$ranks]}" \
-        -v bytes="$bytes" 'BEGIN {
-      printf "| %s | %d | %.3f | %.3g | %.2f | %s | %s | %s | %s |\n", name, ranks, t, n*s/t, g/t,
-             (ranks == 2 ? sprintf("%.2f", t1/t) : "-"), (ranks == 2 ? sprintf("%.2f", 2*t1/tc) : "-"),
-             (ranks == 1 ? bytes : "-"), timesplit }' >>"$out"
+        -v name="$(name $style)" -v ranks="$ranks" -v timesplit="${S[$style$ranks]}" -v bytes="$bytes" 'BEGIN {
+      printf "| %s | %d | %.3f | %.3g | %.2f | %s | %s | %s |\n", name, ranks, t, n*s/t, g/t,
+             (ranks == 2 ? sprintf("%.2f", t1/t) : "-"), (ranks == 1 ? bytes : "-"), timesplit }' >>"$out"
   done
 done
 # the issue's targets, checked on the numbers above
 awk -v n="$natoms" -v s="$STEPS" \
     -v m1="${T[mca1]}" -v m2="${T[mca2]}" -v p1="${T[mcaplastic1]}" -v p2="${T[mcaplastic2]}" \
     -v f1="${T[mcafracture1]}" -v f2="${T[mcafracture2]}" -v g1="${T[gran1]}" -v b1="${T[bpm1]}" \
-    -v b2="${T[bpm2]}" -v mc="${T[mcac]}" -v pc="${T[mcaplasticc]}" -v fc="${T[mcafracturec]}" 'function verdict(ok) { return ok ? "met" : "NOT met" }
+    -v b2="${T[bpm2]}" 'function verdict(ok) { return ok ? "met" : "NOT met" }
   BEGIN {
     printf "\nTargets, from the numbers above:\n\n"
     printf "- MCA elastic at least 0.5x gran/hooke/history per element-step (1 rank): %.2fx, %s.\n", g1/m1, verdict(g1/m1 >= 0.5)
@@ -109,14 +94,14 @@ awk -v n="$natoms" -v s="$STEPS" \
     printf "- Every MCA variant faster than bpm/rotational: the slowest is %.2fx as fast on 1 rank and %.2fx on 2, %s.\n", b1/slow1, b2/slow2, verdict(b1/slow1 > 1 && b2/slow2 > 1)
     e1 = m1/(2*m2); e2 = p1/(2*p2); e3 = f1/(2*f2)
     printf "- Parallel efficiency at least 90%% on 2 ranks: elastic %.0f%%, elastic-plastic %.0f%%, with fracture %.0f%%, %s.\n", 100*e1, 100*e2, 100*e3, verdict(e1 >= 0.9 && e2 >= 0.9 && e3 >= 0.9)
-    printf "  Against what two serial runs at once reach on this machine (column bound): %.0f%%, %.0f%%, %.0f%%.\n", 100*mc/(2*m2), 100*pc/(2*p2), 100*fc/(2*f2)
   }' >>"$out"
 cat >>"$out" <<'TEXT'
 
 This machine is a virtual one with 2 cores whose speed changes from run to run (up to 20% for
 one run, and the two cores need not be equally fast at a given moment), which is why the runs are
 interleaved and the fastest of each is kept; the 1 -> 2 rank speed-ups are the most sensitive to
-it. `Pair` includes the waiting of the faster rank at the pair style's own communications.
+it. `Pair` includes the waiting of the faster rank at the pair style's own communications. A
+speed-up above 2 comes from the caches: each rank's half of the bond history fits better.
 
 What MCA does per step (where the time goes: doc/profile.md, `bash scripts/profile.sh`):
 - Elastic: two passes over the bonds, because eq. 6 needs the mean-stress increment of both

@@ -35,9 +35,27 @@ for style in $STYLES; do
     echo "| share | function |"
     echo "|---|---|"
     perf report -i "$data/$style.data" --no-children --sort symbol --stdio 2>/dev/null |
-      awk '/^ +[0-9.]+%/ { p = $1; sub("%", "", p); if (p + 0 < 1.0) exit;
-             $1 = ""; $2 = ""; sub(/^ +/, ""); printf "| %s%% | `%s` |\n", p, $0 }'
+      awk '/^ +[0-9.]+%/ { p = $1; sub("%", "", p); if (p + 0 < 1.0) next;
+             $1 = ""; $2 = ""; sub(/^ +/, ""); sub(/[ -]+$/, ""); printf "| %s%% | `%s` |\n", p, $0 }'
   } >>"$out"
 done
 rm -rf "$data"
+cat >>"$out" <<'TEXT'
+
+What the first profile of this kind showed, and what changed (the speeds are in doc/benchmarks.md):
+- In the fracture scene the stress sums of the trial pass (`add_pair_stress`) took 23% of the
+  samples as a function of their own: as a call, their small temporaries went through the stack
+  and the loads stalled on store forwarding. Inlined, they are part of the trial pass.
+- The elastic pass took two square roots and four divisions per bond: the length of the pair at
+  the last step is now kept in the bond history (one double per bond), the stored tangential
+  stress is turned by the exact smallest rotation, which needs no unit vector of the last step,
+  and the strain trace takes its shares in units that need no 1/r.
+- The bond criteria computed the tangential stress magnitude for the failure mode of every bond;
+  the mode is now asked only of the bonds that break.
+- The plastic correction (eq. 10) rebuilt the averaged stress from all pairs; it now adds the
+  change of the corrected pairs to the trial sums.
+- `-fno-math-errno`: the square roots need no error branch.
+The two passes of the elastic step and the four of the fracture step remain: each needs a sum
+over the neighbours' bonds that the pass before completes (doc/benchmarks.md).
+TEXT
 cat "$out"

@@ -106,8 +106,8 @@ total_cpu = sum(v[0] for v in times.values())
 w(f"The whole suite took {elapsed} s of wall time ({len(times)} runs on {ranks} MPI ranks each, "
   f"{total_cpu:.0f} CPU seconds in all).")
 w("")
-w("**Run time.** The machine (2 cores) was shared with other jobs while the suite ran, so wall")
-w("times are inflated by an amount that changes from run to run. Each run's cost is therefore")
+w("**Run time.** The machine (2 cores) can be shared with other jobs while the suite runs, which")
+w("inflates wall times by an amount that changes from run to run. Each run's cost is therefore")
 w("given as its CPU time: user + system seconds of `mpirun` and all its ranks (`/usr/bin/time`),")
 w("which on an idle machine equals the number of ranks times the wall time. LAMMPS' own loop time")
 w("(wall, summed over the run commands of the run) is given too. Runs use")
@@ -782,6 +782,20 @@ if hard:
     r = max(hard, key=lambda q: q["curve"])
     summ.append(f"| uniaxial hardening curves, largest deviation / yield stress | {100 * r['curve']:.2f}% "
                 f"({r['mat']}, {r['packing']} n = {r['n']}) | - | - | - |")
+def cells(row):
+    return [c.strip() for c in row.strip("|").split("|")]
+
+
+cyl = first_table(os.path.join(DOC, "validation_cylinder.md"))
+if len(cyl) > 2:
+    c = cells(cyl[-1])
+    summ.append(f"| thick-walled cylinder, a = {c[0]} d: first yield, pressure at the plastic front | "
+                f"{c[3]}, {c[4]} ({c[2]} s wall) | - | - | - |")
+bra = first_table(os.path.join(DOC, "validation_brazilian.md"))
+if len(bra) > 2:
+    parts = [f"{cells(r)[7]} at {cells(r)[0]} across" for r in bra[2:]]
+    summ.append("| Brazilian disc (flattened), sigma_t against the criterion's prediction | " + ", ".join(parts) +
+                " | - | - | - |")
 if bar_rows:
     summ.append(f"| pulse in a free bar, speed / sqrt(E/rho) | {bar_rows[0][1] / bar.c0:.4f} ({bar_rows[0][3]:.0f} s) | - | - | - |")
 summ += ["", "MCA is exact for homogeneous deformation and waves (no free surface) on regular and random",

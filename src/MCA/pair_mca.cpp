@@ -76,7 +76,7 @@ PairMCA::PairMCA(LAMMPS *lmp) :
     stress_sum(nullptr), face_count(nullptr), face_tag(nullptr), face_area(nullptr),
     commflag(COMM_DMEAN), return_scale(nullptr), return_mean(nullptr), return_alpha(nullptr),
     trial_intensity(nullptr),
-    yield_violation(nullptr), any_plastic(0), yield_violation_max(0.0)
+    yield_violation(nullptr), any_plastic(0)
 {
   if (lmp->citeme) lmp->citeme->add(cite_mca);
   single_enable = 0;
@@ -1257,18 +1257,15 @@ void PairMCA::apply_corrected_forces(bool forces)
   reverse_stress_sums();
   finish_averaged_stress(false);
   double **stress = avec->stress;
-  double worst = 0.0;
   for (int i = 0; i < atom->nlocal; i++) {
     yield_violation[i] = 0.0;
     if (return_scale[i] >= 1.0) continue;
     const Material &m = library.materials[type_material[atom->type[i]]];
     const double sy = m.plasticity.yield_stress(avec->epl[i]);
     yield_violation[i] = (stress_intensity(stress[i]) - sy) / sy;
-    worst = std::max(worst, std::fabs(yield_violation[i]));
   }
   if (coupling == LAGGED && forces)
     for (int i = 0; i < atom->nlocal; i++) avec->dmean[i] = mean_stress(stress[i]) - previous_mean[i];
-  MPI_Allreduce(&worst, &yield_violation_max, 1, MPI_DOUBLE, MPI_MAX, world);
 }
 
 /* ----------------------------------------------------------------------
@@ -1505,6 +1502,5 @@ void *PairMCA::extract(const char *name, int &dim)
 {
   dim = 0;
   if (strcmp(name, "dt_critical") == 0) return (void *) &dt_critical;
-  if (strcmp(name, "yield_violation_max") == 0) return (void *) &yield_violation_max;
   return nullptr;
 }

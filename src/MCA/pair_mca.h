@@ -41,12 +41,13 @@ class PairMCA : public Pair {
   double memory_usage() override;
   void *extract(const char *, int &) override;
 
-  // per-pair history layout in FixNeighHistory: pair vector of the last step and its length,
-  // normal and tangential stress, area, state, stored work (bonds) or elastic energy (contacts);
-  // for unbonded pairs the centre distance of zero normal stress, the Dieterich state and the
-  // time held under bond-forming conditions
+  // per-pair history layout in FixNeighHistory: state, area, length and vector of the pair at
+  // the last step, normal and tangential stress, stored work (bonds) or elastic energy
+  // (contacts); for unbonded pairs the centre distance of zero normal stress, the Dieterich state
+  // and the time held under bond-forming conditions. The strain-trace pass reads only the first
+  // three, which sit together in memory.
   enum {
-    H_DOLD = 0, H_ROLD = 3, H_SIGMA = 4, H_TAU = 5, H_AREA = 8, H_STATE = 9, H_WORK = 10,
+    H_STATE = 0, H_AREA = 1, H_ROLD = 2, H_DOLD = 3, H_SIGMA = 6, H_TAU = 7, H_WORK = 10,
     H_RZERO = 11, H_THETA = 12, H_CLOCK = 13, H_SIZE = 14
   };
   // pair states: a bond, an unbonded pair in contact, an unbonded pair apart
@@ -136,7 +137,6 @@ class PairMCA : public Pair {
   // distance of the corrected averaged stress from the yield surface
   double *return_scale, *return_mean, *return_alpha, *trial_intensity, *yield_violation;
   int any_plastic;
-  double yield_violation_max;    // largest |violation| of the last step, over all ranks
   std::vector<double> previous_mean;
 
   void allocate();
