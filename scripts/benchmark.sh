@@ -4,11 +4,11 @@
 # and welding), pair_style gran/hooke/history, pair_style granular hertz/material,
 # bond_style bpm/rotational and pair_style peri/lps, on 1 and 2 MPI ranks; fastest of REPEATS
 # interleaved runs each, memory per element, and the targets checked. Writes doc/benchmarks.md.
-#   bash scripts/benchmark.sh            (n = 20: 32000 elements, 200 steps)
+#   bash scripts/benchmark.sh            (n = 20: 32000 elements, 200 steps; about 13 minutes)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh >/dev/null
-N=${N:-20}; STEPS=${STEPS:-200}; REPEATS=${REPEATS:-5}
+N=${N:-20}; STEPS=${STEPS:-200}; REPEATS=${REPEATS:-9}
 out=doc/benchmarks.md
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 natoms=$((4 * N * N * N))
@@ -85,7 +85,7 @@ done
 awk -v n="$natoms" -v s="$STEPS" \
     -v m1="${T[mca1]}" -v m2="${T[mca2]}" -v p1="${T[mcaplastic1]}" -v p2="${T[mcaplastic2]}" \
     -v f1="${T[mcafracture1]}" -v f2="${T[mcafracture2]}" -v g1="${T[gran1]}" -v b1="${T[bpm1]}" \
-    -v b2="${T[bpm2]}" 'function verdict(ok) { return ok ? "met" : "NOT met" }
+    -v b2="${T[bpm2]}" -v g2="${T[gran2]}" 'function verdict(ok) { return ok ? "met" : "NOT met" }
   BEGIN {
     printf "\nTargets, from the numbers above:\n\n"
     printf "- MCA elastic at least 0.5x gran/hooke/history per element-step (1 rank): %.2fx, %s.\n", g1/m1, verdict(g1/m1 >= 0.5)
@@ -94,6 +94,9 @@ awk -v n="$natoms" -v s="$STEPS" \
     printf "- Every MCA variant faster than bpm/rotational: the slowest is %.2fx as fast on 1 rank and %.2fx on 2, %s.\n", b1/slow1, b2/slow2, verdict(b1/slow1 > 1 && b2/slow2 > 1)
     e1 = m1/(2*m2); e2 = p1/(2*p2); e3 = f1/(2*f2)
     printf "- Parallel efficiency at least 90%% on 2 ranks: elastic %.0f%%, elastic-plastic %.0f%%, with fracture %.0f%%, %s.\n", 100*e1, 100*e2, 100*e3, verdict(e1 >= 0.9 && e2 >= 0.9 && e3 >= 0.9)
+    eg = g1/(2*g2)
+    printf "  In the same runs gran/hooke/history, whose parallel overhead is one exchange of forces, reached %.0f%%;\n", 100*eg
+    printf "  relative to it (which takes out the machine'"'"'s own loss when both cores work): %.0f%%, %.0f%%, %.0f%%.\n", 100*e1/eg, 100*e2/eg, 100*e3/eg
   }' >>"$out"
 cat >>"$out" <<'TEXT'
 
