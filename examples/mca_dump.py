@@ -14,3 +14,15 @@ def read_dump_local(path, ncol):
             k += n
         k += 1
     return np.array(rows).reshape(-1, ncol)
+
+
+def load_dump(name):
+    """first snapshot of a dump custom file, as a dict of columns (and its time step)"""
+    with open(name) as f:
+        lines = f.readlines()
+    n = int(lines[3])
+    cols = lines[8].split()[2:]
+    data = np.loadtxt(lines[9:9 + n], ndmin=2)
+    out = {c: data[:, k] for k, c in enumerate(cols)}
+    out["step"] = int(lines[1])
+    return out

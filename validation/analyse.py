@@ -28,6 +28,27 @@ def load_module(path, name):
     return mod
 
 
+def loglog(ax, xlabel, ylabel, title=None):
+    """the error-against-run-time axes of the report"""
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    if title:
+        ax.set_title(title, fontsize=10)
+    ax.grid(alpha=0.3, which="both")
+
+
+def save_figure(png, alt=None):
+    """writes the figure to DOC/png and, given alt, its image line into the report"""
+    plt.tight_layout()
+    plt.savefig(os.path.join(DOC, png), dpi=110)
+    plt.close()
+    if alt:
+        w(f"![{alt}]({png})")
+        w("")
+
+
 def targets(nu):
     return E0 / (3 * (1 - 2 * nu)), E0 / (2 * (1 + nu))
 
@@ -274,21 +295,12 @@ if poly:
     ax[0].plot([r["cpu"] for r in poly], [max(abs(r["E"] - 1), 1e-7) for r in poly], **kw)
     ax[1].plot([r["cpu"] for r in poly], [max(abs(r["nu"] - 0.3), 1e-7) for r in poly], **kw,
                label="mca, compacted polydisperse, target nu 0.3")
-ax[0].set_ylabel("|E / E0 - 1|")
-ax[1].set_ylabel("|nu - nu0|")
-for a in ax:
-    a.set_xscale("log")
-    a.set_yscale("log")
-    a.set_xlabel("CPU time of the run (s, 3 loadings)")
-    a.grid(alpha=0.3, which="both")
+loglog(ax[0], "CPU time of the run (s, 3 loadings)", "|E / E0 - 1|")
+loglog(ax[1], "CPU time of the run (s, 3 loadings)", "|nu - nu0|")
 ax[1].legend(fontsize=6, ncol=2)
 fig.suptitle("Elastic moduli of a periodic block: error against run time (sizes n = 3, 5, 7 cells)",
              fontsize=10)
-plt.tight_layout()
-plt.savefig(os.path.join(DOC, "validation_moduli.png"), dpi=110)
-plt.close()
-w("![moduli: error against CPU time](validation_moduli.png)")
-w("")
+save_figure("validation_moduli.png", "moduli: error against CPU time")
 
 # ---- 2. waves -------------------------------------------------------------------------------
 def waves(name):
@@ -357,18 +369,9 @@ for m in METHODS:
             label=f"{m} P")
     ax.plot([r["cpu"] for r in rs], [max(abs(r["S"] - 1), 1e-6) for r in rs], "s--", color=COLORS[m],
             mfc="none", label=f"{m} S")
-ax.set_xscale("log")
-ax.set_yscale("log")
-ax.set_xlabel("CPU time of the run (s, P and S)")
-ax.set_ylabel("|c / c_target - 1|")
-ax.set_title("Plane-wave speeds, wavelength 11-90 d", fontsize=10)
-ax.grid(alpha=0.3, which="both")
+loglog(ax, "CPU time of the run (s, P and S)", "|c / c_target - 1|", "Plane-wave speeds, wavelength 11-90 d")
 ax.legend(fontsize=7, ncol=2)
-plt.tight_layout()
-plt.savefig(os.path.join(DOC, "validation_waves.png"), dpi=110)
-plt.close()
-w("![wave speeds: error against CPU time](validation_waves.png)")
-w("")
+save_figure("validation_waves.png", "wave speeds: error against CPU time")
 
 bar = load_module(os.path.join(ROOT, "examples", "wave_bar", "plot.py"), "wave_bar_plot")
 bar_rows = []
@@ -451,18 +454,10 @@ for mth in METHODS:
     for r in rs:
         ax.annotate(f"{2 * r['m'] + 1}", (r["cpu"], abs(r["w"] / r["wT"] - 1)), fontsize=7,
                     textcoords="offset points", xytext=(3, 3))
-ax.set_xscale("log")
-ax.set_yscale("log")
-ax.set_xlabel("CPU time of the run (s)")
-ax.set_ylabel("|tip deflection / Timoshenko - 1|")
-ax.set_title("Cantilever (labels: atomic planes through the thickness)", fontsize=10)
-ax.grid(alpha=0.3, which="both")
+loglog(ax, "CPU time of the run (s)", "|tip deflection / Timoshenko - 1|",
+       "Cantilever (labels: atomic planes through the thickness)")
 ax.legend(fontsize=8)
-plt.tight_layout()
-plt.savefig(os.path.join(DOC, "validation_cantilever.png"), dpi=110)
-plt.close()
-w("![cantilever: error against CPU time](validation_cantilever.png)")
-w("")
+save_figure("validation_cantilever.png", "cantilever: error against CPU time")
 
 # ---- 4. Kirsch ------------------------------------------------------------------------------
 plate = load_module(os.path.join(ROOT, "examples", "plate_hole", "plot.py"), "plate_plot")
@@ -538,18 +533,10 @@ for mth in METHODS:
     for r in rs:
         ax.annotate(f"{r['a']:g}", (r["cpu"], abs(r["kt"] / r["kt_ref"] - 1)), fontsize=7,
                     textcoords="offset points", xytext=(3, 3))
-ax.set_xscale("log")
-ax.set_yscale("log")
-ax.set_xlabel("CPU time of the run (s)")
-ax.set_ylabel("relative error")
-ax.set_title("Plate with a hole, plane stress (Kirsch, finite width); labels: a / d", fontsize=10)
-ax.grid(alpha=0.3, which="both")
+loglog(ax, "CPU time of the run (s)", "relative error",
+       "Plate with a hole, plane stress (Kirsch, finite width); labels: a / d")
 ax.legend(fontsize=7)
-plt.tight_layout()
-plt.savefig(os.path.join(DOC, "validation_kirsch.png"), dpi=110)
-plt.close()
-w("![Kirsch: error against CPU time](validation_kirsch.png)")
-w("")
+save_figure("validation_kirsch.png", "Kirsch: error against CPU time")
 w("![stress around the hole](../examples/plate_hole/plate_hole.png)")
 w("")
 
@@ -682,16 +669,10 @@ if hard:
     ax[0].set_ylabel("sxx - (syy + szz)/2 (MPa)")
     ax[0].set_title("uniaxial stress: MCA (markers) and the exact path (lines)", fontsize=9)
     ax[0].legend(fontsize=7)
-    ax[1].set_xscale("log")
-    ax[1].set_yscale("log")
-    ax[1].set_xlabel("CPU time of the run (s)")
-    ax[1].set_ylabel("max |equivalent stress - reference| / initial yield")
+    ax[0].grid(alpha=0.3, which="both")
+    loglog(ax[1], "CPU time of the run (s)", "max |equivalent stress - reference| / initial yield")
     ax[1].legend(fontsize=7)
-    for a in ax:
-        a.grid(alpha=0.3, which="both")
-    plt.tight_layout()
-    plt.savefig(os.path.join(DOC, "validation_hardening.png"), dpi=110)
-    plt.close()
+    save_figure("validation_hardening.png")
     worst = max(r["curve"] for r in hard)
     w(f"The hardening curves follow the exact path within {100 * worst:.2f}% of the yield stress on")
     w("both packings, through unloading (elastic, with the input E) and reloading (elastic up to the")

@@ -6,6 +6,8 @@ are rebuilt from initial.dump with the rule pair_style mca used (gap below 1% of
 projectile-plate interface, which is bonded no), minus the broken ones of broken.dump.
 Writes impact.png."""
 import glob
+import os
+import sys
 import numpy as np
 from scipy.spatial import cKDTree
 from scipy.sparse import coo_matrix
@@ -13,19 +15,10 @@ from scipy.sparse.csgraph import connected_components
 import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from mca_dump import load_dump  # noqa: E402
 
 proj_type = 4
-
-
-def load_dump(name):
-    with open(name) as f:
-        lines = f.readlines()
-    n = int(lines[3])
-    cols = lines[8].split()[2:]
-    data = np.loadtxt(lines[9:9 + n], ndmin=2)
-    out = {c: data[:, k] for k, c in enumerate(cols)}
-    out["step"] = int(lines[1])
-    return out
 
 
 def broken_bonds(name):

@@ -4,26 +4,18 @@ against the Hertz solution for a rigid cylinder on an elastic half-space in plan
 a = sqrt(4 P R / (pi E*)), p0 = 2 P / (pi a), E* = E / (1 - nu^2), while the plate is elastic;
 the contact pressure profile of the elastic snapshot; the plastic strain under the indenter at
 the largest load, and the surface profile after unloading. Writes indentation.png."""
+import os
+import sys
 import numpy as np
 import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from mca_dump import load_dump  # noqa: E402
 
 E, nu, Y = 1.138e11, 0.342, 8.80e8            # ti6al4v (indentation.mca)
 d, R = 1e-4, 200 * 1e-4                        # element diameter, indenter radius (in.indentation)
 Es = E / (1 - nu**2)
-
-
-def load_dump(name):
-    """first snapshot of a dump custom file, as a dict of columns (and its time step)"""
-    with open(name) as f:
-        lines = f.readlines()
-    n = int(lines[3])
-    cols = lines[8].split()[2:]
-    data = np.loadtxt(lines[9:9 + n], ndmin=2)
-    out = {c: data[:, k] for k, c in enumerate(cols)}
-    out["step"] = int(lines[1])
-    return out
 
 
 c = np.loadtxt("curve.txt")
