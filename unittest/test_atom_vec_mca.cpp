@@ -80,10 +80,12 @@ std::map<long, std::vector<double>> snapshot(Lammps &L)
   return gather_by_tag(L.lmp(), pack_fields(L.lmp(), L.lmp()->atom->nlocal), NCOLS);
 }
 
-// columns of the state derived from bonds, which data files do not carry
+// columns of the state derived from bonds, which data files do not carry, and the cell volume:
+// a data file without pair records (no "MCA Pairs" section) makes its elements new ones (volume
+// 0), which bond afresh
 bool derived_column(int c)
 {
-  return (c >= 11 && c <= 17) || c == 20;
+  return (c >= 11 && c <= 17) || c == 19 || c == 20;
 }
 
 void expect_bitwise_equal(const std::map<long, std::vector<double>> &a,

@@ -9,6 +9,7 @@
 
 #include "atom.h"
 #include "error.h"
+#include "fix_mca_pairs.h"
 #include "memory.h"
 
 #include <algorithm>
@@ -98,6 +99,10 @@ void AtomVecMCA::process_args(int narg, char **arg)
 {
   if (narg > 0) error->all(FLERR, "Illegal atom_style mca command: it takes no arguments");
   setup_fields();
+  // the pair records name their partners by atom ID
+  if (atom->map_style == Atom::MAP_NONE) atom->map_style = Atom::MAP_YES;
+  // read_data must find the fix of the pair records, to read them from a data file
+  FixMCAPairs::instance(lmp);
 }
 
 void AtomVecMCA::grow_pointers()

@@ -21,7 +21,7 @@ namespace LAMMPS_NS {
 // Finite-size elements (spheres or discs) carrying the many-body state of the MCA formalism:
 // the averaged element stress, its mean-stress increment, accumulated plastic strain, cell
 // volume, damage and (2d plane strain) out-of-plane stress. The per-bond state lives in the
-// bond fix of pair style mca (NEIGH_HISTORY/MCA).
+// records of fix MCA/PAIRS (fix_mca_pairs.h).
 class AtomVecMCA : public AtomVec {
  public:
   AtomVecMCA(class LAMMPS *);

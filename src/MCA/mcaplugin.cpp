@@ -11,8 +11,9 @@
 #include "atom_vec_mca.h"
 #include "compute_mca_atom.h"
 #include "compute_mca_bonds.h"
-#include "fix_neigh_history_mca.h"
+#include "fix_mca_pairs.h"
 #include "lammps.h"
+#include "modify.h"
 #include "pair_mca.h"
 #include "version.h"
 
@@ -35,9 +36,9 @@ static Compute *compute_mca_bonds_creator(LAMMPS *lmp, int argc, char **argv)
   return new ComputeMCABonds(lmp, argc, argv);
 }
 
-static Fix *fix_neigh_history_mca_creator(LAMMPS *lmp, int argc, char **argv)
+static Fix *fix_mca_pairs_creator(LAMMPS *lmp, int argc, char **argv)
 {
-  return new FixNeighHistoryMCA(lmp, argc, argv);
+  return new FixMCAPairs(lmp, argc, argv);
 }
 
 static AtomVec *atom_vec_mca_creator(LAMMPS *lmp)
@@ -61,9 +62,9 @@ extern "C" void lammpsplugin_init(void *lmpptr, void *handle, void *regfunc)
   (*register_plugin)(&plugin, lmp);
 
   plugin.style = "fix";
-  plugin.name = "NEIGH_HISTORY/MCA";
-  plugin.info = "bond state of pair style mca (internal)";
-  plugin.creator.v2 = (lammpsplugin_factory2 *) &fix_neigh_history_mca_creator;
+  plugin.name = "MCA/PAIRS";
+  plugin.info = "persistent pair records of pair style mca (internal)";
+  plugin.creator.v2 = (lammpsplugin_factory2 *) &fix_mca_pairs_creator;
   (*register_plugin)(&plugin, lmp);
 
   plugin.style = "compute";
@@ -81,6 +82,9 @@ extern "C" void lammpsplugin_init(void *lmpptr, void *handle, void *regfunc)
   // styles. Atom::avec_map is the factory table atom_style looks names up in, and it is public,
   // so the atom style is entered there directly, once per LAMMPS instance that loads us.
   (*lmp->atom->avec_map)["mca"] = &atom_vec_mca_creator;
+  // The atom style makes the fix of the pair records; LAMMPS registers a plugin's styles only
+  // with the first of several LAMMPS instances alive at once, so it is entered here too.
+  (*lmp->modify->fix_map)["MCA/PAIRS"] = (Modify::FixCreator) &fix_mca_pairs_creator;
 
   // LAMMPS unloads plugins before it deletes Atom, whose AtomVecMCA has its code in this
   // library: pin the library in memory so that it is never unmapped under a live object.

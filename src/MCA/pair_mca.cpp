@@ -14,8 +14,7 @@
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
-#include "fix_dummy.h"
-#include "fix_neigh_history_mca.h"
+#include "fix_mca_pairs.h"
 #include "fix_store_local.h"
 #include "force.h"
 #include "memory.h"
@@ -49,18 +48,15 @@ static const char cite_mca[] =
     " year = 2013, volume = 24, pages = {26--59},\n"
     " doi = {10.3221/IGF-ESIS.24.04}\n}\n\n";
 
-static constexpr const char *HISTORY_FIX_ID = "NEIGH_HISTORY_MCA";
-static constexpr const char *DUMMY_FIX_ID = "NEIGH_HISTORY_MCA_DUMMY";
-
 /* ---------------------------------------------------------------------- */
 
 PairMCA::PairMCA(LAMMPS *lmp) :
     Pair(lmp), type_G(nullptr), type_K(nullptr), type_a(nullptr), type_rho(nullptr),
     type_pmod(nullptr), type_Kmean(nullptr), type_lambda_zz(nullptr), type_bondable(nullptr),
-    any_fracture(0), any_contact(0), any_plastic(0), type_stride(0), maxrad(nullptr),
-    fix_history(nullptr), list_full(nullptr), avec(nullptr), nbonds_total(0), stress_step(-1),
-    nmax(0), atom_work(nullptr), stress_sum(nullptr), face_round_first(0), commflag(COMM_DMEAN),
-    nbroken_local(0), nformed_local(0), broken_work(nullptr), fix_store_local(nullptr),
+    any_fracture(0), any_contact(0), any_plastic(0), any_forming(0), type_stride(0),
+    maxrad(nullptr), store(nullptr), list_full(nullptr), avec(nullptr), stress_step(-1),
+    natoms_checked(-1), nmax(0), atom_work(nullptr), stress_sum(nullptr), face_round_first(0),
+    commflag(COMM_DMEAN), bond_events(nullptr), fix_store_local(nullptr),
     store_local_created(false), store_local_every(0), return_scale(nullptr), return_mean(nullptr),
     return_alpha(nullptr), trial_intensity(nullptr), yield_violation(nullptr)
 {
@@ -69,22 +65,17 @@ PairMCA::PairMCA(LAMMPS *lmp) :
   restartinfo = 0;    // like pair eam: pair_style and pair_coeff are given again after read_restart
   manybody_flag = 1;
   one_coeff = 1;
-  beyond_contact = 1;    // bonds carry tension: keep history beyond r = Ri + Rj
-  nondefault_history_transfer = 1;
   finitecutflag = 1;
-  // the largest forward message: volume, new flag, face count and a round of faces of a cell
+  // the largest forward message: volume, new flag, face count and a round of faces of a cell;
+  // the largest reverse one: force, torque, energy and virial of a ghost (newton off)
   comm_forward = 3 + 5 * FACES_PER_COMM;
-  comm_reverse = 6;
+  comm_reverse = 13;
   set_defaults();
-
-  // placeholder, so that the history fix keeps its place in the fix list (as pair granular)
-  fix_dummy = dynamic_cast<FixDummy *>(modify->add_fix(std::string(DUMMY_FIX_ID) + " all DUMMY"));
+  store = FixMCAPairs::instance(lmp);
 }
 
 PairMCA::~PairMCA()
 {
-  if (modify->get_fix_by_id(HISTORY_FIX_ID)) modify->delete_fix(HISTORY_FIX_ID);
-  if (modify->get_fix_by_id(DUMMY_FIX_ID)) modify->delete_fix(DUMMY_FIX_ID);
   if (store_local_created && modify->get_fix_by_id(store_local_id))
     modify->delete_fix(store_local_id);
   if (allocated) {
@@ -279,7 +270,7 @@ void PairMCA::coeff(int narg, char **arg)
   side_criterion.assign(type_stride * type_stride, FractureCriterion{});
   pair_friction.assign(type_stride * type_stride, FrictionLaw{});
   pair_forming.assign(type_stride * type_stride, BondForming{});
-  any_fracture = 0;
+  any_fracture = any_forming = 0;
   int unbonded_physics = 0;
   int count = 0;
   for (int i = 1; i <= ntypes; i++)
@@ -323,6 +314,7 @@ void PairMCA::coeff(int narg, char **arg)
           side_criterion[type_index(j, i)].kind != FractureCriterion::NONE)
         any_fracture = 1;
       if (fr.kind != FrictionLaw::NONE || bf.enabled || !type_bondable[i][j]) unbonded_physics = 1;
+      if (bf.enabled) any_forming = 1;
       setflag[i][j] = 1;
       count++;
     }
@@ -427,18 +419,18 @@ void PairMCA::init_style()
                "path of the elements; relax with run and a damping fix (fix viscous, fix "
                "damping/cundall) instead");
 
-  neighbor->add_request(this, NeighConst::REQ_SIZE | NeighConst::REQ_HISTORY);
+  if (atom->map_style == Atom::MAP_NONE)
+    error->all(FLERR, "Pair style mca requires an atom map: use atom_modify map yes");
+  store = FixMCAPairs::instance(lmp);
+
+  // the records hold the bonds; a list every step only finds the unbonded pairs that touch,
+  // and holds each pair with a ghost on both ranks, so that the rank owning the pair's record
+  // starts it
+  if (any_contact)
+    neighbor->add_request(this, NeighConst::REQ_SIZE | NeighConst::REQ_NEWTON_OFF);
   neighbor
       ->add_request(this, NeighConst::REQ_SIZE | NeighConst::REQ_FULL | NeighConst::REQ_OCCASIONAL)
       ->set_id(1);
-
-  if (!fix_history) {
-    fix_history = dynamic_cast<FixNeighHistory *>(modify->replace_fix(
-        DUMMY_FIX_ID,
-        std::string(HISTORY_FIX_ID) + " all NEIGH_HISTORY/MCA " + std::to_string((int) H_SIZE), 1));
-    fix_history->pair = this;
-    fix_dummy = nullptr;
-  }
 
   // largest radius per type, for the cutoffs (as pair granular)
   const int ntypes = atom->ntypes;
@@ -455,6 +447,7 @@ void PairMCA::init_style()
 
   check_sizes();
   check_timestep();
+  set_ghost_cutoff();
 
   fix_store_local = nullptr;
   if (!store_local_id.empty()) {
@@ -483,6 +476,26 @@ void PairMCA::init_list(int id, NeighList *ptr)
     list = ptr;
   else
     list_full = ptr;
+}
+
+// The partner of a record must be a ghost on the rank of the record: the ghosts reach at least
+// the longest pair plus the skin (as PERI sizes them by its bonds).
+void PairMCA::set_ghost_cutoff()
+{
+  double longest = 0.0;
+  for (int i = 0; i < atom->nlocal; i++)
+    for (int k = store->first[i]; k < store->first[i] + store->count[i]; k++)
+      if (interacts(store->record(k))) longest = std::max(longest, store->record(k)[H_ROLD]);
+  MPI_Allreduce(MPI_IN_PLACE, &longest, 1, MPI_DOUBLE, MPI_MAX, world);
+  double pair_cut = 0.0;
+  for (int t = 1; t <= atom->ntypes; t++) pair_cut = std::max(pair_cut, 2.0 * maxrad[t]);
+  const double needed = longest + neighbor->skin;
+  if (needed > pair_cut + neighbor->skin && needed > comm->cutghostuser) {
+    comm->cutghostuser = needed;
+    if (comm->me == 0)
+      utils::logmesg(lmp, "pair mca: communication cutoff {:.6g} (longest pair {:.6g} plus skin)\n",
+                     needed, longest);
+  }
 }
 
 double PairMCA::init_one(int i, int j)
@@ -571,19 +584,6 @@ void PairMCA::check_timestep()
                update->dt, dt_critical, dt_factor, dmin, cmax);
 }
 
-/* ----------------------------------------------------------------------
-   history of the pair seen from j: vectors from i to j change sign, scalars stay
-------------------------------------------------------------------------- */
-
-void PairMCA::transfer_history(double *source, double *target, int, int)
-{
-  for (int k = 0; k < H_SIZE; k++) target[k] = source[k];
-  for (int k = 0; k < 3; k++) {
-    target[H_DOLD + k] = -source[H_DOLD + k];
-    target[H_TAU + k] = -source[H_TAU + k];
-  }
-}
-
 /* ---------------------------------------------------------------------- */
 
 void PairMCA::destroy_work_arrays()
@@ -595,7 +595,7 @@ void PairMCA::destroy_work_arrays()
   memory->destroy(return_alpha);
   memory->destroy(trial_intensity);
   memory->destroy(yield_violation);
-  memory->destroy(broken_work);
+  memory->destroy(bond_events);
 }
 
 void PairMCA::grow_work_arrays()
@@ -610,7 +610,7 @@ void PairMCA::grow_work_arrays()
   memory->create(yield_violation, nmax, "pair:yield_violation");
   for (int i = 0; i < nmax; i++) yield_violation[i] = 0.0;
   memory->create(atom_work, nmax, "pair:atom_work");
-  memory->create(broken_work, nmax, "pair:broken_work");
+  memory->create(bond_events, nmax, 2, "pair:bond_events");
   memory->create(stress_sum, nmax, 6, "pair:stress_sum");
 }
 
@@ -620,86 +620,304 @@ void PairMCA::grow_work_arrays()
 
 template <class Visit> MCA_LOOP void PairMCA::for_each_pair(Visit &&visit)
 {
-  int **firsttouch = fix_history->firstflag;
-  double **firstrecord = fix_history->firstvalue;
-  for (int ii = 0; ii < list->inum; ii++) {
-    const int i = list->ilist[ii];
-    const int *jlist = list->firstneigh[i];
-    int *touch = firsttouch[i];
-    double *records = firstrecord[i];
-    const int jnum = list->numneigh[i];
-    for (int jj = 0; jj < jnum; jj++)
-      visit(i, jlist[jj] & NEIGHMASK, touch[jj], &records[H_SIZE * jj]);
+  const int nlocal = atom->nlocal;
+  const int *first = store->first, *count = store->count;
+  const int *partner = store->partner_index.data();
+  double *records = store->records.data();
+  for (int i = 0; i < nlocal; i++) {
+    const int end = first[i] + count[i];
+    for (int k = first[i]; k < end; k++) visit(i, partner[k], &records[(size_t) H_SIZE * k]);
   }
 }
 
 template <class Visit> MCA_LOOP void PairMCA::for_each_interacting(Visit &&visit)
 {
-  for_each_pair([&](int i, int j, int touched, double *h) {
-    if (touched && interacts(h)) visit(i, j, h);
+  for_each_pair([&](int i, int j, double *h) {
+    if (interacts(h)) visit(i, j, h);
   });
 }
 
-bool PairMCA::counted_here(int i, int j) const
+bool PairMCA::owns_pair(tagint ti, tagint tj, const double *d)
 {
-  return j < atom->nlocal || force->newton_pair || atom->tag[i] < atom->tag[j];
+  if (ti != tj) return ti < tj;
+  if (d[0] != 0.0) return d[0] > 0.0;
+  if (d[1] != 0.0) return d[1] > 0.0;
+  return d[2] > 0.0;
+}
+
+int PairMCA::find_record(int i, int j) const
+{
+  for (int k = store->first[i]; k < store->first[i] + store->count[i]; k++)
+    if (store->partner_index[k] == j) return k;
+  return -1;
 }
 
 Accumulators PairMCA::accumulators() const
 {
-  return {atom->f, atom->torque, stress_sum, atom->nlocal, force->newton_pair};
+  // every pair is computed once, by the rank of its record: a ghost's share always goes back to
+  // its owner (LAMMPS does it for forces with newton on, reverse_ghost_forces() with newton off)
+  return {atom->f, atom->torque, stress_sum, atom->nlocal, 1};
 }
 
 /* ----------------------------------------------------------------------
-   Bonding, at the first run of elements whose cell volume is still 0: pairs within the gap
-   tolerance whose interface allows it. The bond area S_ij and the cell volume V_i come from the
-   Laguerre (radical) cell of each element cut by its bonded partners (compute_cells()).
+   The records after a reneighboring: in atom order, each with the local index of its partner.
+   At the setup of a run, or when atoms were lost, the partners are checked: the records of
+   removed partners (delete_atoms, fix evaporate, atoms lost through a boundary, elements retyped
+   to a NULL material) are dropped, and elements that lost bonded partners get their cell made
+   anew and bond like new elements.
 ------------------------------------------------------------------------- */
 
-void PairMCA::create_bonds()
+void PairMCA::update_pair_store()
+{
+  store->compact();
+  std::vector<int> lost_partner(atom->nlocal, 0);
+  const bool check = update->setupflag || atom->natoms != natoms_checked;
+  resolve_partners_into(lost_partner, check);
+  if (check) {
+    const bigint unbonded = update->setupflag ? store->take_unbonded_from_data() : 0;
+    if (unbonded > 0 && comm->me == 0)
+      utils::logmesg(lmp,
+                     "pair mca: {} elements come from a data file without the MCA Pairs "
+                     "section: they bond afresh\n",
+                     unbonded);
+    find_removed_partners(lost_partner);
+    create_bonds();
+    bonds_per_atom(atom_work);
+    for (int i = 0; i < atom->nlocal; i++) store->bonds_expected[i] = atom_work[i];
+    natoms_checked = atom->natoms;
+  }
+  if (any_contact) settle_listed_pairs();
+}
+
+// The image of each record's partner: of the atoms with the partner's ID (periodic images), the
+// one at the pair vector of the last step. Records of partners that are not there are reported
+// in lost_partner (by a negative count) for find_removed_partners(); check: also drop records
+// of NULL types. Open pairs beyond the neighbor cutoff are forgotten, as a neighbor list would.
+void PairMCA::resolve_partners_into(std::vector<int> &lost_partner, bool check)
+{
+  double **x = atom->x;
+  const int *type = atom->type;
+  missing_records.clear();
+  for (int i = 0; i < atom->nlocal; i++) {
+    int k = store->first[i];
+    while (k < store->first[i] + store->count[i]) {
+      double *h = store->record(k);
+      const double *d_old = &h[H_DOLD];
+      int j = -1;
+      double best = 0.0;
+      for (int m = atom->map(store->partner_tag[k]); m >= 0; m = atom->sametag[m]) {
+        double dev = 0.0;
+        for (int c = 0; c < 3; c++) {
+          const double e = x[m][c] - x[i][c] - d_old[c];
+          dev += e * e;
+        }
+        if (j < 0 || dev < best) {
+          j = m;
+          best = dev;
+        }
+      }
+      bool drop = false;
+      if (j < 0) {
+        missing_records.push_back({i, k});
+      } else if (check && !interacting_types(type[i], type[j])) {
+        drop = true;
+      } else if (h[H_STATE] == SEPARATED) {
+        const PairGeometry g(x[i], x[j]);
+        drop = g.rsq > cutsq[type[i]][type[j]];
+      }
+      if (drop) {
+        if (h[H_STATE] == BONDED) lost_partner[i]++;
+        store->remove_record(i, k);
+        continue;
+      }
+      store->partner_index[k] = j;
+      k++;
+    }
+  }
+}
+
+// Partners not found among the ghosts: removed atoms, or partners beyond the ghost cutoff (an
+// error). Bonded elements that lost partners, on either side of the pair, close their cells anew.
+void PairMCA::find_removed_partners(std::vector<int> &lost_partner)
+{
+  const int nlocal = atom->nlocal;
+  // which of the missing partners exist anywhere
+  std::vector<tagint> wanted;
+  for (const auto &m : missing_records) wanted.push_back(store->partner_tag[m.second]);
+  int nwanted = (int) wanted.size(), nprocs = comm->nprocs;
+  std::vector<int> counts(nprocs), displs(nprocs, 0);
+  MPI_Allgather(&nwanted, 1, MPI_INT, counts.data(), 1, MPI_INT, world);
+  for (int p = 1; p < nprocs; p++) displs[p] = displs[p - 1] + counts[p - 1];
+  const int ntotal = displs[nprocs - 1] + counts[nprocs - 1];
+  if (ntotal > 0) {
+    std::vector<tagint> all(ntotal);
+    MPI_Allgatherv(wanted.data(), nwanted, MPI_LMP_TAGINT, all.data(), counts.data(),
+                   displs.data(), MPI_LMP_TAGINT, world);
+    std::vector<int> exists(ntotal, 0);
+    for (int m = 0; m < ntotal; m++) {
+      const int local = atom->map(all[m]);
+      exists[m] = local >= 0 && local < nlocal;
+    }
+    MPI_Allreduce(MPI_IN_PLACE, exists.data(), ntotal, MPI_INT, MPI_MAX, world);
+    // records are removed from the back, so that the indices of the others stay valid
+    for (int n = nwanted - 1; n >= 0; n--) {
+      const int i = missing_records[n].first, k = missing_records[n].second;
+      const double *h = store->record(k);
+      if (exists[displs[comm->me] + n])
+        error->one(FLERR,
+                   "Pair style mca: the pair of elements {} and {} ({:.6g} long at the last "
+                   "step) reaches beyond the ghost atoms of this rank; set the "
+                   "communication cutoff (comm_modify cutoff) to at least {:.6g}",
+                   atom->tag[i], store->partner_tag[k], h[H_ROLD],
+                   h[H_ROLD] + neighbor->skin);
+      if (h[H_STATE] == BONDED) lost_partner[i]++;
+      store->remove_record(i, k);
+    }
+  }
+  missing_records.clear();
+  // the other side: an element whose bond count fell without a broken bond lost a partner
+  // whose record went with it
+  bonds_per_atom(atom_work);
+  bigint nlost = 0, ncells = 0;
+  for (int i = 0; i < nlocal; i++) {
+    if (store->bonds_expected[i] >= 0.0 && atom_work[i] < store->bonds_expected[i])
+      lost_partner[i] = std::max(lost_partner[i], 1);
+    if (!lost_partner[i]) continue;
+    nlost += (bigint) std::lround(std::max(0.0, store->bonds_expected[i] - atom_work[i]));
+    ncells++;
+    avec->volume[i] = 0.0;
+  }
+  bigint sums[2] = {nlost, ncells};
+  MPI_Allreduce(MPI_IN_PLACE, sums, 2, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (sums[1] > 0 && comm->me == 0)
+    utils::logmesg(lmp,
+                   "pair mca: {} bonds to removed elements; the cells of {} elements that "
+                   "lost partners are closed anew\n",
+                   sums[0], sums[1]);
+}
+
+// The contact list holds each pair with a ghost on both ranks: a pair is checked for a new
+// contact only on the rank owning its record, and only while it has none.
+void PairMCA::settle_listed_pairs()
+{
+  tagint *tag = atom->tag;
+  double **x = atom->x;
+  const int *type = atom->type;
+  const int nlocal = atom->nlocal;
+  pair_settled_first.resize(list->inum + 1);
+  int n = 0;
+  for (int ii = 0; ii < list->inum; ii++) {
+    pair_settled_first[ii] = n;
+    n += list->numneigh[list->ilist[ii]];
+  }
+  pair_settled_first[list->inum] = n;
+  pair_settled.assign(n, 1);
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    const int *jlist = list->firstneigh[i];
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      if (!interacting_types(type[i], type[j])) continue;
+      const PairGeometry g(x[i], x[j]);
+      const bool i_owns = owns_pair(tag[i], tag[j], g.d);
+      const int owner = i_owns ? i : j, partner = i_owns ? j : i;
+      if (owner >= nlocal) continue;
+      pair_settled[pair_settled_first[ii] + jj] = find_record(owner, partner) >= 0;
+    }
+  }
+}
+
+// unbonded elements that touch start a contact, on the element that owns the pair's record
+void PairMCA::start_contacts()
+{
+  tagint *tag = atom->tag;
+  double **x = atom->x;
+  double *radius = atom->radius;
+  const int *type = atom->type;
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    const int *jlist = list->firstneigh[i];
+    char *settled = &pair_settled[pair_settled_first[ii]];
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      if (settled[jj]) continue;
+      const int j = jlist[jj] & NEIGHMASK;
+      const double rsum = radius[i] + radius[j];
+      PairGeometry g(x[i], x[j]);
+      if (g.rsq >= rsum * rsum) continue;
+      if (g.rsq < COINCIDENT * COINCIDENT * radius[i] * radius[i]) coincident_error(i, j);
+      const bool i_owns = owns_pair(tag[i], tag[j], g.d);
+      const int owner = i_owns ? i : j, partner = i_owns ? j : i;
+      if (!i_owns)
+        for (int k = 0; k < 3; k++) g.d[k] = -g.d[k];
+      const double area = std::min(avec->volume[i] / (2.0 * radius[i]),
+                                   avec->volume[j] / (2.0 * radius[j]));
+      double *h = store->add_record(owner, tag[partner], partner);
+      start_contact(h, g.d, std::sqrt(g.rsq), rsum, area,
+                    pair_friction[type_index(type[i], type[j])]);
+      settled[jj] = 1;
+    }
+  }
+}
+
+/* ----------------------------------------------------------------------
+   Bonding of elements whose cell volume is 0 (new, or closed anew after they lost partners):
+   pairs within the gap tolerance whose interface allows it. The bond area S_ij and the cell
+   volume V_i come from the Laguerre (radical) cell of each element cut by its bonded partners
+   (compute_cells()); a bond that exists takes the area of the new cells. Returns whether any
+   element was new.
+------------------------------------------------------------------------- */
+
+bool PairMCA::create_bonds()
 {
   const int nlocal = atom->nlocal;
   int need = 0;
   for (int i = 0; i < nlocal; i++)
     if (type_material[atom->type[i]] >= 0 && avec->volume[i] == 0.0) need = 1;
   MPI_Allreduce(MPI_IN_PLACE, &need, 1, MPI_INT, MPI_MAX, world);
-  if (!need) {
-    count_bonds();
-    return;
-  }
+  if (!need) return false;
   compute_cells();
 
   double **x = atom->x;
   double *radius = atom->radius;
   tagint *tag = atom->tag;
   int *type = atom->type;
-  for_each_pair([&](int i, int j, int &touched, double *h) {
-    if (touched || !interacting_types(type[i], type[j])) return;
-    if (!cell_is_new[i] && !cell_is_new[j]) return;
-    const PairGeometry g(x[i], x[j]);
-    const double r = std::sqrt(g.rsq);
-    const double gap = r - radius[i] - radius[j];
-    if (gap > tolerance * 2.0 * std::min(radius[i], radius[j])) return;
-    if (!type_bondable[type[i]][type[j]]) return;
-    // the face seen from both cells; a face one cell lacks (shadowed) counts from the other
-    const double dji[3] = {-g.d[0], -g.d[1], -g.d[2]};
-    const double ai = face_area_toward(&cell_faces[face_begin[i]], face_count[i], tag[j], g.d);
-    const double aj = face_area_toward(&cell_faces[face_begin[j]], face_count[j], tag[i], dji);
-    const double area = (ai > 0.0 && aj > 0.0) ? 0.5 * (ai + aj) : std::max(ai, aj);
-    if (area <= 0.0) return;
-    for (int k = 0; k < H_SIZE; k++) h[k] = 0.0;
-    for (int k = 0; k < 3; k++) h[H_DOLD + k] = g.d[k];
-    h[H_ROLD] = r;
-    h[H_AREA] = area;
-    h[H_STATE] = BONDED;
-    touched = 1;
-  });
+  for (int ii = 0; ii < list_full->inum; ii++) {
+    const int i = list_full->ilist[ii];
+    const int *jlist = list_full->firstneigh[i];
+    for (int jj = 0; jj < list_full->numneigh[i]; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      if (!cell_is_new[i] && !cell_is_new[j]) continue;
+      if (!interacting_types(type[i], type[j]) || !type_bondable[type[i]][type[j]]) continue;
+      const PairGeometry g(x[i], x[j]);
+      if (!owns_pair(tag[i], tag[j], g.d)) continue;
+      const double r = std::sqrt(g.rsq);
+      const double gap = r - radius[i] - radius[j];
+      if (gap > tolerance * 2.0 * std::min(radius[i], radius[j])) continue;
+      // the face seen from both cells; a face one cell lacks (shadowed) counts from the other
+      const double dji[3] = {-g.d[0], -g.d[1], -g.d[2]};
+      const double ai = face_area_toward(&cell_faces[face_begin[i]], face_count[i], tag[j], g.d);
+      const double aj = face_area_toward(&cell_faces[face_begin[j]], face_count[j], tag[i], dji);
+      const double area = (ai > 0.0 && aj > 0.0) ? 0.5 * (ai + aj) : std::max(ai, aj);
+      if (area <= 0.0) continue;
+      const int existing = find_record(i, j);
+      if (existing >= 0) {
+        double *h = store->record(existing);
+        if (h[H_STATE] == BONDED) h[H_AREA] = area;
+        continue;
+      }
+      double *h = store->add_record(i, tag[j], j);
+      for (int k = 0; k < 3; k++) h[H_DOLD + k] = g.d[k];
+      h[H_ROLD] = r;
+      h[H_AREA] = area;
+      h[H_STATE] = BONDED;
+    }
+  }
   // the face tables serve the bonding only
   std::vector<char>().swap(cell_is_new);
   std::vector<int>().swap(face_begin);
   std::vector<int>().swap(face_count);
   std::vector<CellFace>().swap(cell_faces);
-  count_bonds();
+  return true;
 }
 
 /* ----------------------------------------------------------------------
@@ -786,24 +1004,6 @@ void PairMCA::compute_cells()
                    nsurface, max_residual);
 }
 
-void PairMCA::count_bonds()
-{
-  bigint n = 0;
-  for_each_interacting([&](int i, int j, const double *h) {
-    if (h[H_STATE] == BONDED && counted_here(i, j)) n++;
-  });
-  bigint local[3] = {n, nbroken_local, nformed_local}, sum[3];
-  MPI_Allreduce(local, sum, 3, MPI_LMP_BIGINT, MPI_SUM, world);
-  nbroken_local = nformed_local = 0;
-  const bigint expected = nbonds_total - sum[1] + sum[2];
-  if (nbonds_total > 0 && sum[0] < expected)
-    error->all(FLERR,
-               "Pair style mca lost {} bonds: they stretched beyond the neighbor list "
-               "(r > Ri + Rj + skin; increase the neighbor skin) or their atoms were lost",
-               expected - sum[0]);
-  nbonds_total = sum[0];
-}
-
 /* ----------------------------------------------------------------------
    Mean-stress increment of every element over this step (the a_i dsigma_mean^i of (6)).
    KINEMATIC: K_i times the trace of the element's averaged strain increment,
@@ -828,7 +1028,6 @@ void PairMCA::mean_stress_increments()
     double *radius = atom->radius;
     const int *type = atom->type;
     const int nall = nlocal + atom->nghost;
-    const Accumulators acc = accumulators();
     for (int i = 0; i < nall; i++) atom_work[i] = 0.0;
     // bonds and contacts carry the strain
     for_each_interacting([=](int i, int j, const double *h) {
@@ -837,12 +1036,10 @@ void PairMCA::mean_stress_increments()
       strain_trace_shares(h, g.rsq, radius[i], radius[j], type_pmod[type[i]], type_pmod[type[j]],
                           share_i, share_j);
       atom_work[i] += share_i;
-      if (acc.writes(j)) atom_work[j] += share_j;
+      atom_work[j] += share_j;
     });
-    if (force->newton_pair) {
-      commflag = COMM_SCALAR;
-      comm->reverse_comm(this);
-    }
+    commflag = COMM_SCALAR;
+    comm->reverse_comm(this);
     for (int i = 0; i < nlocal; i++) {
       const int t = atom->type[i];
       const double trace =
@@ -861,10 +1058,15 @@ void PairMCA::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
   grow_work_arrays();
-  if (update->setupflag)
-    create_bonds();
-  else if (neighbor->ago == 0)
-    count_bonds();
+  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
+  if (!force->newton_pair) {
+    // LAMMPS clears the ghosts' forces only with newton on; this style always writes them
+    for (int i = nlocal; i < nall; i++)
+      for (int k = 0; k < 3; k++) atom->f[i][k] = atom->torque[i][k] = 0.0;
+  }
+  if (update->setupflag || neighbor->ago == 0) update_pair_store();
+  if (any_fracture || any_forming)
+    for (int i = 0; i < nall; i++) bond_events[i][0] = bond_events[i][1] = 0.0;
 
   mean_stress_increments();
 
@@ -896,7 +1098,9 @@ void PairMCA::compute(int eflag, int vflag)
       eval<0, 0, 0>(eflag);
   }
 
+  if (any_fracture || any_forming) sum_bond_events();
   if (vflag_fdotr) virial_fdotr_compute();
+  if (!force->newton_pair) reverse_ghost_forces();
 }
 
 // STRESS: sum the averaged stress; TRIAL: stresses only, the forces follow the return and the
@@ -916,22 +1120,14 @@ template <int STRESS, int TRIAL, int CONTACTS> void PairMCA::eval(int eflag)
   const Accumulators acc = accumulators();
 
   if (STRESS) zero_stress_sums();
+  // elements that were never bonded start a contact when their spheres touch
+  if (CONTACTS) start_contacts();
+  double **events = bond_events;
 
-  for_each_pair([=](int i, int j, int &touched, double *h) {
-    if (!CONTACTS && (!touched || h[H_STATE] != BONDED)) return;
+  for_each_pair([=](int i, int j, double *h) {
+    if (!CONTACTS && h[H_STATE] != BONDED) return;
     const int itype = type[i], jtype = type[j];
     PairGeometry g(x[i], x[j]);
-    if (CONTACTS && !touched) {
-      // elements that were never bonded start a contact when their spheres touch
-      if (!interacting_types(itype, jtype)) return;
-      const double rsum = radius[i] + radius[j];
-      if (g.rsq >= rsum * rsum) return;
-      if (g.rsq < COINCIDENT * COINCIDENT * radius[i] * radius[i]) coincident_error(i, j);
-      const double area =
-          std::min(avec->volume[i] / (2.0 * radius[i]), avec->volume[j] / (2.0 * radius[j]));
-      start_contact(h, g.d, std::sqrt(g.rsq), rsum, area, pair_friction[type_index(itype, jtype)]);
-      touched = 1;
-    }
     // geometry of the minimum-image vector, so that affine box deformation and periodic images
     // are seen as the pair's own deformation
     g.finish(radius[i], radius[j]);
@@ -946,7 +1142,10 @@ template <int STRESS, int TRIAL, int CONTACTS> void PairMCA::eval(int eflag)
       const ContactEvent event =
           update_contact(h, g.r, step.stiffness, dt, moving, pair_friction[t], pair_forming[t]);
       if (event == CONTACT_OPENED) return;
-      if (event == CONTACT_WELDED && counted_here(i, j)) nformed_local++;
+      if (event == CONTACT_WELDED) {
+        events[i][1] += 1.0;
+        events[j][1] += 1.0;
+      }
     } else {
       add_bond_work(h, step);
     }
@@ -976,11 +1175,10 @@ void PairMCA::coincident_error(int i, int j) const
 // the work stored in a pair, half to each element
 inline void PairMCA::tally_energy(int i, int j, double work)
 {
-  const bool both = force->newton_pair || j < atom->nlocal;
-  if (eflag_global) eng_vdwl += both ? work : 0.5 * work;
+  if (eflag_global) eng_vdwl += work;
   if (eflag_atom) {
     eatom[i] += 0.5 * work;
-    if (both) eatom[j] += 0.5 * work;
+    eatom[j] += 0.5 * work;
   }
 }
 
@@ -991,7 +1189,7 @@ inline void PairMCA::apply_pair_force(const Accumulators &acc, int i, int j, con
   double F[3];
   add_pair_force(acc, i, j, g, h[H_AREA], h[H_SIGMA], &h[H_TAU], F);
   if (evflag)
-    ev_tally_xyz(i, j, acc.nlocal, acc.newton, 0.0, 0.0, F[0], F[1], F[2], -g.d[0], -g.d[1],
+    ev_tally_xyz(i, j, acc.nlocal, 1, 0.0, 0.0, F[0], F[1], F[2], -g.d[0], -g.d[1],
                  -g.d[2]);
 }
 
@@ -1009,9 +1207,7 @@ void PairMCA::break_bonds_and_apply_forces()
   double *radius = atom->radius;
   double **stress = avec->stress;
   int *type = atom->type;
-  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
   const Accumulators acc = accumulators();
-  for (int i = 0; i < nall; i++) broken_work[i] = 0.0;
   for_each_interacting([=](int i, int j, double *h) {
     PairGeometry g(x[i], x[j]);
     g.finish(radius[i], radius[j]);
@@ -1028,22 +1224,34 @@ void PairMCA::break_bonds_and_apply_forces()
     }
     apply_pair_force(acc, i, j, g, h);
   });
-  if (force->newton_pair) {
-    commflag = COMM_BROKEN;
-    comm->reverse_comm(this);
-  }
-  for (int i = 0; i < nlocal; i++) avec->damage[i] += broken_work[i];
   if (coupling == LAGGED) set_lagged_mean_increments();
+}
+
+// the bonds broken and formed in the step, per element: broken ones are its damage; both keep
+// the count of bonds that tells removed partners (find_removed_partners())
+void PairMCA::sum_bond_events()
+{
+  commflag = COMM_EVENTS;
+  comm->reverse_comm(this);
+  for (int i = 0; i < atom->nlocal; i++) {
+    avec->damage[i] += bond_events[i][0];
+    if (store->bonds_expected[i] >= 0.0)
+      store->bonds_expected[i] += bond_events[i][1] - bond_events[i][0];
+  }
+}
+
+// newton off: LAMMPS does not sum the ghosts' forces into their owners
+void PairMCA::reverse_ghost_forces()
+{
+  commflag = COMM_FORCE;
+  comm->reverse_comm(this);
 }
 
 void PairMCA::break_bond(int i, int j, double *h, const PairGeometry &g, int criterion, int mode)
 {
-  if (counted_here(i, j)) {
-    nbroken_local++;
-    if (fix_store_local) record_broken_bond(i, j, h, g, criterion, mode);
-  }
-  broken_work[i] += 1.0;
-  if (force->newton_pair || j < atom->nlocal) broken_work[j] += 1.0;
+  if (fix_store_local) record_broken_bond(i, j, h, g, criterion, mode);
+  bond_events[i][0] += 1.0;
+  bond_events[j][0] += 1.0;
   const int ti = atom->type[i], tj = atom->type[j];
   const double stiffness = pair_stiffness(type_G[ti], g.qi, type_G[tj], g.qj);
   break_into_contact(h, g.r, stiffness, update->dt, !update->setupflag,
@@ -1198,10 +1406,8 @@ void PairMCA::zero_stress_sums(int from)
 
 void PairMCA::reverse_stress_sums()
 {
-  if (force->newton_pair) {
-    commflag = COMM_STRESS;
-    comm->reverse_comm(this);
-  }
+  commflag = COMM_STRESS;
+  comm->reverse_comm(this);
 }
 
 // divides the sums by V_i
@@ -1273,17 +1479,14 @@ void PairMCA::bonds_per_atom(double *count)
 {
   grow_work_arrays();
   const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
-  const Accumulators acc = accumulators();
   for (int i = 0; i < nall; i++) atom_work[i] = 0.0;
   for_each_interacting([&](int i, int j, const double *h) {
     if (h[H_STATE] != BONDED) return;
     atom_work[i] += 1.0;
-    if (acc.writes(j)) atom_work[j] += 1.0;
+    atom_work[j] += 1.0;
   });
-  if (force->newton_pair) {
-    commflag = COMM_SCALAR;
-    comm->reverse_comm(this);
-  }
+  commflag = COMM_SCALAR;
+  comm->reverse_comm(this);
   for (int i = 0; i < nlocal; i++) count[i] = atom_work[i];
 }
 
@@ -1292,8 +1495,7 @@ void PairMCA::bonds_per_atom(double *count)
 void PairMCA::global_bond_counts(double *counts)
 {
   double local[3] = {0.0, 0.0, 0.0};
-  for_each_interacting([&](int i, int j, const double *h) {
-    if (!counted_here(i, j)) return;
+  for_each_interacting([&](int, int, const double *h) {
     if (h[H_STATE] == BONDED)
       local[0] += 1.0;
     else if (h[H_STATE] == CONTACT)
@@ -1394,11 +1596,19 @@ int PairMCA::pack_reverse_comm(int n, int first, double *buf)
       case COMM_SCALAR:
         buf[m++] = atom_work[i];
         break;
-      case COMM_BROKEN:
-        buf[m++] = broken_work[i];
+      case COMM_EVENTS:
+        buf[m++] = bond_events[i][0];
+        buf[m++] = bond_events[i][1];
         break;
       case COMM_STRESS:
         for (int k = 0; k < 6; k++) buf[m++] = stress_sum[i][k];
+        break;
+      case COMM_FORCE:
+        for (int k = 0; k < 3; k++) buf[m++] = atom->f[i][k];
+        for (int k = 0; k < 3; k++) buf[m++] = atom->torque[i][k];
+        if (eflag_atom) buf[m++] = eatom[i];
+        if (vflag_atom)
+          for (int k = 0; k < 6; k++) buf[m++] = vatom[i][k];
         break;
       default:
         unknown_comm_mode();
@@ -1416,11 +1626,19 @@ void PairMCA::unpack_reverse_comm(int n, int *list_, double *buf)
       case COMM_SCALAR:
         atom_work[j] += buf[m++];
         break;
-      case COMM_BROKEN:
-        broken_work[j] += buf[m++];
+      case COMM_EVENTS:
+        bond_events[j][0] += buf[m++];
+        bond_events[j][1] += buf[m++];
         break;
       case COMM_STRESS:
         for (int k = 0; k < 6; k++) stress_sum[j][k] += buf[m++];
+        break;
+      case COMM_FORCE:
+        for (int k = 0; k < 3; k++) atom->f[j][k] += buf[m++];
+        for (int k = 0; k < 3; k++) atom->torque[j][k] += buf[m++];
+        if (eflag_atom) eatom[j] += buf[m++];
+        if (vflag_atom)
+          for (int k = 0; k < 6; k++) vatom[j][k] += buf[m++];
         break;
       default:
         unknown_comm_mode();
@@ -1430,5 +1648,7 @@ void PairMCA::unpack_reverse_comm(int n, int *list_, double *buf)
 
 double PairMCA::memory_usage()
 {
-  return (double) nmax * sizeof(double) * (7 + 6);    // per-atom work scalars and stress sums
+  // per-atom work scalars, bond events and stress sums, and the contact list's flags
+  return (double) nmax * sizeof(double) * (7 + 6) +
+      (double) pair_settled.capacity() + (double) pair_settled_first.capacity() * sizeof(int);
 }

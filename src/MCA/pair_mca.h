@@ -26,8 +26,10 @@ namespace LAMMPS_NS {
 // element entering the normal pair stress (6), split between unlike elements by (7)-(8), and
 // the averaged element stress (4); plasticity (9)-(10), fracture (11)-(12), contacts, friction
 // and welding. The physics is in the pure kernels (mca_pair.h, mca_contact.h, mca_plasticity.h,
-// mca_fracture.h, mca_cell.h); this class runs them over LAMMPS' lists and communicates. The
-// pair records (mca_pair.h) live in a FixNeighHistory.
+// mca_fracture.h, mca_cell.h); this class runs them over the pair records and communicates. The
+// records (mca_pair.h) persist with the elements in fix MCA/PAIRS (fix_mca_pairs.h): each pair
+// once, on the element of the smaller atom ID, updated by the rank that owns it. The neighbor
+// list serves to find the pairs to bond and the unbonded pairs that touch.
 class PairMCA : public Pair {
  public:
   PairMCA(class LAMMPS *);
@@ -39,7 +41,6 @@ class PairMCA : public Pair {
   void init_style() override;
   double init_one(int, int) override;
   void init_list(int, class NeighList *) override;
-  void transfer_history(double *, double *, int, int) override;
   int pack_forward_comm(int, int *, double *, int, int *) override;
   void unpack_forward_comm(int, int, double *) override;
   int pack_reverse_comm(int, int, double *) override;
@@ -89,7 +90,7 @@ class PairMCA : public Pair {
   std::vector<MCA::FractureCriterion> side_criterion;
   std::vector<MCA::FrictionLaw> pair_friction;
   std::vector<MCA::BondForming> pair_forming;
-  int any_fracture, any_contact, any_plastic, type_stride;
+  int any_fracture, any_contact, any_plastic, any_forming, type_stride;
   int type_index(int itype, int jtype) const { return itype * type_stride + jtype; }
   bool interacting_types(int itype, int jtype) const
   {
@@ -97,13 +98,19 @@ class PairMCA : public Pair {
   }
   double *maxrad;
 
-  class FixDummy *fix_dummy;
-  class FixNeighHistory *fix_history;
-  class NeighList *list_full;    // occasional full list for the cell geometry
+  class FixMCAPairs *store;
+  class NeighList *list_full;    // occasional full list for the cell geometry and the bonding
 
   class AtomVecMCA *avec;
-  bigint nbonds_total;
-  bigint stress_step;    // time step of the last averaged-stress evaluation
+  bigint stress_step;      // time step of the last averaged-stress evaluation
+  bigint natoms_checked;   // number of atoms when the partners were last checked for removal
+
+  // the pairs of the contact list (list, half, both sides of a sub-domain boundary) that need
+  // no check for a new contact: they have a record, or the other rank starts theirs
+  std::vector<char> pair_settled;
+  std::vector<int> pair_settled_first;
+  // records whose partner is not among this rank's atoms: (element, record)
+  std::vector<std::pair<int, int>> missing_records;
 
   // per-atom work arrays (owned + ghost)
   int nmax;
@@ -127,14 +134,14 @@ class PairMCA : public Pair {
     COMM_AVERAGED,    // forward: averaged stress
     COMM_SCALAR,      // reverse: atom_work
     COMM_STRESS,      // reverse: stress sums
-    COMM_BROKEN       // reverse: bonds broken this step
+    COMM_EVENTS,      // reverse: bonds broken and formed this step
+    COMM_FORCE        // reverse (newton off): forces, torques and per-atom energy and virial
   };
   [[noreturn]] void unknown_comm_mode() const;
 
-  // fracture and bond formation: counts since the last bond count (this rank), broken bonds
-  // per element of the step (owned + ghost), and the broken-bond records (pair_style store/local)
-  bigint nbroken_local, nformed_local;
-  double *broken_work;
+  // fracture and bond formation: bonds broken and formed per element in the step (owned + ghost),
+  // and the broken-bond records (pair_style store/local)
+  double **bond_events;
   class FixStoreLocal *fix_store_local;
   std::string store_local_id;
   bool store_local_created;    // by this pair style (a user's own fix is left alone)
@@ -156,21 +163,34 @@ class PairMCA : public Pair {
   void read_material_file(const std::string &);
   void check_sizes();
   void check_timestep();
+  void set_ghost_cutoff();
 
-  // The one pair iterator of the passes: visit(i, j, touched, h) for every pair of the half
-  // list, with its record h (mca_pair.h) and the flag that the record is in use.
+  // The one pair iterator of the passes: visit(i, j, h) for every record h (mca_pair.h) of an
+  // owned element i with its partner j (owned or ghost), in the order of the records.
   template <class Visit> void for_each_pair(Visit &&visit);
   // visit(i, j, h) for the bonds and the touching contacts. The hot passes capture by value, so
   // that the inlined loop keeps its pointers in registers instead of reloading them after every
   // store to a pair record.
   template <class Visit> void for_each_interacting(Visit &&visit);
-  // a pair with a ghost is listed on two ranks with newton off: it counts where i < j by tag
-  bool counted_here(int i, int j) const;
+  // whether the record of the pair i-j (d: from i to j) belongs to i: the smaller atom ID, and
+  // of an element and its own periodic image the image ahead
+  static bool owns_pair(tagint ti, tagint tj, const double *d);
+  // the record of owned element i for its partner j, or -1
+  int find_record(int i, int j) const;
   MCA::Accumulators accumulators() const;
 
-  void create_bonds();
+  // at every reneighboring: the records in atom order, their partners' local indices, the
+  // records of removed partners dropped, cells of elements that lost bonded partners closed
+  // anew, new elements bonded
+  void update_pair_store();
+  void resolve_partners_into(std::vector<int> &lost_partner, bool check);
+  void find_removed_partners(std::vector<int> &lost_partner);
+  void settle_listed_pairs();
+  void start_contacts();
+  bool create_bonds();
   void compute_cells();
-  void count_bonds();
+  void sum_bond_events();
+  void reverse_ghost_forces();
   void mean_stress_increments();
   template <int STRESS, int TRIAL, int CONTACTS> void eval(int eflag);
   // centre distance, relative to the radius, below which two elements count as coincident

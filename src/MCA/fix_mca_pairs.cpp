@@ -1,0 +1,383 @@
+/* ----------------------------------------------------------------------
+   MCA package for LAMMPS. Copyright (c) 2026 the MCA for LAMMPS developers.
+   SPDX-License-Identifier: GPL-2.0-only (see LICENSE)
+
+   fix MCA/PAIRS: the persistent pair records of pair_style mca
+------------------------------------------------------------------------- */
+
+#include "fix_mca_pairs.h"
+
+#include "atom.h"
+#include "atom_vec_mca.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "memory.h"
+#include "modify.h"
+#include "tokenizer.h"
+
+#include "mca_pair.h"
+
+#include <algorithm>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+
+static constexpr const char *SECTION = "MCA Pairs";
+static constexpr const char *HEADER = "mca pairs";
+// a record goes into a data file as two lines: read_data reads lines of at most 256 characters
+static constexpr int FIRST_LINE_VALUES = 7;
+
+/* ---------------------------------------------------------------------- */
+
+FixMCAPairs *FixMCAPairs::instance(LAMMPS *lmp)
+{
+  auto fix = dynamic_cast<FixMCAPairs *>(lmp->modify->get_fix_by_id(ID));
+  // read_restart makes the atom style, and so this fix, before it reads the fixes' per-atom
+  // data: made again, the fix takes its records from there (Modify::add_fix)
+  if (fix && !(lmp->modify->nfix_restart_peratom > 0 && !fix->restart_reset)) return fix;
+  // LAMMPS 4Feb2025 allows only a fixed list of fix styles before the box exists
+  // (Modify::add_fix), and read_data needs this fix before it creates the box. The fix
+  // itself does not depend on the box.
+  Domain *domain = lmp->domain;
+  const int box_exist = domain->box_exist;
+  domain->box_exist = 1;
+  fix = dynamic_cast<FixMCAPairs *>(
+      lmp->modify->add_fix(std::string(ID) + " all MCA/PAIRS"));
+  domain->box_exist = box_exist;
+  return fix;
+}
+
+FixMCAPairs::FixMCAPairs(LAMMPS *lmp, int narg, char **arg) :
+    Fix(lmp, narg, arg), first(nullptr), count(nullptr), bonds_expected(nullptr),
+    record_size(MCA::H_SIZE), nmax_atoms(0), data_section_read(false), data_records_total(0),
+    unbonded_from_data(0)
+{
+  if (narg != 3) error->all(FLERR, "Illegal fix MCA/PAIRS command: it takes no arguments");
+  restart_peratom = 1;
+  create_attribute = 1;
+  // a data file gets the records once there are any (post_run()): until then it is a plain one
+  wd_header = wd_section = 0;
+  maxexchange_dynamic = 1;
+  grow_arrays(atom->nmax);
+  update_maxexchange();
+  atom->add_callback(Atom::GROW);
+  atom->add_callback(Atom::RESTART);
+}
+
+FixMCAPairs::~FixMCAPairs()
+{
+  atom->delete_callback(id, Atom::GROW);
+  atom->delete_callback(id, Atom::RESTART);
+  memory->destroy(first);
+  memory->destroy(count);
+  memory->destroy(bonds_expected);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixMCAPairs::grow_arrays(int nmax)
+{
+  memory->grow(first, nmax, "mca/pairs:first");
+  memory->grow(count, nmax, "mca/pairs:count");
+  memory->grow(bonds_expected, nmax, "mca/pairs:bonds_expected");
+  for (int i = nmax_atoms; i < nmax; i++) {
+    first[i] = count[i] = 0;
+    bonds_expected[i] = -1.0;
+  }
+  nmax_atoms = nmax;
+}
+
+void FixMCAPairs::copy_arrays(int i, int j, int)
+{
+  first[j] = first[i];
+  count[j] = count[i];
+  bonds_expected[j] = bonds_expected[i];
+}
+
+// A new element has no records. Elements of a data file get those of its "MCA Pairs" section;
+// without one, their cells are made anew (volume 0) and they bond afresh.
+void FixMCAPairs::set_arrays(int i)
+{
+  first[i] = count[i] = 0;
+  bonds_expected[i] = -1.0;
+  auto stored = data_records.find(i);
+  if (stored != data_records.end()) {
+    const std::vector<double> &values = stored->second;
+    for (size_t m = 0; m < values.size(); m += 1 + record_size) {
+      double *h = add_record(i, (tagint) ubuf(values[m]).i, -1);
+      std::copy(values.begin() + m + 1, values.begin() + m + 1 + record_size, h);
+    }
+    data_records.erase(stored);
+  }
+  auto avec = dynamic_cast<AtomVecMCA *>(atom->style_match("mca"));
+  if (!data_section_read && avec && avec->volume[i] > 0.0) {
+    avec->volume[i] = 0.0;
+    unbonded_from_data++;
+  }
+  if (i == atom->nlocal - 1) data_section_read = false;
+}
+
+bigint FixMCAPairs::take_unbonded_from_data()
+{
+  bigint n = unbonded_from_data;
+  unbonded_from_data = 0;
+  data_section_read = false;
+  MPI_Allreduce(MPI_IN_PLACE, &n, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  return n;
+}
+
+/* ---------------------------------------------------------------------- */
+
+double *FixMCAPairs::add_record(int i, tagint partner, int partner_local)
+{
+  const size_t end = partner_tag.size();
+  if ((size_t) (first[i] + count[i]) != end || count[i] == 0) {
+    // i's records move to the end, where the new one can follow them
+    const int from = first[i];
+    first[i] = (int) end;
+    for (int k = 0; k < count[i]; k++) {
+      partner_tag.push_back(partner_tag[from + k]);
+      partner_index.push_back(partner_index[from + k]);
+      records.insert(records.end(), records.begin() + (size_t) (from + k) * record_size,
+                     records.begin() + (size_t) (from + k + 1) * record_size);
+    }
+  }
+  partner_tag.push_back(partner);
+  partner_index.push_back(partner_local);
+  records.resize(records.size() + record_size, 0.0);
+  count[i]++;
+  if (count[i] * (record_size + 1) + 3 > maxexchange) update_maxexchange();
+  return record(first[i] + count[i] - 1);
+}
+
+void FixMCAPairs::remove_record(int i, int k)
+{
+  const int last = first[i] + count[i] - 1;
+  if (k != last) {
+    partner_tag[k] = partner_tag[last];
+    partner_index[k] = partner_index[last];
+    std::copy(record(last), record(last) + record_size, record(k));
+  }
+  count[i]--;
+}
+
+void FixMCAPairs::compact()
+{
+  const int nlocal = atom->nlocal;
+  std::vector<double> packed;
+  std::vector<tagint> tags;
+  std::vector<int> index;
+  int n = 0;
+  for (int i = 0; i < nlocal; i++) n += count[i];
+  packed.reserve((size_t) n * record_size);
+  tags.reserve(n);
+  index.reserve(n);
+  for (int i = 0; i < nlocal; i++) {
+    const int from = first[i];
+    first[i] = (int) tags.size();
+    for (int k = from; k < from + count[i]; k++) {
+      tags.push_back(partner_tag[k]);
+      index.push_back(partner_index[k]);
+      packed.insert(packed.end(), record(k), record(k) + record_size);
+    }
+  }
+  records.swap(packed);
+  partner_tag.swap(tags);
+  partner_index.swap(index);
+}
+
+int FixMCAPairs::max_count() const
+{
+  int most = 0;
+  for (int i = 0; i < atom->nlocal; i++) most = std::max(most, count[i]);
+  return most;
+}
+
+void FixMCAPairs::update_maxexchange()
+{
+  // room for a few more records than the most an element has now
+  maxexchange = 3 + (max_count() + 8) * (record_size + 1);
+}
+
+bigint FixMCAPairs::total_records()
+{
+  bigint n = 0;
+  for (int i = 0; i < atom->nlocal; i++) n += count[i];
+  MPI_Allreduce(MPI_IN_PLACE, &n, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  return n;
+}
+
+/* ----------------------------------------------------------------------
+   exchange and restart: count, expected bonds, then (partner ID, record) per record
+------------------------------------------------------------------------- */
+
+int FixMCAPairs::pack_exchange(int i, double *buf)
+{
+  int m = 0;
+  buf[m++] = count[i];
+  buf[m++] = bonds_expected[i];
+  for (int k = first[i]; k < first[i] + count[i]; k++) {
+    buf[m++] = ubuf(partner_tag[k]).d;
+    for (int v = 0; v < record_size; v++) buf[m++] = record(k)[v];
+  }
+  return m;
+}
+
+int FixMCAPairs::unpack_exchange(int nlocal, double *buf)
+{
+  int m = 0;
+  const int n = (int) buf[m++];
+  first[nlocal] = count[nlocal] = 0;
+  bonds_expected[nlocal] = buf[m++];
+  for (int k = 0; k < n; k++) {
+    const tagint partner = (tagint) ubuf(buf[m++]).i;
+    double *h = add_record(nlocal, partner, -1);
+    for (int v = 0; v < record_size; v++) h[v] = buf[m++];
+  }
+  return m;
+}
+
+int FixMCAPairs::pack_restart(int i, double *buf)
+{
+  const int n = pack_exchange(i, buf + 1);
+  buf[0] = n + 1;
+  return n + 1;
+}
+
+void FixMCAPairs::unpack_restart(int nlocal, int nth)
+{
+  double **extra = atom->extra;
+  int m = 0;
+  for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
+  unpack_exchange(nlocal, &extra[nlocal][m + 1]);
+}
+
+int FixMCAPairs::size_restart(int i)
+{
+  return 3 + count[i] * (record_size + 1);
+}
+
+int FixMCAPairs::maxsize_restart()
+{
+  int most = max_count();
+  MPI_Allreduce(MPI_IN_PLACE, &most, 1, MPI_INT, MPI_MAX, world);
+  return 3 + most * (record_size + 1);
+}
+
+double FixMCAPairs::memory_usage()
+{
+  return (double) nmax_atoms * (2 * sizeof(int) + sizeof(double)) +
+      (double) records.capacity() * sizeof(double) +
+      (double) partner_tag.capacity() * sizeof(tagint) +
+      (double) partner_index.capacity() * sizeof(int);
+}
+
+/* ----------------------------------------------------------------------
+   data files: header line "N mca pairs", section "MCA Pairs" with two lines per record:
+   ID1 ID2 and the first 7 record values, then the other 7 (mca_pair.h), each double in its
+   shortest exact form
+------------------------------------------------------------------------- */
+
+void FixMCAPairs::post_run()
+{
+  wd_header = wd_section = total_records() > 0;
+}
+
+// the header line says how to read the section back
+void FixMCAPairs::write_data_header(FILE *fp, int)
+{
+  const bigint n = total_records();
+  if (comm->me == 0)
+    utils::print(fp, "{} {} (read_data FILE fix {} \"{}\" \"{}\")\n", n, HEADER, ID, HEADER,
+                 SECTION);
+}
+
+void FixMCAPairs::write_data_section_size(int, int &nx, int &ny)
+{
+  nx = 0;
+  for (int i = 0; i < atom->nlocal; i++) nx += count[i];
+  ny = 2 + record_size;
+}
+
+void FixMCAPairs::write_data_section_pack(int, double **buf)
+{
+  int row = 0;
+  for (int i = 0; i < atom->nlocal; i++)
+    for (int k = first[i]; k < first[i] + count[i]; k++, row++) {
+      buf[row][0] = ubuf(atom->tag[i]).d;
+      buf[row][1] = ubuf(partner_tag[k]).d;
+      for (int v = 0; v < record_size; v++) buf[row][2 + v] = record(k)[v];
+    }
+}
+
+void FixMCAPairs::write_data_section_keyword(int, FILE *fp)
+{
+  utils::print(fp, "\n{}\n\n", SECTION);
+}
+
+void FixMCAPairs::write_data_section(int, FILE *fp, int n, double **buf, int)
+{
+  for (int row = 0; row < n; row++) {
+    utils::print(fp, "{} {}", ubuf(buf[row][0]).i, ubuf(buf[row][1]).i);
+    for (int v = 0; v < record_size; v++) {
+      utils::print(fp, " {}", buf[row][2 + v]);
+      if (v == FIRST_LINE_VALUES - 1) utils::print(fp, "\n");
+    }
+    utils::print(fp, "\n");
+  }
+}
+
+void FixMCAPairs::read_data_header(char *line)
+{
+  try {
+    ValueTokenizer words(line);
+    data_records_total = words.next_bigint();
+  } catch (TokenizerException &e) {
+    error->all(FLERR, "Invalid '{}' line in data file: {}", HEADER, e.what());
+  }
+  if (data_records_total < 0)
+    error->all(FLERR, "Invalid '{}' line in data file: negative count", HEADER);
+  wd_header = wd_section = data_records_total > 0;
+}
+
+bigint FixMCAPairs::read_data_skip_lines(char *)
+{
+  return 2 * data_records_total;
+}
+
+// Every rank reads all lines and keeps the records of the elements it owns; set_arrays() gives
+// them to the elements once read_data has made them.
+void FixMCAPairs::read_data_section(char *, int n, char *buf, tagint id_offset)
+{
+  data_section_read = true;
+  char *next;
+  std::string pair_text;
+  for (int line = 0; line < n; line++) {
+    next = strchr(buf, '\n');
+    *next = '\0';
+    if (line % 2 == 0) {
+      pair_text = buf;
+    } else {
+      pair_text += ' ';
+      pair_text += buf;
+      try {
+        ValueTokenizer words(utils::trim_comment(pair_text));
+        if (words.count() != (size_t) (2 + record_size))
+          error->all(FLERR, "Section {} of the data file: expected {} values per pair, got {}",
+                     SECTION, 2 + record_size, words.count());
+        const tagint id1 = words.next_tagint() + id_offset;
+        const tagint id2 = words.next_tagint() + id_offset;
+        const int owner = atom->map(id1);
+        if (owner >= 0 && owner < atom->nlocal) {
+          std::vector<double> &stored = data_records[owner];
+          stored.push_back(ubuf(id2).d);
+          for (int v = 0; v < record_size; v++) stored.push_back(words.next_double());
+        }
+      } catch (TokenizerException &e) {
+        error->all(FLERR, "Section {} of the data file: {} in '{}'", SECTION, e.what(), pair_text);
+      }
+    }
+    buf = next + 1;
+  }
+}

@@ -1,0 +1,97 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   MCA package for LAMMPS. Copyright (c) 2026 the MCA for LAMMPS developers.
+   SPDX-License-Identifier: GPL-2.0-only (see LICENSE)
+
+   the persistent pair records of pair_style mca
+------------------------------------------------------------------------- */
+
+#ifdef FIX_CLASS
+// clang-format off
+FixStyle(MCA/PAIRS,FixMCAPairs);
+// clang-format on
+#else
+
+#ifndef LMP_FIX_MCA_PAIRS_H
+#define LMP_FIX_MCA_PAIRS_H
+
+#include "fix.h"
+
+#include <map>
+#include <vector>
+
+namespace LAMMPS_NS {
+
+// The records (mca_pair.h) of the bonds and contacts of pair_style mca, kept with the elements
+// as fix peri/neigh and the BPM styles keep theirs: each pair once, on the element with the
+// smaller atom ID, with the partner's ID. They move with their element between ranks, go
+// through restart files and, as section "MCA Pairs", through write_data and read_data (fix
+// MCA_PAIRS "mca pairs" "MCA Pairs"). The records of the owned elements lie in one array in the
+// order of the atoms, element i's from first[i] on: the pair loops read them in sequence.
+class FixMCAPairs : public Fix {
+ public:
+  static constexpr const char *ID = "MCA_PAIRS";
+  // the fix of this LAMMPS instance, created before the box if need be (read_data must find it)
+  static FixMCAPairs *instance(class LAMMPS *);
+
+  FixMCAPairs(class LAMMPS *, int, char **);
+  ~FixMCAPairs() override;
+  int setmask() override { return 0; }
+  void post_run() override;
+
+  void grow_arrays(int) override;
+  void copy_arrays(int, int, int) override;
+  void set_arrays(int) override;
+  int pack_exchange(int, double *) override;
+  int unpack_exchange(int, double *) override;
+  int pack_restart(int, double *) override;
+  void unpack_restart(int, int) override;
+  int size_restart(int) override;
+  int maxsize_restart() override;
+  double memory_usage() override;
+
+  void read_data_header(char *) override;
+  void read_data_section(char *, int, char *, tagint) override;
+  bigint read_data_skip_lines(char *) override;
+  void write_data_header(FILE *, int) override;
+  void write_data_section_size(int, int &, int &) override;
+  void write_data_section_pack(int, double **) override;
+  void write_data_section_keyword(int, FILE *) override;
+  void write_data_section(int, FILE *, int, double **, int) override;
+
+  // per owned element: its records are k = first[i] .. first[i] + count[i] - 1, with the
+  // partner's atom ID partner_tag[k] and its local index partner_index[k] (resolve())
+  int *first, *count;
+  // bonds of each element, both sides, as counted when last checked, plus the bonds formed and
+  // minus those broken since (-1: not known yet); a drop means partners were removed
+  double *bonds_expected;
+  std::vector<double> records;
+  std::vector<tagint> partner_tag;
+  std::vector<int> partner_index;
+
+  double *record(int k) { return &records[(size_t) k * record_size]; }
+  // a new record of owned element i (all zero); moves i's records to the end of the array
+  double *add_record(int i, tagint partner, int partner_local);
+  // removes record k of element i (the last one takes its place)
+  void remove_record(int i, int k);
+  // stores the records of the owned elements in atom order, without gaps
+  void compact();
+  // elements read from a data file without the "MCA Pairs" section since the last call
+  bigint take_unbonded_from_data();
+  bigint total_records();
+
+ private:
+  int record_size;
+  int nmax_atoms;
+  // records of the data file being read, by local index of their owner, until set_arrays()
+  std::map<int, std::vector<double>> data_records;
+  bool data_section_read;
+  bigint data_records_total;
+  bigint unbonded_from_data;
+  void update_maxexchange();
+  int max_count() const;
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif
