@@ -11,6 +11,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <iterator>
 
 using namespace mca_test;
 
@@ -220,4 +222,72 @@ TEST(PairMCAParallel, RestartWithBrokenBondsAndContactsContinuesTheRun)
   expect_same_trajectory(straight, restarted, 1e-9, "fracture, restarted vs straight run");
   EXPECT_EQ(counts_restarted, counts_straight);
   if (rank() == 0) std::remove(file.c_str());
+}
+
+// write_data keeps the pair records (section "MCA Pairs"): a run continued from the data file
+// follows the uninterrupted one, with the same bonds, broken bonds and contacts, on any number of
+// ranks (written on all ranks, read back on all ranks)
+TEST(PairMCAParallel, DataFileWithPairRecordsContinuesTheRun)
+{
+  const auto file = temp_path("fracture.data");
+  std::map<long, std::vector<double>> straight, continued;
+  std::vector<double> counts_straight, counts_continued;
+  auto counts = [](Lammps &L) {
+    std::vector<double> c;
+    for (const char *v : {"c_b[1]", "c_b[3]"})
+      c.push_back(L.lmp()->input->variable->compute_equal(v));
+    return c;
+  };
+  {
+    Lammps L;
+    perturbed_block(L, "on", "f");
+    L.cmds({"compute b all mca/bonds", "thermo_style custom step c_b[1] c_b[2] c_b[3]",
+            "run 100 post no", "write_data " + file, "run 100 post no"});
+    straight = trajectory_state(L.lmp());
+    counts_straight = counts(L);
+  }
+  {
+    Lammps L;
+    L.cmds({"units si", "atom_style mca",
+            "read_data " + file + " fix MCA_PAIRS \"mca pairs\" \"MCA Pairs\"",
+            "comm_modify vel yes", "neighbor 1e-5 bin", "pair_style mca",
+            "pair_coeff * * mpi_steel.mca f", "fix nve all nve/sphere", "timestep 2e-8",
+            "compute b all mca/bonds", "thermo_style custom step c_b[1] c_b[2] c_b[3]",
+            "run 100 post no"});
+    continued = trajectory_state(L.lmp());
+    counts_continued = counts(L);
+  }
+  ASSERT_GT(counts_straight[1], 0.0);    // contacts went through the file too
+  expect_same_trajectory(straight, continued, 1e-9, "continued from a data file vs straight");
+  EXPECT_EQ(counts_continued, counts_straight);
+  if (rank() == 0) std::remove(file.c_str());
+}
+
+// a data file written without its pair records (write_data nofix) gives elements that bond
+// afresh, and the log says so
+TEST(PairMCAParallel, DataFileWithoutPairRecordsBondsAfresh)
+{
+  const auto file = temp_path("nofix.data");
+  const auto log = temp_path("nofix.log");
+  double bonds_before = 0;
+  {
+    Lammps L;
+    perturbed_block(L, "on");
+    L.cmds({"compute b all mca/bonds", "thermo_style custom step c_b[1]", "run 10 post no",
+            "write_data " + file + " nofix"});
+    bonds_before = L.lmp()->input->variable->compute_equal("c_b[1]");
+  }
+  Lammps L;
+  L.cmds({"units si", "atom_style mca", "read_data " + file, "comm_modify vel yes",
+          "neighbor 1e-5 bin", "pair_style mca", "pair_coeff * * mpi_steel.mca m",
+          "fix nve all nve/sphere", "timestep 2e-8", "compute b all mca/bonds",
+          "thermo_style custom step c_b[1]", "log " + log, "run 0 post no", "log none"});
+  EXPECT_EQ(L.lmp()->input->variable->compute_equal("c_b[1]"), bonds_before);
+  if (rank() == 0) {
+    std::ifstream in(log);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_THAT(text, ::testing::ContainsRegex("pair mca: 288 elements come from a data file "
+                                               "without the MCA Pairs section: they bond afresh"));
+    std::remove(file.c_str());
+  }
 }

@@ -50,13 +50,13 @@ FixMCAPairs *FixMCAPairs::instance(LAMMPS *lmp)
 
 FixMCAPairs::FixMCAPairs(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), first(nullptr), count(nullptr), bonds_expected(nullptr),
-    record_size(MCA::H_SIZE), nmax_atoms(0), data_section_read(false), data_records_total(0),
+    record_size(MCA::H_SIZE), nmax_atoms(0), nrecords_total(0), data_section_read(false), data_records_total(0),
     unbonded_from_data(0)
 {
   if (narg != 3) error->all(FLERR, "Illegal fix MCA/PAIRS command: it takes no arguments");
   restart_peratom = 1;
   create_attribute = 1;
-  // a data file gets the records once there are any (post_run()): until then it is a plain one
+  // a data file gets the records once there are any (init()): until then it is a plain one
   wd_header = wd_section = 0;
   maxexchange_dynamic = 1;
   grow_arrays(atom->nmax);
@@ -279,18 +279,18 @@ double FixMCAPairs::memory_usage()
    shortest exact form
 ------------------------------------------------------------------------- */
 
-void FixMCAPairs::post_run()
+// write_data calls init() on all ranks before it writes the header on rank 0 alone
+void FixMCAPairs::init()
 {
-  wd_header = wd_section = total_records() > 0;
+  nrecords_total = total_records();
+  wd_header = wd_section = nrecords_total > 0;
 }
 
 // the header line says how to read the section back
 void FixMCAPairs::write_data_header(FILE *fp, int)
 {
-  const bigint n = total_records();
-  if (comm->me == 0)
-    utils::print(fp, "{} {} (read_data FILE fix {} \"{}\" \"{}\")\n", n, HEADER, ID, HEADER,
-                 SECTION);
+  utils::print(fp, "{} {} (read_data FILE fix {} \"{}\" \"{}\")\n", nrecords_total, HEADER, ID,
+               HEADER, SECTION);
 }
 
 void FixMCAPairs::write_data_section_size(int, int &nx, int &ny)

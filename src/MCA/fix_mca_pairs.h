@@ -36,7 +36,7 @@ class FixMCAPairs : public Fix {
   FixMCAPairs(class LAMMPS *, int, char **);
   ~FixMCAPairs() override;
   int setmask() override { return 0; }
-  void post_run() override;
+  void init() override;
 
   void grow_arrays(int) override;
   void copy_arrays(int, int, int) override;
@@ -82,6 +82,7 @@ class FixMCAPairs : public Fix {
  private:
   int record_size;
   int nmax_atoms;
+  bigint nrecords_total;    // over all ranks, at the last init()
   // records of the data file being read, by local index of their owner, until set_arrays()
   std::map<int, std::vector<double>> data_records;
   bool data_section_read;

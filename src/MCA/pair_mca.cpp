@@ -490,12 +490,12 @@ void PairMCA::set_ghost_cutoff()
   double pair_cut = 0.0;
   for (int t = 1; t <= atom->ntypes; t++) pair_cut = std::max(pair_cut, 2.0 * maxrad[t]);
   const double needed = longest + neighbor->skin;
-  if (needed > pair_cut + neighbor->skin && needed > comm->cutghostuser) {
-    comm->cutghostuser = needed;
-    if (comm->me == 0)
-      utils::logmesg(lmp, "pair mca: communication cutoff {:.6g} (longest pair {:.6g} plus skin)\n",
-                     needed, longest);
-  }
+  if (longest <= pair_cut || needed <= comm->cutghostuser) return;
+  comm->cutghostuser = needed;
+  // a bond stretched by a few percent is no news
+  if (longest > 1.05 * pair_cut && comm->me == 0)
+    utils::logmesg(lmp, "pair mca: communication cutoff {:.6g} (longest pair {:.6g} plus skin)\n",
+                   needed, longest);
 }
 
 double PairMCA::init_one(int i, int j)
