@@ -61,6 +61,7 @@ mca_add_test(test_pair_mca_fracture test_pair_mca_fracture.cpp)
 mca_add_test(test_pair_mca_stability test_pair_mca_stability.cpp)
 mca_add_test(test_pair_mca_cells test_pair_mca_cells.cpp RANKS 1 2)
 mca_add_test(test_pair_mca_workflows test_pair_mca_workflows.cpp RANKS 1 2)
+mca_add_test(test_pair_mca_removal test_pair_mca_removal.cpp RANKS 1 2)
 
 # build/lmp runs the matching LAMMPS with the plugin auto-loaded, under mpirun too.
 add_test(NAME lmp_autoload_np2

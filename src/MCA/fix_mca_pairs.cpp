@@ -49,7 +49,7 @@ FixMCAPairs *FixMCAPairs::instance(LAMMPS *lmp)
 }
 
 FixMCAPairs::FixMCAPairs(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), first(nullptr), count(nullptr), bonds_expected(nullptr),
+    Fix(lmp, narg, arg), first(nullptr), count(nullptr), bonds_expected(nullptr), known_tag(nullptr),
     record_size(MCA::H_SIZE), nmax_atoms(0), nrecords_total(0), data_section_read(false), data_records_total(0),
     unbonded_from_data(0)
 {
@@ -59,6 +59,7 @@ FixMCAPairs::FixMCAPairs(LAMMPS *lmp, int narg, char **arg) :
   // a data file gets the records once there are any (init()): until then it is a plain one
   wd_header = wd_section = 0;
   maxexchange_dynamic = 1;
+  comm_forward = 1;
   grow_arrays(atom->nmax);
   update_maxexchange();
   atom->add_callback(Atom::GROW);
@@ -72,6 +73,7 @@ FixMCAPairs::~FixMCAPairs()
   memory->destroy(first);
   memory->destroy(count);
   memory->destroy(bonds_expected);
+  memory->destroy(known_tag);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -81,9 +83,11 @@ void FixMCAPairs::grow_arrays(int nmax)
   memory->grow(first, nmax, "mca/pairs:first");
   memory->grow(count, nmax, "mca/pairs:count");
   memory->grow(bonds_expected, nmax, "mca/pairs:bonds_expected");
+  memory->grow(known_tag, nmax, "mca/pairs:known_tag");
   for (int i = nmax_atoms; i < nmax; i++) {
     first[i] = count[i] = 0;
     bonds_expected[i] = -1.0;
+    known_tag[i] = ubuf((tagint) 0).d;
   }
   nmax_atoms = nmax;
 }
@@ -93,6 +97,7 @@ void FixMCAPairs::copy_arrays(int i, int j, int)
   first[j] = first[i];
   count[j] = count[i];
   bonds_expected[j] = bonds_expected[i];
+  known_tag[j] = known_tag[i];
 }
 
 // A new element has no records. Elements of a data file get those of its "MCA Pairs" section;
@@ -101,6 +106,7 @@ void FixMCAPairs::set_arrays(int i)
 {
   first[i] = count[i] = 0;
   bonds_expected[i] = -1.0;
+  known_tag[i] = ubuf(atom->tag[i]).d;
   auto stored = data_records.find(i);
   if (stored != data_records.end()) {
     const std::vector<double> &values = stored->second;
@@ -147,7 +153,7 @@ double *FixMCAPairs::add_record(int i, tagint partner, int partner_local)
   partner_index.push_back(partner_local);
   records.resize(records.size() + record_size, 0.0);
   count[i]++;
-  if (count[i] * (record_size + 1) + 3 > maxexchange) update_maxexchange();
+  if (count[i] * (record_size + 1) + 4 > maxexchange) update_maxexchange();
   return record(first[i] + count[i] - 1);
 }
 
@@ -197,7 +203,7 @@ int FixMCAPairs::max_count() const
 void FixMCAPairs::update_maxexchange()
 {
   // room for a few more records than the most an element has now
-  maxexchange = 3 + (max_count() + 8) * (record_size + 1);
+  maxexchange = 4 + (max_count() + 8) * (record_size + 1);
 }
 
 bigint FixMCAPairs::total_records()
@@ -217,6 +223,7 @@ int FixMCAPairs::pack_exchange(int i, double *buf)
   int m = 0;
   buf[m++] = count[i];
   buf[m++] = bonds_expected[i];
+  buf[m++] = known_tag[i];
   for (int k = first[i]; k < first[i] + count[i]; k++) {
     buf[m++] = ubuf(partner_tag[k]).d;
     for (int v = 0; v < record_size; v++) buf[m++] = record(k)[v];
@@ -230,6 +237,7 @@ int FixMCAPairs::unpack_exchange(int nlocal, double *buf)
   const int n = (int) buf[m++];
   first[nlocal] = count[nlocal] = 0;
   bonds_expected[nlocal] = buf[m++];
+  known_tag[nlocal] = buf[m++];
   for (int k = 0; k < n; k++) {
     const tagint partner = (tagint) ubuf(buf[m++]).i;
     double *h = add_record(nlocal, partner, -1);
@@ -255,19 +263,84 @@ void FixMCAPairs::unpack_restart(int nlocal, int nth)
 
 int FixMCAPairs::size_restart(int i)
 {
-  return 3 + count[i] * (record_size + 1);
+  return 4 + count[i] * (record_size + 1);
 }
 
 int FixMCAPairs::maxsize_restart()
 {
   int most = max_count();
   MPI_Allreduce(MPI_IN_PLACE, &most, 1, MPI_INT, MPI_MAX, world);
-  return 3 + most * (record_size + 1);
+  return 4 + most * (record_size + 1);
+}
+
+/* ----------------------------------------------------------------------
+   renumbered elements: the ghosts' known IDs, and records handed to the ranks of their elements
+------------------------------------------------------------------------- */
+
+void FixMCAPairs::send_known_tags()
+{
+  comm->forward_comm(this);
+}
+
+int FixMCAPairs::pack_forward_comm(int n, int *list, double *buf, int, int *)
+{
+  for (int m = 0; m < n; m++) buf[m] = known_tag[list[m]];
+  return n;
+}
+
+void FixMCAPairs::unpack_forward_comm(int n, int first_ghost, double *buf)
+{
+  for (int m = 0; m < n; m++) known_tag[first_ghost + m] = buf[m];
+}
+
+void FixMCAPairs::hand_over()
+{
+  handed_over.resize(atom->nlocal + atom->nghost);
+  comm->reverse_comm_variable(this);
+  for (int i = 0; i < atom->nlocal; i++) {
+    const std::vector<double> &values = handed_over[i];
+    for (size_t m = 0; m < values.size(); m += 1 + record_size) {
+      double *h = add_record(i, (tagint) ubuf(values[m]).i, -1);
+      std::copy(values.begin() + m + 1, values.begin() + m + 1 + record_size, h);
+    }
+  }
+  std::vector<std::vector<double>>().swap(handed_over);
+}
+
+int FixMCAPairs::pack_reverse_comm_size(int n, int first_ghost)
+{
+  int size = 0;
+  for (int i = first_ghost; i < first_ghost + n; i++) size += 1 + (int) handed_over[i].size();
+  return size;
+}
+
+// a ghost's records go to the rank that sent it, where it may be a ghost again: they travel on
+// with the later swaps of the reverse communication
+int FixMCAPairs::pack_reverse_comm(int n, int first_ghost, double *buf)
+{
+  int m = 0;
+  for (int i = first_ghost; i < first_ghost + n; i++) {
+    buf[m++] = (double) handed_over[i].size();
+    for (double v : handed_over[i]) buf[m++] = v;
+    handed_over[i].clear();
+  }
+  return m;
+}
+
+void FixMCAPairs::unpack_reverse_comm(int n, int *list, double *buf)
+{
+  int m = 0;
+  for (int ii = 0; ii < n; ii++) {
+    const int size = (int) buf[m++];
+    std::vector<double> &to = handed_over[list[ii]];
+    to.insert(to.end(), buf + m, buf + m + size);
+    m += size;
+  }
 }
 
 double FixMCAPairs::memory_usage()
 {
-  return (double) nmax_atoms * (2 * sizeof(int) + sizeof(double)) +
+  return (double) nmax_atoms * (2 * sizeof(int) + 2 * sizeof(double)) +
       (double) records.capacity() * sizeof(double) +
       (double) partner_tag.capacity() * sizeof(tagint) +
       (double) partner_index.capacity() * sizeof(int);

@@ -48,6 +48,11 @@ class FixMCAPairs : public Fix {
   int size_restart(int) override;
   int maxsize_restart() override;
   double memory_usage() override;
+  int pack_forward_comm(int, int *, double *, int, int *) override;
+  void unpack_forward_comm(int, int, double *) override;
+  int pack_reverse_comm_size(int, int) override;
+  int pack_reverse_comm(int, int, double *) override;
+  void unpack_reverse_comm(int, int *, double *) override;
 
   void read_data_header(char *) override;
   void read_data_section(char *, int, char *, tagint) override;
@@ -64,6 +69,9 @@ class FixMCAPairs : public Fix {
   // bonds of each element, both sides, as counted when last checked, plus the bonds formed and
   // minus those broken since (-1: not known yet); a drop means partners were removed
   double *bonds_expected;
+  // the atom ID of each element when its records were last resolved: delete_atoms compress yes
+  // gives elements new IDs, and the records name their partners by the old ones
+  double *known_tag;
   std::vector<double> records;
   std::vector<tagint> partner_tag;
   std::vector<int> partner_index;
@@ -77,6 +85,13 @@ class FixMCAPairs : public Fix {
   void compact();
   // elements read from a data file without the "MCA Pairs" section since the last call
   bigint take_unbonded_from_data();
+  // the known IDs of the ghosts (forward communication)
+  void send_known_tags();
+  // records to hand to the elements of other ranks: per local index (owned or ghost) partner ID
+  // and record values, sent to the owners by hand_over(), which gives each owned element those
+  // that reached it
+  std::vector<std::vector<double>> handed_over;
+  void hand_over();
   bigint total_records();
 
  private:

@@ -33,6 +33,7 @@
 #include <cmath>
 #include <cstring>
 #include <map>
+#include <unordered_map>
 
 using namespace LAMMPS_NS;
 using namespace MCA;
@@ -672,8 +673,12 @@ void PairMCA::update_pair_store()
   store->compact();
   std::vector<int> lost_partner(atom->nlocal, 0);
   const bool check = update->setupflag || atom->natoms != natoms_checked;
+  if (check) follow_renumbered_ids(lost_partner);
   resolve_partners_into(lost_partner, check);
-  if (check) {
+  // partners gone during a run (fix evaporate, atoms lost through a boundary) or beyond the ghosts
+  int missing = !missing_records.empty();
+  MPI_Allreduce(MPI_IN_PLACE, &missing, 1, MPI_INT, MPI_MAX, world);
+  if (check || missing) {
     const bigint unbonded = update->setupflag ? store->take_unbonded_from_data() : 0;
     if (unbonded > 0 && comm->me == 0)
       utils::logmesg(lmp,
@@ -685,8 +690,79 @@ void PairMCA::update_pair_store()
     bonds_per_atom(atom_work);
     for (int i = 0; i < atom->nlocal; i++) store->bonds_expected[i] = atom_work[i];
     natoms_checked = atom->natoms;
+    for (int i = 0; i < atom->nlocal; i++) store->known_tag[i] = ubuf(atom->tag[i]).d;
   }
   if (any_contact) settle_listed_pairs();
+}
+
+// delete_atoms compress yes numbers the atoms anew: each record finds its partner by the
+// partner's former ID, takes its new one, and goes to the partner if that has now the smaller ID
+void PairMCA::follow_renumbered_ids(std::vector<int> &lost_partner)
+{
+  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
+  tagint *tag = atom->tag;
+  double **x = atom->x;
+  int renumbered = 0;
+  for (int i = 0; i < nlocal; i++) {
+    const tagint known = (tagint) ubuf(store->known_tag[i]).i;
+    if (known != 0 && known != tag[i]) renumbered = 1;
+  }
+  MPI_Allreduce(MPI_IN_PLACE, &renumbered, 1, MPI_INT, MPI_MAX, world);
+  if (!renumbered) return;
+  store->send_known_tags();
+  std::unordered_multimap<tagint, int> by_known_id;
+  for (int m = 0; m < nall; m++) by_known_id.emplace((tagint) ubuf(store->known_tag[m]).i, m);
+  store->handed_over.assign(nall, {});
+  for (int i = 0; i < nlocal; i++) {
+    int k = store->first[i];
+    while (k < store->first[i] + store->count[i]) {
+      double *h = store->record(k);
+      int j = -1;
+      double best = 0.0;
+      const auto range = by_known_id.equal_range(store->partner_tag[k]);
+      for (auto m = range.first; m != range.second; ++m) {
+        const double dev = image_deviation(i, m->second, &h[H_DOLD]);
+        if (j < 0 || dev < best) {
+          j = m->second;
+          best = dev;
+        }
+      }
+      if (j < 0) {    // removed as well; its former ID may now be another atom's
+        if (h[H_STATE] == BONDED) lost_partner[i]++;
+        store->remove_record(i, k);
+        continue;
+      }
+      store->partner_tag[k] = tag[j];
+      const PairGeometry g(x[i], x[j]);
+      if (owns_pair(tag[i], tag[j], g.d)) {
+        k++;
+        continue;
+      }
+      // the pair seen from j: its vectors change sign
+      std::vector<double> &to = store->handed_over[j];
+      to.push_back(ubuf(tag[i]).d);
+      for (int v = 0; v < H_SIZE; v++) {
+        const bool vector = (v >= H_DOLD && v < H_DOLD + 3) || (v >= H_TAU && v < H_TAU + 3);
+        to.push_back(vector ? -h[v] : h[v]);
+      }
+      store->remove_record(i, k);
+    }
+  }
+  store->hand_over();
+  if (comm->me == 0)
+    utils::logmesg(lmp, "pair mca: the atoms have new IDs (delete_atoms compress yes): the pair "
+                        "records follow them\n");
+}
+
+// how far atom m is from where the pair vector d_old of a record of i puts its partner
+double PairMCA::image_deviation(int i, int m, const double *d_old) const
+{
+  double dev = 0.0;
+  for (int c = 0; c < 3; c++) {
+    const double e = atom->x[m][c] - atom->x[i][c] - d_old[c];
+    dev += e * e;
+  }
+  return dev;
 }
 
 // The image of each record's partner: of the atoms with the partner's ID (periodic images), the
@@ -706,11 +782,7 @@ void PairMCA::resolve_partners_into(std::vector<int> &lost_partner, bool check)
       int j = -1;
       double best = 0.0;
       for (int m = atom->map(store->partner_tag[k]); m >= 0; m = atom->sametag[m]) {
-        double dev = 0.0;
-        for (int c = 0; c < 3; c++) {
-          const double e = x[m][c] - x[i][c] - d_old[c];
-          dev += e * e;
-        }
+        const double dev = image_deviation(i, m, d_old);
         if (j < 0 || dev < best) {
           j = m;
           best = dev;
@@ -759,18 +831,31 @@ void PairMCA::find_removed_partners(std::vector<int> &lost_partner)
       exists[m] = local >= 0 && local < nlocal;
     }
     MPI_Allreduce(MPI_IN_PLACE, exists.data(), ntotal, MPI_INT, MPI_MAX, world);
+    // a partner that exists elsewhere is too far for the ghosts: an error on all ranks
+    std::string message;
+    for (int n = 0; n < nwanted && message.empty(); n++) {
+      if (!exists[displs[comm->me] + n]) continue;
+      const int i = missing_records[n].first, k = missing_records[n].second;
+      message = fmt::format(
+          "Pair style mca: the pair of elements {} and {} reaches beyond the ghost atoms of "
+          "this rank ({:.6g} long at the last step): an element was moved far from its bonded "
+          "partner (displace_atoms, set), or the communication cutoff {:.6g} is too short "
+          "(comm_modify cutoff)",
+          atom->tag[i], store->partner_tag[k], store->record(k)[H_ROLD], comm->get_comm_cutoff());
+    }
+    int first_rank = message.empty() ? nprocs : comm->me;
+    MPI_Allreduce(MPI_IN_PLACE, &first_rank, 1, MPI_INT, MPI_MIN, world);
+    if (first_rank < nprocs) {
+      int len = (int) message.size();
+      MPI_Bcast(&len, 1, MPI_INT, first_rank, world);
+      message.resize(len);
+      MPI_Bcast(&message[0], len, MPI_CHAR, first_rank, world);
+      error->all(FLERR, message);
+    }
     // records are removed from the back, so that the indices of the others stay valid
     for (int n = nwanted - 1; n >= 0; n--) {
       const int i = missing_records[n].first, k = missing_records[n].second;
-      const double *h = store->record(k);
-      if (exists[displs[comm->me] + n])
-        error->one(FLERR,
-                   "Pair style mca: the pair of elements {} and {} ({:.6g} long at the last "
-                   "step) reaches beyond the ghost atoms of this rank; set the "
-                   "communication cutoff (comm_modify cutoff) to at least {:.6g}",
-                   atom->tag[i], store->partner_tag[k], h[H_ROLD],
-                   h[H_ROLD] + neighbor->skin);
-      if (h[H_STATE] == BONDED) lost_partner[i]++;
+      if (store->record(k)[H_STATE] == BONDED) lost_partner[i]++;
       store->remove_record(i, k);
     }
   }

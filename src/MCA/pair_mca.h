@@ -183,6 +183,8 @@ class PairMCA : public Pair {
   // records of removed partners dropped, cells of elements that lost bonded partners closed
   // anew, new elements bonded
   void update_pair_store();
+  void follow_renumbered_ids(std::vector<int> &lost_partner);
+  double image_deviation(int i, int m, const double *d_old) const;
   void resolve_partners_into(std::vector<int> &lost_partner, bool check);
   void find_removed_partners(std::vector<int> &lost_partner);
   void settle_listed_pairs();
