@@ -286,8 +286,9 @@ TEST(PairMCAParallel, DataFileWithoutPairRecordsBondsAfresh)
   if (rank() == 0) {
     std::ifstream in(log);
     const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    EXPECT_THAT(text, ::testing::ContainsRegex("pair mca: 288 elements come from a data file "
-                                               "without the MCA Pairs section: they bond afresh"));
+    EXPECT_THAT(text,
+                ::testing::ContainsRegex("pair mca: 288 elements come from a data file "
+                                         "without the MCA Pairs section: they bond afresh"));
     std::remove(file.c_str());
   }
 }

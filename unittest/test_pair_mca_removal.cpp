@@ -32,26 +32,39 @@ constexpr double PLATE_CELLS = 12, HOLE_RADIUS = 3.5e-3;
 void plate_with_hole(Lammps &L, const std::string &compress)
 {
   const std::string cells = num(PLATE_CELLS);
-  L.cmds({"units si", "atom_style mca", "boundary p p p",
+  L.cmds({"units si",
+          "atom_style mca",
+          "boundary p p p",
           "lattice fcc " + num(std::sqrt(2.0) * ELEMENT_D),
-          "region box block 0 " + cells + " 0 " + cells + " 0 2", "create_box 1 box",
-          "create_atoms 1 box", "set type 1 diameter " + num(ELEMENT_D), "comm_modify vel yes",
-          "neighbor 1e-5 bin", "pair_style mca",
-          "pair_coeff * * " + material_file(2e11, 0.3) + " m", "fix nve all nve/sphere",
-          "timestep 5e-8", "compute s all mca/atom sxx syy sxy nbond", "compute b all mca/bonds",
-          "thermo_style custom step pe c_b[1]", "run 0 post no",
-          "change_box all x scale 1.001 remap", "run 0 post no", "variable cx equal lx/2",
+          "region box block 0 " + cells + " 0 " + cells + " 0 2",
+          "create_box 1 box",
+          "create_atoms 1 box",
+          "set type 1 diameter " + num(ELEMENT_D),
+          "comm_modify vel yes",
+          "neighbor 1e-5 bin",
+          "pair_style mca",
+          "pair_coeff * * " + material_file(2e11, 0.3) + " m",
+          "fix nve all nve/sphere",
+          "timestep 5e-8",
+          "compute s all mca/atom sxx syy sxy nbond",
+          "compute b all mca/bonds",
+          "thermo_style custom step pe c_b[1]",
+          "run 0 post no",
+          "change_box all x scale 1.001 remap",
+          "run 0 post no",
+          "variable cx equal lx/2",
           "variable cy equal ly/2",
           "region hole cylinder z ${cx} ${cy} " + num(HOLE_RADIUS) + " INF INF units box",
-          "delete_atoms region hole compress " + compress, "fix damp all viscous 2e-6",
+          "delete_atoms region hole compress " + compress,
+          "fix damp all viscous 2e-6",
           "run 3000 post no"});
 }
 
 struct EdgeStress {
-  double far_sxx;       // mean sxx of the elements far from the hole
-  double first_srr;     // mean |radial stress| of the first row around the hole
-  double max_hoop;      // largest hoop stress of the first row
-  double first_bonds;   // mean bond count of the first row
+  double far_sxx;        // mean sxx of the elements far from the hole
+  double first_srr;      // mean |radial stress| of the first row around the hole
+  double max_hoop;       // largest hoop stress of the first row
+  double first_bonds;    // mean bond count of the first row
 };
 
 EdgeStress edge_stress(Lammps &L)
@@ -116,15 +129,28 @@ namespace {
 // a periodic fcc block of two atom types, all of type 1 (type 2: NULL material), bonded
 void null_ready_block(Lammps &L, const std::string &boundary = "p p p")
 {
-  L.cmds({"units si", "atom_style mca", "boundary " + boundary,
-          "lattice fcc " + num(std::sqrt(2.0) * ELEMENT_D), "region box block 0 4 0 4 0 4",
-          "create_box 2 box", "create_atoms 1 box", "set type * diameter " + num(ELEMENT_D),
-          "comm_modify vel yes", "neighbor 1e-5 bin", "pair_style mca",
-          "pair_coeff * * " + material_file(2e11, 0.3) + " m NULL", "fix nve all nve/sphere",
-          "timestep 5e-8", "compute b all mca/bonds", "thermo_style custom step pe c_b[1]",
-          "region corner block 0 1.5 0 1.5 0 1.5", "group corner region corner",
-          "velocity all create 1e-3 4321 dist gaussian", "run 0 post no",
-          "change_box all x scale 1.001 y scale 0.999 remap", "run 10 post no"});
+  L.cmds({"units si",
+          "atom_style mca",
+          "boundary " + boundary,
+          "lattice fcc " + num(std::sqrt(2.0) * ELEMENT_D),
+          "region box block 0 4 0 4 0 4",
+          "create_box 2 box",
+          "create_atoms 1 box",
+          "set type * diameter " + num(ELEMENT_D),
+          "comm_modify vel yes",
+          "neighbor 1e-5 bin",
+          "pair_style mca",
+          "pair_coeff * * " + material_file(2e11, 0.3) + " m NULL",
+          "fix nve all nve/sphere",
+          "timestep 5e-8",
+          "compute b all mca/bonds",
+          "thermo_style custom step pe c_b[1]",
+          "region corner block 0 1.5 0 1.5 0 1.5",
+          "group corner region corner",
+          "velocity all create 1e-3 4321 dist gaussian",
+          "run 0 post no",
+          "change_box all x scale 1.001 y scale 0.999 remap",
+          "run 10 post no"});
 }
 
 }    // namespace
@@ -207,14 +233,26 @@ TEST(Removal, PeriodicBoxOneCellWideAcrossReneighborings)
   for (int c = 0; c < 2; c++) {
     const std::string n = c == 0 ? "1" : "2";
     Lammps L;
-    L.cmds({"units si", "atom_style mca", "boundary p p p", "lattice fcc " + num(a),
-            "region box block 0 " + n + " 0 " + n + " 0 " + n, "create_box 1 box",
-            "create_atoms 1 box", "set type 1 diameter " + num(ELEMENT_D), "comm_modify vel yes",
-            "neighbor 1e-5 bin", "neigh_modify every 1 delay 0 check no", "pair_style mca",
-            "pair_coeff * * " + material_file(2e11, 0.3) + " m", "fix nve all nve/sphere",
-            "timestep 5e-8", "variable k equal 2*PI/" + num(a),
-            "variable vx atom 0.5*sin(v_k*y)", "variable vy atom 0.3*cos(v_k*z)",
-            "variable vz atom 0.2*sin(v_k*x)", "velocity all set v_vx v_vy v_vz",
+    L.cmds({"units si",
+            "atom_style mca",
+            "boundary p p p",
+            "lattice fcc " + num(a),
+            "region box block 0 " + n + " 0 " + n + " 0 " + n,
+            "create_box 1 box",
+            "create_atoms 1 box",
+            "set type 1 diameter " + num(ELEMENT_D),
+            "comm_modify vel yes",
+            "neighbor 1e-5 bin",
+            "neigh_modify every 1 delay 0 check no",
+            "pair_style mca",
+            "pair_coeff * * " + material_file(2e11, 0.3) + " m",
+            "fix nve all nve/sphere",
+            "timestep 5e-8",
+            "variable k equal 2*PI/" + num(a),
+            "variable vx atom 0.5*sin(v_k*y)",
+            "variable vy atom 0.3*cos(v_k*z)",
+            "variable vz atom 0.2*sin(v_k*x)",
+            "velocity all set v_vx v_vy v_vz",
             "run 100 post no"});
     pe_per_atom[c] = equal(L, "pe") / equal(L, "atoms");
   }

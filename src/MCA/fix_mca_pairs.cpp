@@ -42,16 +42,15 @@ FixMCAPairs *FixMCAPairs::instance(LAMMPS *lmp)
   Domain *domain = lmp->domain;
   const int box_exist = domain->box_exist;
   domain->box_exist = 1;
-  fix = dynamic_cast<FixMCAPairs *>(
-      lmp->modify->add_fix(std::string(ID) + " all MCA/PAIRS"));
+  fix = dynamic_cast<FixMCAPairs *>(lmp->modify->add_fix(std::string(ID) + " all MCA/PAIRS"));
   domain->box_exist = box_exist;
   return fix;
 }
 
 FixMCAPairs::FixMCAPairs(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), first(nullptr), count(nullptr), bonds_expected(nullptr), known_tag(nullptr),
-    record_size(MCA::H_SIZE), nmax_atoms(0), nrecords_total(0), data_section_read(false), data_records_total(0),
-    unbonded_from_data(0)
+    Fix(lmp, narg, arg), first(nullptr), count(nullptr), bonds_expected(nullptr),
+    known_tag(nullptr), record_size(MCA::H_SIZE), nmax_atoms(0), nrecords_total(0),
+    data_section_read(false), data_records_total(0), unbonded_from_data(0)
 {
   if (narg != 3) error->all(FLERR, "Illegal fix MCA/PAIRS command: it takes no arguments");
   restart_peratom = 1;

@@ -427,8 +427,7 @@ void PairMCA::init_style()
   // the records hold the bonds; a list every step only finds the unbonded pairs that touch,
   // and holds each pair with a ghost on both ranks, so that the rank owning the pair's record
   // starts it
-  if (any_contact)
-    neighbor->add_request(this, NeighConst::REQ_SIZE | NeighConst::REQ_NEWTON_OFF);
+  if (any_contact) neighbor->add_request(this, NeighConst::REQ_SIZE | NeighConst::REQ_NEWTON_OFF);
   neighbor
       ->add_request(this, NeighConst::REQ_SIZE | NeighConst::REQ_FULL | NeighConst::REQ_OCCASIONAL)
       ->set_id(1);
@@ -750,8 +749,9 @@ void PairMCA::follow_renumbered_ids(std::vector<int> &lost_partner)
   }
   store->hand_over();
   if (comm->me == 0)
-    utils::logmesg(lmp, "pair mca: the atoms have new IDs (delete_atoms compress yes): the pair "
-                        "records follow them\n");
+    utils::logmesg(lmp,
+                   "pair mca: the atoms have new IDs (delete_atoms compress yes): the pair "
+                   "records follow them\n");
 }
 
 // how far atom m is from where the pair vector d_old of a record of i puts its partner
@@ -823,8 +823,8 @@ void PairMCA::find_removed_partners(std::vector<int> &lost_partner)
   const int ntotal = displs[nprocs - 1] + counts[nprocs - 1];
   if (ntotal > 0) {
     std::vector<tagint> all(ntotal);
-    MPI_Allgatherv(wanted.data(), nwanted, MPI_LMP_TAGINT, all.data(), counts.data(),
-                   displs.data(), MPI_LMP_TAGINT, world);
+    MPI_Allgatherv(wanted.data(), nwanted, MPI_LMP_TAGINT, all.data(), counts.data(), displs.data(),
+                   MPI_LMP_TAGINT, world);
     std::vector<int> exists(ntotal, 0);
     for (int m = 0; m < ntotal; m++) {
       const int local = atom->map(all[m]);
@@ -934,8 +934,8 @@ void PairMCA::start_contacts()
       const int owner = i_owns ? i : j, partner = i_owns ? j : i;
       if (!i_owns)
         for (int k = 0; k < 3; k++) g.d[k] = -g.d[k];
-      const double area = std::min(avec->volume[i] / (2.0 * radius[i]),
-                                   avec->volume[j] / (2.0 * radius[j]));
+      const double area =
+          std::min(avec->volume[i] / (2.0 * radius[i]), avec->volume[j] / (2.0 * radius[j]));
       double *h = store->add_record(owner, tag[partner], partner);
       start_contact(h, g.d, std::sqrt(g.rsq), rsum, area,
                     pair_friction[type_index(type[i], type[j])]);
@@ -1274,8 +1274,7 @@ inline void PairMCA::apply_pair_force(const Accumulators &acc, int i, int j, con
   double F[3];
   add_pair_force(acc, i, j, g, h[H_AREA], h[H_SIGMA], &h[H_TAU], F);
   if (evflag)
-    ev_tally_xyz(i, j, acc.nlocal, 1, 0.0, 0.0, F[0], F[1], F[2], -g.d[0], -g.d[1],
-                 -g.d[2]);
+    ev_tally_xyz(i, j, acc.nlocal, 1, 0.0, 0.0, F[0], F[1], F[2], -g.d[0], -g.d[1], -g.d[2]);
 }
 
 /* ----------------------------------------------------------------------
@@ -1734,6 +1733,6 @@ void PairMCA::unpack_reverse_comm(int n, int *list_, double *buf)
 double PairMCA::memory_usage()
 {
   // per-atom work scalars, bond events and stress sums, and the contact list's flags
-  return (double) nmax * sizeof(double) * (7 + 6) +
-      (double) pair_settled.capacity() + (double) pair_settled_first.capacity() * sizeof(int);
+  return (double) nmax * sizeof(double) * (7 + 6) + (double) pair_settled.capacity() +
+      (double) pair_settled_first.capacity() * sizeof(int);
 }

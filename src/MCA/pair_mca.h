@@ -102,8 +102,8 @@ class PairMCA : public Pair {
   class NeighList *list_full;    // occasional full list for the cell geometry and the bonding
 
   class AtomVecMCA *avec;
-  bigint stress_step;      // time step of the last averaged-stress evaluation
-  bigint natoms_checked;   // number of atoms when the partners were last checked for removal
+  bigint stress_step;       // time step of the last averaged-stress evaluation
+  bigint natoms_checked;    // number of atoms when the partners were last checked for removal
 
   // the pairs of the contact list (list, half, both sides of a sub-domain boundary) that need
   // no check for a new contact: they have a record, or the other rank starts theirs
