@@ -100,7 +100,7 @@ EdgeStress edge_stress(Lammps &L)
 // A hole cut into a stretched plate: the elements of its edge lose their bonds to the removed
 // ones and get closed surface cells; relaxed, the edge is free of normal stress (within what the
 // first row's cell average of the steep radial stress gives: Kirsch's sigma_rr at a quarter
-// element from the edge is 0.05-0.27 of the remote stress) and carries the hoop stress
+// element from the edge is up to 0.27 of the remote stress) and carries the hoop stress
 // concentration of a hole (Kirsch: 3). Both compress settings give the same plate.
 TEST(Removal, HoleInAStressedPlateLeavesATractionFreeEdge)
 {
