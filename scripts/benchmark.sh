@@ -22,7 +22,7 @@ run_once() {    # style ranks -> "loop_time|pair/bond/comm/neigh split"
   rm -f "$log"
 }
 
-STYLES="mca mcaplastic mcafracture gran hertz bpm peri"
+STYLES="mca mcaskin mcaplastic mcafracture gran hertz bpm peri"
 
 memory_mb() {    # style n -> LAMMPS' per-rank memory estimate at setup (1 rank, no steps)
   (cd bench && "$MCA_BUILD_DIR/lmp" -in in.bench -var style "$1" -var n "$2" -var steps 0 -log none \
@@ -62,6 +62,7 @@ done
 name() {
   case $1 in
     mca) echo "pair_style mca (elastic)";;
+    mcaskin) echo "pair_style mca (elastic, skin 0.001 m = 1 diameter, LAMMPS' si default)";;
     mcaplastic) echo "pair_style mca (elastic-plastic, yielding)";;
     mcafracture) echo "pair_style mca (elastic-plastic, fracture, contacts, welding)";;
     gran) echo "pair_style gran/hooke/history";;
@@ -86,10 +87,11 @@ done
 awk -v n="$natoms" -v s="$STEPS" \
     -v m1="${T[mca1]}" -v m2="${T[mca2]}" -v p1="${T[mcaplastic1]}" -v p2="${T[mcaplastic2]}" \
     -v f1="${T[mcafracture1]}" -v f2="${T[mcafracture2]}" -v g1="${T[gran1]}" -v b1="${T[bpm1]}" \
-    -v b2="${T[bpm2]}" -v g2="${T[gran2]}" 'function verdict(ok) { return ok ? "met" : "NOT met" }
+    -v b2="${T[bpm2]}" -v g2="${T[gran2]}" -v k1="${T[mcaskin1]}" 'function verdict(ok) { return ok ? "met" : "NOT met" }
   BEGIN {
     printf "\nTargets, from the numbers above:\n\n"
-    printf "- MCA elastic at least 0.5x gran/hooke/history per element-step (1 rank): %.2fx, %s.\n", g1/m1, verdict(g1/m1 >= 0.5)
+    printf "- Per element-step against gran/hooke/history (1 rank): MCA elastic at least 1.0x: %.2fx, %s; elastic-plastic at least 0.7x: %.2fx, %s; with fracture, contacts and welding at least 0.5x: %.2fx, %s.\n", g1/m1, verdict(g1/m1 >= 1.0), g1/p1, verdict(g1/p1 >= 0.7), g1/f1, verdict(g1/f1 >= 0.5)
+    printf "- Speed of a bonded scene independent of the skin: LAMMPS'"'"' default skin (0.001 m) within 10%% of neighbor 1e-5 bin (1 rank): %.2fx, %s.\n", m1/k1, verdict(k1 <= 1.1 * m1)
     slow1 = f1 > p1 ? f1 : p1; slow1 = slow1 > m1 ? slow1 : m1
     slow2 = f2 > p2 ? f2 : p2; slow2 = slow2 > m2 ? slow2 : m2
     printf "- Every MCA variant faster than bpm/rotational: the slowest is %.2fx as fast on 1 rank and %.2fx on 2, %s.\n", b1/slow1, b2/slow2, verdict(b1/slow1 > 1 && b2/slow2 > 1)

@@ -93,10 +93,11 @@ TEST(Workflows, MessagesNameTheCause)
             "timestep 1e-8"});
     EXPECT_LAMMPS_ERROR(L, "run 0", "diameter 1 exceeds the box.*set type N diameter D");
   }
-  // a skin too small names the skin needed; one far too large is worth a warning
+  // a skin too small names the skin needed; one far too large is worth a warning where contacts
+  // are searched for
   {
     Lammps L;
-    build_scene(L, {"fcc", "", 2, 2, 2}, 0.3);
+    build_scene(L, {"fcc", "", 2, 2, 2}, 0.3, "contact yes");
     L.cmd("neighbor 1e-6 bin");
     EXPECT_LAMMPS_ERROR(L, "run 0", "exceeds the neighbor skin 1e-06.*to at least 1e-05");
     const std::string log = temp_path("skin.log");

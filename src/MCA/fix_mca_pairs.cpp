@@ -49,8 +49,8 @@ FixMCAPairs *FixMCAPairs::instance(LAMMPS *lmp)
 
 FixMCAPairs::FixMCAPairs(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), first(nullptr), count(nullptr), bonds_expected(nullptr),
-    known_tag(nullptr), record_size(MCA::H_SIZE), nmax_atoms(0), nrecords_total(0),
-    data_section_read(false), data_records_total(0), unbonded_from_data(0)
+    known_tag(nullptr), record_size(MCA::H_SIZE), rearranged(false), nmax_atoms(0),
+    nrecords_total(0), data_section_read(false), data_records_total(0), unbonded_from_data(0)
 {
   if (narg != 3) error->all(FLERR, "Illegal fix MCA/PAIRS command: it takes no arguments");
   restart_peratom = 1;
@@ -93,6 +93,7 @@ void FixMCAPairs::grow_arrays(int nmax)
 
 void FixMCAPairs::copy_arrays(int i, int j, int)
 {
+  rearranged = true;
   first[j] = first[i];
   count[j] = count[i];
   bonds_expected[j] = bonds_expected[i];
@@ -136,6 +137,7 @@ bigint FixMCAPairs::take_unbonded_from_data()
 
 double *FixMCAPairs::add_record(int i, tagint partner, int partner_local)
 {
+  rearranged = true;
   const size_t end = partner_tag.size();
   if ((size_t) (first[i] + count[i]) != end || count[i] == 0) {
     // i's records move to the end, where the new one can follow them
@@ -158,6 +160,7 @@ double *FixMCAPairs::add_record(int i, tagint partner, int partner_local)
 
 void FixMCAPairs::remove_record(int i, int k)
 {
+  rearranged = true;
   const int last = first[i] + count[i] - 1;
   if (k != last) {
     partner_tag[k] = partner_tag[last];
@@ -169,6 +172,8 @@ void FixMCAPairs::remove_record(int i, int k)
 
 void FixMCAPairs::compact()
 {
+  if (!rearranged) return;
+  rearranged = false;
   const int nlocal = atom->nlocal;
   std::vector<double> packed;
   std::vector<tagint> tags;
@@ -219,6 +224,7 @@ bigint FixMCAPairs::total_records()
 
 int FixMCAPairs::pack_exchange(int i, double *buf)
 {
+  rearranged = true;
   int m = 0;
   buf[m++] = count[i];
   buf[m++] = bonds_expected[i];

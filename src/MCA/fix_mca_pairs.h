@@ -81,7 +81,7 @@ class FixMCAPairs : public Fix {
   double *add_record(int i, tagint partner, int partner_local);
   // removes record k of element i (the last one takes its place)
   void remove_record(int i, int k);
-  // stores the records of the owned elements in atom order, without gaps
+  // stores the records of the owned elements in atom order, without gaps, if they are not
   void compact();
   // elements read from a data file without the "MCA Pairs" section since the last call
   bigint take_unbonded_from_data();
@@ -96,6 +96,7 @@ class FixMCAPairs : public Fix {
 
  private:
   int record_size;
+  bool rearranged;    // records moved, added or removed, or atoms moved, since compact()
   int nmax_atoms;
   bigint nrecords_total;    // over all ranks, at the last init()
   // records of the data file being read, by local index of their owner, until set_arrays()

@@ -56,8 +56,8 @@ PairMCA::PairMCA(LAMMPS *lmp) :
     type_pmod(nullptr), type_Kmean(nullptr), type_lambda_zz(nullptr), type_bondable(nullptr),
     any_fracture(0), any_contact(0), any_plastic(0), any_forming(0), type_stride(0),
     maxrad(nullptr), store(nullptr), list_full(nullptr), avec(nullptr), stress_step(-1),
-    natoms_checked(-1), nmax(0), atom_work(nullptr), stress_sum(nullptr), face_round_first(0),
-    commflag(COMM_DMEAN), bond_events(nullptr), fix_store_local(nullptr),
+    natoms_checked(-1), nmax(0), atom_work(nullptr), stress_sum(nullptr), stress_sums_wanted(false),
+    face_round_first(0), commflag(COMM_DMEAN), bond_events(nullptr), fix_store_local(nullptr),
     store_local_created(false), store_local_every(0), return_scale(nullptr), return_mean(nullptr),
     return_alpha(nullptr), trial_intensity(nullptr), yield_violation(nullptr)
 {
@@ -67,10 +67,9 @@ PairMCA::PairMCA(LAMMPS *lmp) :
   manybody_flag = 1;
   one_coeff = 1;
   finitecutflag = 1;
-  // the largest forward message: volume, new flag, face count and a round of faces of a cell;
-  // the largest reverse one: force, torque, energy and virial of a ghost (newton off)
+  // the largest forward message: volume, new flag, face count and a round of faces of a cell
   comm_forward = 3 + 5 * FACES_PER_COMM;
-  comm_reverse = 13;
+  comm_reverse = 6;
   set_defaults();
   store = FixMCAPairs::instance(lmp);
 }
@@ -420,6 +419,9 @@ void PairMCA::init_style()
                "path of the elements; relax with run and a damping fix (fix viscous, fix "
                "damping/cundall) instead");
 
+  // the largest reverse message: stress sums (6), or with newton off also the ghosts' forces,
+  // torques, energy and virial (13)
+  comm_reverse = force->newton_pair ? 6 : 13;
   if (atom->map_style == Atom::MAP_NONE)
     error->all(FLERR, "Pair style mca requires an atom map: use atom_modify map yes");
   store = FixMCAPairs::instance(lmp);
@@ -539,8 +541,9 @@ void PairMCA::check_sizes()
                "the neighbor skin {}: pairs to be bonded would be missed; increase the skin "
                "(neighbor command) to at least {:.6g}",
                tolerance, dmax, neighbor->skin, needed);
-  // beyond half a diameter the list holds the second neighbours too
-  if (neighbor->skin > 0.5 * dmin && comm->me == 0)
+  // beyond half a diameter the contact list holds the second neighbours too (a bonded scene
+  // without contacts has no list during a run)
+  if (any_contact && neighbor->skin > 0.5 * dmin && comm->me == 0)
     error->warning(FLERR,
                    "Pair style mca: the neighbor skin {:.6g} is {:.0f}% of the smallest "
                    "element diameter {:.6g}: every element lists its second neighbours too, "
@@ -600,18 +603,26 @@ void PairMCA::destroy_work_arrays()
 
 void PairMCA::grow_work_arrays()
 {
-  if (atom->nmax <= nmax) return;
+  // the plastic return, the bond events and the stress sums have arrays only in scenes that use
+  // them (an elastic run forms the averaged stress only for output, sum_bond_tensors())
+  const bool plastic = any_plastic, events = any_fracture || any_forming;
+  stress_sums_wanted = stress_sums_wanted || plastic || any_fracture || coupling == LAGGED;
+  if (atom->nmax <= nmax && plastic == (return_scale != nullptr) &&
+      events == (bond_events != nullptr) && stress_sums_wanted == (stress_sum != nullptr))
+    return;
   nmax = atom->nmax;
   destroy_work_arrays();
-  memory->create(return_scale, nmax, "pair:return_scale");
-  memory->create(return_mean, nmax, "pair:return_mean");
-  memory->create(return_alpha, nmax, "pair:return_alpha");
-  memory->create(trial_intensity, nmax, "pair:trial_intensity");
-  memory->create(yield_violation, nmax, "pair:yield_violation");
-  for (int i = 0; i < nmax; i++) yield_violation[i] = 0.0;
+  if (plastic) {
+    memory->create(return_scale, nmax, "pair:return_scale");
+    memory->create(return_mean, nmax, "pair:return_mean");
+    memory->create(return_alpha, nmax, "pair:return_alpha");
+    memory->create(trial_intensity, nmax, "pair:trial_intensity");
+    memory->create(yield_violation, nmax, "pair:yield_violation");
+    for (int i = 0; i < nmax; i++) yield_violation[i] = 0.0;
+  }
+  if (events) memory->create(bond_events, nmax, 2, "pair:bond_events");
   memory->create(atom_work, nmax, "pair:atom_work");
-  memory->create(bond_events, nmax, 2, "pair:bond_events");
-  memory->create(stress_sum, nmax, 6, "pair:stress_sum");
+  if (stress_sums_wanted) memory->create(stress_sum, nmax, 6, "pair:stress_sum");
 }
 
 /* ----------------------------------------------------------------------
@@ -1002,6 +1013,8 @@ bool PairMCA::create_bonds()
   std::vector<int>().swap(face_begin);
   std::vector<int>().swap(face_count);
   std::vector<CellFace>().swap(cell_faces);
+  // the records, grown one by one, in atom order and without spare capacity
+  store->compact();
   return true;
 }
 
@@ -1513,6 +1526,7 @@ void PairMCA::finish_averaged_stress()
 // sum is then sum q S n n). Collective.
 void PairMCA::sum_bond_tensors(bool fabric)
 {
+  stress_sums_wanted = true;
   grow_work_arrays();
   zero_stress_sums();
   double **x = atom->x;
@@ -1732,7 +1746,8 @@ void PairMCA::unpack_reverse_comm(int n, int *list_, double *buf)
 
 double PairMCA::memory_usage()
 {
-  // per-atom work scalars, bond events and stress sums, and the contact list's flags
-  return (double) nmax * sizeof(double) * (7 + 6) + (double) pair_settled.capacity() +
-      (double) pair_settled_first.capacity() * sizeof(int);
+  // per-atom work arrays, and the contact list's flags
+  const int plastic = return_scale ? 5 : 0, events = bond_events ? 2 : 0, sums = stress_sum ? 6 : 0;
+  return (double) nmax * sizeof(double) * (1 + sums + plastic + events) +
+      (double) pair_settled.capacity() + (double) pair_settled_first.capacity() * sizeof(int);
 }

@@ -114,16 +114,17 @@ class PairMCA : public Pair {
 
   // per-atom work arrays (owned + ghost)
   int nmax;
-  double *atom_work;      // per-atom scalar: strain-increment trace (kinematic coupling), bonds
-  double **stress_sum;    // volume-weighted stress sums (4) before division by V
+  double *atom_work;          // per-atom scalar: strain-increment trace (kinematic coupling), bonds
+  double **stress_sum;        // volume-weighted stress sums (4) before division by V
+  bool stress_sums_wanted;    // the averaged stress was asked for, or the dynamics needs it
 
   // the cells of new elements while bonds are made (owned + ghost): whether the element is new,
   // and its bonded faces in cell_faces
   std::vector<char> cell_is_new;
   std::vector<int> face_begin, face_count;
   std::vector<MCA::CellFace> cell_faces;
-  static constexpr int FACES_PER_COMM = 25;    // faces a forward communication carries
-  int face_round_first;                        // the first face of the current round
+  static constexpr int FACES_PER_COMM = 5;    // faces a forward communication carries
+  int face_round_first;                       // the first face of the current round
 
   // what a communication moves: one mode per switch case in the pack/unpack functions
   int commflag;
