@@ -41,6 +41,36 @@ for style in $STYLES; do
   } >>"$out"
 done
 rm -rf "$data"
+# the elastic loop over packings from cache-sized to memory-sized: 4000, 32000, 108000 elements
+{
+  echo
+  echo "## The elastic loop from cache-sized to memory-sized packings"
+  echo
+  echo "Element-steps per second of the loop time (1 rank, \`bench/in.bench\`, 1.6 M element-steps"
+  echo "or more each), pair_style mca elastic and gran/hooke/history in the same script run:"
+  echo
+  echo "| elements | mca elastic | gran/hooke/history | ratio |"
+  echo "|---|---|---|---|"
+  for n in 10 20 30; do
+    steps=$((1600000 / (4 * n * n * n))); [ "$steps" -lt 100 ] && steps=100
+    rate() {
+      (cd bench && LAMMPS_PLUGIN_PATH="$MCA_BUILD_DIR" "$LAMMPS_BUILD/lmp" -in in.bench -var style "$1" \
+         -var n "$n" -var steps "$steps" -log none -echo none 2>&1) |
+        awk -v e=$((4 * n * n * n)) -v s="$steps" '/^Loop time/ {printf "%.3g", e * s / $4}'
+    }
+    m=$(rate mca); g=$(rate gran)
+    awk -v e=$((4 * n * n * n)) -v m="$m" -v g="$g" 'BEGIN {printf "| %d | %.3g | %.3g | %.2f |\n", e, m, g, m / g}'
+  done
+  # what one core's memory moves: a 1 GiB array copied by numpy, read plus write, best of 5
+  bandwidth=$(/usr/bin/python3 -c "
+import time, numpy as np
+a = np.ones(2**27); b = np.empty_like(a); best = 1e9
+for _ in range(5):
+    t = time.perf_counter(); np.copyto(b, a); best = min(best, time.perf_counter() - t)
+print('%.1f' % (2 * a.nbytes / best / 1e9))")
+  echo
+  echo "One core of this machine copies memory at $bandwidth GB/s (read plus write, a 1 GiB array)."
+} >>"$out"
 cat >>"$out" <<'TEXT'
 
 What the first profile of this kind showed, and what changed (the speeds are in doc/benchmarks.md):
@@ -56,8 +86,30 @@ What the first profile of this kind showed, and what changed (the speeds are in 
 - The plastic correction (eq. 10) rebuilt the averaged stress from all pairs; it now adds the
   change of the corrected pairs to the trial sums.
 - `-fno-math-errno`: the square roots need no error branch.
+- The pair records moved from `FixNeighHistory` (14 doubles per pair of the neighbor list, in
+  pages reached through per-atom pointers) to fix MCA/PAIRS: one array of the records in atom
+  order, each pair once, with the partners' local indices beside it, compacted at a
+  reneighboring only when atoms or records moved. A bonded scene without contacts builds no
+  neighbor list during a run, and its speed does not depend on the skin (benchmark row
+  "skin 0.001 m").
 The two passes of the elastic step and the four of the fracture step remain: each needs a sum
 over the neighbours' bonds that the pass before completes (doc/benchmarks.md).
+
+Where the elastic step's time goes now, and what bounds it. Per bond and step the strain-trace
+pass reads the area and last length of the record (16 bytes of its 112) and both positions, and
+takes a square root and a division; the force pass reads and writes the whole record (112 bytes),
+reads both positions and angular velocities, writes both forces and torques, and takes a square
+root and three divisions (1/r, the rotation of the stored shear stress, the 2x2 split). At 6
+records per element that is some 1.5 kB of record traffic per element-step; at the 2.4-2.9 M
+element-steps/s of the table above, 4 GB/s, well below what one core's memory moves (above).
+`perf annotate` of the force pass shows scalar SSE code
+whose samples sit on the instructions that wait for the square root and the divisions: the loop
+is bound by the latency of those chains, not by memory. The table shows it too: from 4000
+elements (records in the caches) to 108000 the rate falls by about a fifth, where the former
+neighbor-list layout lost over a third. What would cut the time further: fewer divisions per
+bond (the rotation of the shear stress and the split share the pair's geometry), vector
+instructions over several bonds at a time (the records would need a layout by field), and
+threads (an OpenMP variant, below).
 
 ## What an OpenMP or KOKKOS variant reuses, and what it needs
 
@@ -72,9 +124,8 @@ A threaded or device variant keeps these bodies and changes the plumbing around 
   counts) race between threads: per-thread arrays reduced after the loop (LAMMPS' OPENMP
   `ThrData`) or atomics / `Kokkos::Experimental::ScatterView`; the pair records are written only
   by the pair's own iteration and need nothing;
-- the pair records live in `FixNeighHistory` (per-i pointers into pages): KOKKOS needs them as
-  views, as `FixNeighHistoryKokkos` keeps them for the granular styles (the persistent bond list
-  planned for bonds will be a flat array from the start);
+- the pair records live in one flat array of fix MCA/PAIRS, in atom order with the partners'
+  local indices beside them: a KOKKOS variant can take it as a view as it is;
 - the per-type tables (moduli, criteria, friction laws, forming rules) are trivially copyable
   except the hardening table of `Hardening` (a `std::vector`), which needs a flat copy on the
   device; the kernels call `std::sqrt`, `std::log`, `std::exp`, which a device build maps to

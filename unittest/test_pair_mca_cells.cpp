@@ -13,6 +13,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <iterator>
 
 using namespace mca_test;
 
@@ -91,6 +93,45 @@ TEST(Cells, ACellThatCannotBeBuiltIsAnError)
           "neighbor 1e-3 bin", "pair_style mca", "pair_coeff * * " + file + " m",
           "fix nve all nve/sphere", "timestep 1e-9"});
   EXPECT_LAMMPS_ERROR(L, "run 0 post no", "element 1 .* has no valid cell: its partners cut");
+}
+
+// Two elements that overlap, with a small one between them whose radical planes cut their
+// common face away: the pair is not bonded, and the log says so and names it.
+TEST(Cells, PairsWithoutACommonFaceAreNamedInTheLog)
+{
+  Lammps L;
+  const auto file = material_file(2e11, 0.3);
+  const auto log = temp_path("faceless.log");
+  L.cmds({"units si",
+          "atom_style mca",
+          "boundary f f f",
+          "region box block -0.01 0.01 -0.01 0.01 -0.01 0.01",
+          "create_box 1 box",
+          "create_atoms 1 single 0 0 0",
+          "create_atoms 1 single 0.99e-3 0 0",
+          "create_atoms 1 single 0.495e-3 0 0",
+          "set atom 1*2 diameter 1e-3",
+          "set atom 3 diameter 2e-4",
+          "comm_modify vel yes",
+          "neighbor 1e-4 bin",
+          "pair_style mca",
+          "pair_coeff * * " + file + " m",
+          "fix nve all nve/sphere",
+          "timestep 1e-9",
+          "compute b all mca/bonds",
+          "thermo_style custom step c_b[1]",
+          "log " + log,
+          "run 0 post no",
+          "log none"});
+  EXPECT_EQ(equal(L, "c_b[1]"), 2.0);    // each big element with the small one
+  if (rank() == 0) {
+    std::ifstream in(log);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_THAT(text,
+                ::testing::ContainsRegex("pair mca: 1 pairs within the tolerance share no "
+                                         "cell face .* 1 of them overlap \\(e.g. "
+                                         "elements 1 and 2\\)"));
+  }
 }
 
 TEST(PairMCASettings, GivenAgainTheStyleStartsFromItsDefaults)

@@ -977,6 +977,9 @@ bool PairMCA::create_bonds()
   double *radius = atom->radius;
   tagint *tag = atom->tag;
   int *type = atom->type;
+  // pairs within the tolerance whose cells share no face (a third element lies between them)
+  bigint faceless[2] = {0, 0};    // apart, overlapping
+  tagint faceless_overlap[2] = {0, 0};
   for (int ii = 0; ii < list_full->inum; ii++) {
     const int i = list_full->ilist[ii];
     const int *jlist = list_full->firstneigh[i];
@@ -994,7 +997,14 @@ bool PairMCA::create_bonds()
       const double ai = face_area_toward(&cell_faces[face_begin[i]], face_count[i], tag[j], g.d);
       const double aj = face_area_toward(&cell_faces[face_begin[j]], face_count[j], tag[i], dji);
       const double area = (ai > 0.0 && aj > 0.0) ? 0.5 * (ai + aj) : std::max(ai, aj);
-      if (area <= 0.0) continue;
+      if (area <= 0.0) {
+        faceless[gap < 0.0]++;
+        if (gap < 0.0 && !faceless_overlap[0]) {
+          faceless_overlap[0] = tag[i];
+          faceless_overlap[1] = tag[j];
+        }
+        continue;
+      }
       const int existing = find_record(i, j);
       if (existing >= 0) {
         double *h = store->record(existing);
@@ -1015,6 +1025,19 @@ bool PairMCA::create_bonds()
   std::vector<CellFace>().swap(cell_faces);
   // the records, grown one by one, in atom order and without spare capacity
   store->compact();
+  MPI_Allreduce(MPI_IN_PLACE, faceless, 2, MPI_LMP_BIGINT, MPI_SUM, world);
+  // an overlapping pair of the first rank that has one, to name in the log
+  int example_rank = faceless_overlap[0] ? comm->me : comm->nprocs;
+  MPI_Allreduce(MPI_IN_PLACE, &example_rank, 1, MPI_INT, MPI_MIN, world);
+  tagint example[2] = {faceless_overlap[0], faceless_overlap[1]};
+  if (example_rank < comm->nprocs) MPI_Bcast(example, 2, MPI_LMP_TAGINT, example_rank, world);
+  if ((faceless[0] || faceless[1]) && comm->me == 0)
+    utils::logmesg(lmp,
+                   "pair mca: {} pairs within the tolerance share no cell face (another element "
+                   "lies between them) and are not bonded; {} of them overlap{}\n",
+                   faceless[0] + faceless[1], faceless[1],
+                   faceless[1] ? fmt::format(" (e.g. elements {} and {})", example[0], example[1])
+                               : "");
   return true;
 }
 
