@@ -14,7 +14,7 @@ out=doc/benchmarks.md
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 natoms=$((4 * N * N * N))
 
-run_once() {    # style ranks -> "loop_time|pair/bond/comm/neigh split"
+run_once() {    # style ranks -> "loop_time|pair/bond/comm/neigh split"   (N: the packing)
   local log; log=$(mktemp)
   (cd bench && mpirun -np "$2" "$MCA_BUILD_DIR/lmp" -in in.bench -var style "$1" -var n "$N" \
      -var steps "$STEPS" -log none -echo none >"$log" 2>&1) || { cat "$log" >&2; exit 1; }
@@ -83,6 +83,31 @@ for style in $STYLES; do
              (ranks == 2 ? sprintf("%.2f", t1/t) : "-"), (ranks == 1 ? bytes : "-"), timesplit }' >>"$out"
   done
 done
+# the same on a packing three times as large per side (108000 elements at n = 30), 1 rank
+NL=${NL:-30}; REPEATS_LARGE=${REPEATS_LARGE:-3}
+large=$((4 * NL * NL * NL))
+declare -A TL
+for rep in $(seq "$REPEATS_LARGE"); do
+  for style in mca mcaplastic mcafracture gran; do
+    r=$(N=$NL run_once "$style" 1); t=${r%%|*}
+    if [ -z "${TL[$style]:-}" ] || awk "BEGIN {exit !($t < ${TL[$style]})}"; then TL[$style]=$t; fi
+    echo "[mca-bench] large run $rep: $style: $t s" >&2
+  done
+done
+{
+  echo
+  echo "The same scene with $large elements (n = $NL), 1 rank, fastest of $REPEATS_LARGE interleaved runs:"
+  echo
+  echo "| style | loop time (s) | element-steps/s | vs gran/hooke/history |"
+  echo "|---|---|---|---|"
+  for style in mca mcaplastic mcafracture gran; do
+    awk -v n="$large" -v s="$STEPS" -v t="${TL[$style]}" -v g="${TL[gran]}" -v name="$(name $style)" \
+      'BEGIN {printf "| %s | %.3f | %.3g | %.2f |\n", name, t, n*s/t, g/t}'
+  done
+  awk -v n="$large" -v m="${TL[mca]}" -v p="${TL[mcaplastic]}" -v f="${TL[mcafracture]}" -v g="${TL[gran]}" \
+    'function verdict(ok) { return ok ? "met" : "NOT met" } BEGIN {
+      printf "\nAt %d elements against gran/hooke/history: elastic %.2fx (target 1.0x, %s), elastic-plastic %.2fx (0.7x, %s), with fracture %.2fx (0.5x, %s).\n", n, g/m, verdict(g/m >= 1.0), g/p, verdict(g/p >= 0.7), g/f, verdict(g/f >= 0.5) }'
+} >>"$out"
 # the issue's targets, checked on the numbers above
 awk -v n="$natoms" -v s="$STEPS" \
     -v m1="${T[mca1]}" -v m2="${T[mca2]}" -v p1="${T[mcaplastic1]}" -v p2="${T[mcaplastic2]}" \

@@ -59,6 +59,7 @@ rm -rf "$data"
         awk -v e=$((4 * n * n * n)) -v s="$steps" '/^Loop time/ {printf "%.3g", e * s / $4}'
     }
     m=$(rate mca); g=$(rate gran)
+    [ "$n" = 20 ] && rate32k=$m
     awk -v e=$((4 * n * n * n)) -v m="$m" -v g="$g" 'BEGIN {printf "| %d | %.3g | %.3g | %.2f |\n", e, m, g, m / g}'
   done
   # what one core's memory moves: a 1 GiB array copied by numpy, read plus write, best of 5
@@ -70,6 +71,11 @@ for _ in range(5):
 print('%.1f' % (2 * a.nbytes / best / 1e9))")
   echo
   echo "One core of this machine copies memory at $bandwidth GB/s (read plus write, a 1 GiB array)."
+  # record traffic of the elastic step per element: 6 records of 112 bytes read and written by
+  # the force pass, and the cache lines (64 bytes) of their first values read by the strain pass
+  awk -v r="$rate32k" 'BEGIN {b = 6 * (2 * 112 + 64);
+    printf "The elastic step moves some %.1f kB of pair records per element; at the 32000-element rate above that is %.1f GB/s.\n", b / 1000, b * r / 1e9}'
+
 } >>"$out"
 cat >>"$out" <<'TEXT'
 
@@ -100,13 +106,15 @@ pass reads the area and last length of the record (16 bytes of its 112) and both
 takes a square root and a division; the force pass reads and writes the whole record (112 bytes),
 reads both positions and angular velocities, writes both forces and torques, and takes a square
 root and three divisions (1/r, the rotation of the stored shear stress, the 2x2 split). At 6
-records per element that is some 1.5 kB of record traffic per element-step; at the 2.4-2.9 M
-element-steps/s of the table above, 4 GB/s, well below what one core's memory moves (above).
+records per element that is the record traffic per element-step given above, a small part of
+what one core's memory moves.
 `perf annotate` of the force pass shows scalar SSE code
 whose samples sit on the instructions that wait for the square root and the divisions: the loop
-is bound by the latency of those chains, not by memory. The table shows it too: from 4000
-elements (records in the caches) to 108000 the rate falls by about a fifth, where the former
-neighbor-list layout lost over a third. What would cut the time further: fewer divisions per
+is bound by the latency of those chains, not by memory. The table shows it too: against
+gran/hooke/history the ratio stays about the same from 4000 elements (records in the caches) to
+108000, where with the records in the neighbor-list history it fell from 1.1x to 0.53x (the
+benchmark quoted in issue 14); the rates themselves vary by 10-30% from run to run here.
+What would cut the time further: fewer divisions per
 bond (the rotation of the shear stress and the split share the pair's geometry), vector
 instructions over several bonds at a time (the records would need a layout by field), and
 threads (an OpenMP variant, below).

@@ -15,6 +15,7 @@
 #include "variable.h"
 
 #include <cmath>
+#include <cstdio>
 
 using namespace mca_test;
 
@@ -168,7 +169,7 @@ TEST(Removal, RetypedToNullIsLikeDeleted)
             "run 20 post no"});
     bonds[c] = equal(L, "c_b[1]");
     pe[c] = equal(L, "pe");
-    if (c == 0) EXPECT_EQ(equal(L, "c_fc"), 0.0);
+    if (c == 0) { EXPECT_EQ(equal(L, "c_fc"), 0.0); }
   }
   EXPECT_LT(bonds[0], 6.0 * 256);
   EXPECT_EQ(bonds[0], bonds[1]);
@@ -258,4 +259,17 @@ TEST(Removal, PeriodicBoxOneCellWideAcrossReneighborings)
   }
   EXPECT_GT(pe_per_atom[1], 0.0);
   EXPECT_NEAR(pe_per_atom[0], pe_per_atom[1], 1e-9 * pe_per_atom[1]);
+}
+
+// write_data right after delete_atoms compress yes would pair the records with the wrong atoms:
+// it is an error until a run has let the records follow the new IDs
+TEST(Removal, WriteDataAfterRenumberingNeedsARun)
+{
+  Lammps L;
+  null_ready_block(L);
+  const auto file = temp_path("renumbered.data");
+  L.cmd("delete_atoms group corner compress yes");
+  EXPECT_LAMMPS_ERROR(L, "write_data " + file, "new IDs .* give 'run 0' before write_data");
+  L.cmds({"run 0 post no", "write_data " + file});
+  if (rank() == 0) std::remove(file.c_str());
 }

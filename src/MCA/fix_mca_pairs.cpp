@@ -373,6 +373,17 @@ void FixMCAPairs::write_data_header(FILE *fp, int)
 
 void FixMCAPairs::write_data_section_size(int, int &nx, int &ny)
 {
+  // the records name partners by the IDs they had when pair_style mca last ran
+  int renumbered = 0;
+  for (int i = 0; i < atom->nlocal; i++) {
+    const tagint known = (tagint) ubuf(known_tag[i]).i;
+    if (known != 0 && known != atom->tag[i]) renumbered = 1;
+  }
+  MPI_Allreduce(MPI_IN_PLACE, &renumbered, 1, MPI_INT, MPI_MAX, world);
+  if (renumbered)
+    error->all(FLERR,
+               "Fix MCA/PAIRS: the atoms have new IDs (delete_atoms compress yes) that the "
+               "pair records do not know yet: give 'run 0' before write_data");
   nx = 0;
   for (int i = 0; i < atom->nlocal; i++) nx += count[i];
   ny = 2 + record_size;
