@@ -58,7 +58,8 @@ for ra in resolutions:
     errors = [p / hill(c, a, b) - 1 for c, p in fronts if 1.2 * a <= c <= 1.8 * a]
     if len(fronts):
         plt.plot(fronts[:, 0] / a, fronts[:, 1] / k, "o", ms=3, label=f"MCA, a = {ra} d")
-    n, t = times.get(ra, (0, float("nan")))
+    # a run without validate-cylinder.sh has no time; its element count is that of the dumps
+    n, t = times.get(ra, (len(data), float("nan")))
     rows.append((ra, n, t, p_first / (k * (1 - a * a / (b * b))) - 1,
                  np.mean(errors) if errors else np.nan, np.max(np.abs(errors)) if errors else np.nan))
 plt.xlabel("plastic front radius c / a")
@@ -72,5 +73,6 @@ plt.savefig("cylinder.png", dpi=120)
 print("| inner radius a (elements) | elements | run time (s, 2 ranks) | first-yield pressure error | p(c) error, mean over 1.2a <= c <= 1.8a | largest |")
 print("|---|---|---|---|---|---|")
 for ra, n, t, e1, e2, e3 in rows:
-    print(f"| {ra} | {n} | {t:.1f} | {100*e1:+.1f}% | {100*e2:+.1f}% | {100*e3:.1f}% |")
+    time = "-" if np.isnan(t) else f"{t:.1f}"
+    print(f"| {ra} | {n} | {time} | {100*e1:+.1f}% | {100*e2:+.1f}% | {100*e3:.1f}% |")
 sys.exit(0)
