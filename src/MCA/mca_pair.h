@@ -33,7 +33,10 @@ enum PairRecord {
   H_RZERO = 11,
   H_THETA = 12,
   H_CLOCK = 13,
-  H_SIZE = 14
+  H_SIZE = 14,
+  // a bond has no contact distance: in its place the strain-trace pass leaves the pair's length
+  // of this step for the force pass
+  H_LENGTH_NOW = H_RZERO
 };
 
 // a bond, an unbonded pair in contact, an unbonded pair apart
@@ -54,9 +57,11 @@ struct PairGeometry {
     for (int k = 0; k < 3; k++) d[k] = xj[k] - xi[k];
     rsq = dot3(d, d);
   }
-  MCA_HOT void finish(double Ri, double Rj)
+  MCA_HOT void finish(double Ri, double Rj) { finish(Ri, Rj, std::sqrt(rsq)); }
+  // with the length sqrt(rsq) known already
+  MCA_HOT void finish(double Ri, double Rj, double length)
   {
-    r = std::sqrt(rsq);
+    r = length;
     rinv = 1.0 / r;
     for (int k = 0; k < 3; k++) n[k] = d[k] * rinv;
     qi = surface_distance(r, rinv, Ri, Rj);
@@ -68,11 +73,12 @@ struct PairGeometry {
 // (the kinematic coupling of doc/formalism.md): each side takes its share of the change dr of
 // the pair length as a spring of length q and p-wave modulus M in series with the other, q_i/r
 // of dr for like materials and little for a stiff side. The shares are taken in units of
-// 2 r q_i = r^2 + R_i^2 - R_j^2, which needs no 1/r. rsq: the pair length squared now.
-MCA_HOT void strain_trace_shares(const double *h, double rsq, double Ri, double Rj, double Mi,
-                                 double Mj, double &share_i, double &share_j)
+// 2 r q_i = r^2 + R_i^2 - R_j^2, which needs no 1/r. rsq, r: the pair length squared and the
+// pair length now.
+MCA_HOT void strain_trace_shares(const double *h, double rsq, double r, double Ri, double Rj,
+                                 double Mi, double Mj, double &share_i, double &share_j)
 {
-  const double dr = std::sqrt(rsq) - h[H_ROLD];
+  const double dr = r - h[H_ROLD];
   const double qi2r = rsq + Ri * Ri - Rj * Rj;
   const double ci = qi2r * Mj, cj = (2.0 * rsq - qi2r) * Mi;
   const double w = h[H_AREA] * dr / (ci + cj);

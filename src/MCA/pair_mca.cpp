@@ -1151,10 +1151,13 @@ void PairMCA::mean_stress_increments()
     const int nall = nlocal + atom->nghost;
     for (int i = 0; i < nall; i++) atom_work[i] = 0.0;
     // bonds and contacts carry the strain
-    for_each_interacting([=](int i, int j, const double *h) {
+    for_each_interacting([=](int i, int j, double *h) {
       const PairGeometry g(x[i], x[j]);
+      const double r = std::sqrt(g.rsq);
+      // a bond has no use for the contact distance: it keeps the length for the force pass
+      if (h[H_STATE] == BONDED) h[H_LENGTH_NOW] = r;
       double share_i, share_j;
-      strain_trace_shares(h, g.rsq, radius[i], radius[j], type_pmod[type[i]], type_pmod[type[j]],
+      strain_trace_shares(h, g.rsq, r, radius[i], radius[j], type_pmod[type[i]], type_pmod[type[j]],
                           share_i, share_j);
       atom_work[i] += share_i;
       atom_work[j] += share_j;
@@ -1245,13 +1248,19 @@ template <int STRESS, int TRIAL, int CONTACTS> void PairMCA::eval(int eflag)
   if (CONTACTS) start_contacts();
   double **events = bond_events;
 
+  // the strain-trace pass of this step left the bonds' lengths (mean_stress_increments())
+  const bool lengths_known = coupling == KINEMATIC || domain->dimension == 2;
+
   for_each_pair([=](int i, int j, double *h) {
     if (!CONTACTS && h[H_STATE] != BONDED) return;
     const int itype = type[i], jtype = type[j];
     PairGeometry g(x[i], x[j]);
     // geometry of the minimum-image vector, so that affine box deformation and periodic images
     // are seen as the pair's own deformation
-    g.finish(radius[i], radius[j]);
+    if (lengths_known && h[H_STATE] == BONDED)
+      g.finish(radius[i], radius[j], h[H_LENGTH_NOW]);
+    else
+      g.finish(radius[i], radius[j]);
     if (CONTACTS && h[H_STATE] == SEPARATED &&
         !close_if_touching(h, g, pair_friction[type_index(itype, jtype)]))
       return;
