@@ -98,14 +98,18 @@ What the first profile of this kind showed, and what changed (the speeds are in 
   reneighboring only when atoms or records moved. A bonded scene without contacts builds no
   neighbor list during a run, and its speed does not depend on the skin (benchmark row
   "skin 0.001 m").
+- The strain-trace pass leaves each bond's length of the step in the bond's record (in the slot
+  of the contact distance, which a bond does not use), so the force pass takes no square root for
+  bonds: the elastic step became about a fifth faster, with bitwise the same results.
 The two passes of the elastic step and the four of the fracture step remain: each needs a sum
 over the neighbours' bonds that the pass before completes (doc/benchmarks.md).
 
 Where the elastic step's time goes now, and what bounds it. Per bond and step the strain-trace
 pass reads the area and last length of the record (16 bytes of its 112) and both positions, and
 takes a square root and a division; the force pass reads and writes the whole record (112 bytes),
-reads both positions and angular velocities, writes both forces and torques, and takes a square
-root and three divisions (1/r, the rotation of the stored shear stress, the 2x2 split). At 6
+reads both positions and angular velocities, writes both forces and torques, and takes three
+divisions (1/r, the rotation of the stored shear stress, the 2x2 split; the length comes from
+the first pass). At 6
 records per element that is the record traffic per element-step given above, a small part of
 what one core's memory moves.
 `perf annotate` of the force pass shows scalar SSE code
