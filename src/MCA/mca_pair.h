@@ -69,6 +69,17 @@ struct PairGeometry {
   }
 };
 
+// The geometry of a pair, with the length of this step that the strain-trace pass left in a bond
+// when it ran (length_known).
+MCA_HOT void finish_geometry(PairGeometry &g, const double *h, double Ri, double Rj,
+                             bool length_known)
+{
+  if (length_known && h[H_STATE] == BONDED)
+    g.finish(Ri, Rj, h[H_LENGTH_NOW]);
+  else
+    g.finish(Ri, Rj);
+}
+
 // The two elements' shares of the pair's contribution S dq to their strain traces over the step
 // (the kinematic coupling of doc/formalism.md): each side takes its share of the change dr of
 // the pair length as a spring of length q and p-wave modulus M in series with the other, q_i/r

@@ -1134,6 +1134,11 @@ void PairMCA::compute_cells()
    unstable). LAGGED: the paper's previous-step value.
 ------------------------------------------------------------------------- */
 
+bool PairMCA::lengths_known() const
+{
+  return coupling == KINEMATIC || domain->dimension == 2;
+}
+
 void PairMCA::mean_stress_increments()
 {
   const int nlocal = atom->nlocal;
@@ -1248,8 +1253,7 @@ template <int STRESS, int TRIAL, int CONTACTS> void PairMCA::eval(int eflag)
   if (CONTACTS) start_contacts();
   double **events = bond_events;
 
-  // the strain-trace pass of this step left the bonds' lengths (mean_stress_increments())
-  const bool lengths_known = coupling == KINEMATIC || domain->dimension == 2;
+  const bool lengths_known = this->lengths_known();
 
   for_each_pair([=](int i, int j, double *h) {
     if (!CONTACTS && h[H_STATE] != BONDED) return;
@@ -1257,10 +1261,7 @@ template <int STRESS, int TRIAL, int CONTACTS> void PairMCA::eval(int eflag)
     PairGeometry g(x[i], x[j]);
     // geometry of the minimum-image vector, so that affine box deformation and periodic images
     // are seen as the pair's own deformation
-    if (lengths_known && h[H_STATE] == BONDED)
-      g.finish(radius[i], radius[j], h[H_LENGTH_NOW]);
-    else
-      g.finish(radius[i], radius[j]);
+    finish_geometry(g, h, radius[i], radius[j], lengths_known);
     if (CONTACTS && h[H_STATE] == SEPARATED &&
         !close_if_touching(h, g, pair_friction[type_index(itype, jtype)]))
       return;
@@ -1275,6 +1276,7 @@ template <int STRESS, int TRIAL, int CONTACTS> void PairMCA::eval(int eflag)
       if (event == CONTACT_WELDED) {
         events[i][1] += 1.0;
         events[j][1] += 1.0;
+        h[H_LENGTH_NOW] = g.r;    // a bond now: the later passes of the step take its length
       }
     } else {
       add_bond_work(h, step);
@@ -1337,9 +1339,10 @@ void PairMCA::break_bonds_and_apply_forces()
   double **stress = avec->stress;
   int *type = atom->type;
   const Accumulators acc = accumulators();
+  const bool lengths_known = this->lengths_known();
   for_each_interacting([=](int i, int j, double *h) {
     PairGeometry g(x[i], x[j]);
-    g.finish(radius[i], radius[j]);
+    finish_geometry(g, h, radius[i], radius[j], lengths_known);
     if (h[H_STATE] == BONDED) {
       const FractureCriterion &ci = side_criterion[type_index(type[i], type[j])];
       const FractureCriterion &cj = side_criterion[type_index(type[j], type[i])];
@@ -1491,13 +1494,14 @@ void PairMCA::apply_corrected_forces(bool forces)
   double **x = atom->x;
   double *radius = atom->radius;
   const Accumulators acc = accumulators();
+  const bool lengths_known = this->lengths_known();
   zero_stress_sums(atom->nlocal);
   for_each_interacting([=](int i, int j, double *h) {
     const int k = return_scale[i] <= return_scale[j] ? i : j;
     const bool corrected = return_scale[k] < 1.0;
     if (!corrected && !forces) return;
     PairGeometry g(x[i], x[j]);
-    g.finish(radius[i], radius[j]);
+    finish_geometry(g, h, radius[i], radius[j], lengths_known);
     if (corrected) {
       double *tau = &h[H_TAU];
       const double sigma_trial = h[H_SIGMA], tau_trial[3] = {tau[0], tau[1], tau[2]};

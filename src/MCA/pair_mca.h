@@ -195,6 +195,9 @@ class PairMCA : public Pair {
   void sum_bond_events();
   void reverse_ghost_forces();
   void mean_stress_increments();
+  // whether the strain-trace pass of mean_stress_increments() ran in this step, leaving the bonds'
+  // lengths in their records (H_LENGTH_NOW) for the passes after it
+  bool lengths_known() const;
   template <int STRESS, int TRIAL, int CONTACTS> void eval(int eflag);
   // centre distance, relative to the radius, below which two elements count as coincident
   static constexpr double COINCIDENT = 1e-6;
