@@ -99,8 +99,9 @@ What the first profile of this kind showed, and what changed (the speeds are in 
   neighbor list during a run, and its speed does not depend on the skin (benchmark row
   "skin 0.001 m").
 - The strain-trace pass leaves each bond's length of the step in the bond's record (in the slot
-  of the contact distance, which a bond does not use), so the force pass takes no square root for
-  bonds: the elastic step became about a fifth faster, with bitwise the same results.
+  of the contact distance, which a bond does not use), so the force pass and the passes of the
+  plastic correction and the fracture criteria take no square root for bonds: the elastic step
+  became about a fifth faster, with bitwise the same results.
 The two passes of the elastic step and the four of the fracture step remain: each needs a sum
 over the neighbours' bonds that the pass before completes (doc/benchmarks.md).
 
