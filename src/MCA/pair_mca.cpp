@@ -695,9 +695,9 @@ void PairMCA::update_pair_store()
                      "pair mca: {} elements come from a data file without the MCA Pairs "
                      "section: they bond afresh\n",
                      unbonded);
+    // find_removed_partners() leaves the bond count per element in atom_work; new bonds change it
     find_removed_partners(lost_partner);
-    create_bonds();
-    bonds_per_atom(atom_work);
+    if (create_bonds()) bonds_per_atom(atom_work);
     for (int i = 0; i < atom->nlocal; i++) store->bonds_expected[i] = atom_work[i];
     natoms_checked = atom->natoms;
     for (int i = 0; i < atom->nlocal; i++) store->known_tag[i] = ubuf(atom->tag[i]).d;
@@ -872,7 +872,7 @@ void PairMCA::find_removed_partners(std::vector<int> &lost_partner)
   }
   missing_records.clear();
   // the other side: an element whose bond count fell without a broken bond lost a partner
-  // whose record went with it
+  // whose record went with it (the counts stay in atom_work for update_pair_store())
   bonds_per_atom(atom_work);
   bigint nlost = 0, ncells = 0;
   for (int i = 0; i < nlocal; i++) {
