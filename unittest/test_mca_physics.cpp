@@ -204,28 +204,25 @@ TEST(PairStep, TranslationAndRotationAddNoStressAStretchAddsTheSplit)
   }
 }
 
-TEST(PairStep, AccumulatorsWriteTheGhostSideOnlyWithNewton)
+// each pair is computed once: its ghost side gets its share too (the owner sums it back)
+TEST(PairStep, AccumulatorsWriteBothSidesOfAPair)
 {
   double f[2][3] = {}, t[2][3] = {}, s[2][6] = {};
   double *fp[2] = {f[0], f[1]}, *tp[2] = {t[0], t[1]}, *sp[2] = {s[0], s[1]};
   const double xi[3] = {0, 0, 0}, xj[3] = {1, 0, 0}, tau[3] = {0, 2, 0};
   PairGeometry g(xi, xj);
   g.finish(0.5, 0.5);
-  for (int newton : {0, 1}) {
-    for (int a = 0; a < 2; a++)
-      for (int k = 0; k < 3; k++) f[a][k] = t[a][k] = 0.0;
-    const Accumulators acc{fp, tp, sp, 1, newton};    // element 1 is a ghost
-    double F[3];
-    add_pair_force(acc, 0, 1, g, 3.0, 5.0, tau, F);
-    add_pair_stress(acc, 0, 1, g, 3.0, 5.0, tau);
-    EXPECT_EQ(F[0], 15.0);
-    EXPECT_EQ(F[1], 6.0);
-    EXPECT_EQ(t[0][2], 0.5 * 6.0);    // q n x F_t
-    EXPECT_EQ(f[1][0], newton ? -15.0 : 0.0);
-    EXPECT_EQ(t[1][2], newton ? 0.5 * 6.0 : 0.0);
-  }
-  EXPECT_EQ(s[0][0], 2 * 0.5 * 15.0);    // two passes, q S sigma n n
-  EXPECT_EQ(s[1][0], 0.5 * 15.0);        // only the newton pass
+  const Accumulators acc{fp, tp, sp, 1};    // element 1 is a ghost
+  double F[3];
+  add_pair_force(acc, 0, 1, g, 3.0, 5.0, tau, F);
+  add_pair_stress(acc, 0, 1, g, 3.0, 5.0, tau);
+  EXPECT_EQ(F[0], 15.0);
+  EXPECT_EQ(F[1], 6.0);
+  EXPECT_EQ(t[0][2], 0.5 * 6.0);    // q n x F_t
+  EXPECT_EQ(f[1][0], -15.0);
+  EXPECT_EQ(t[1][2], 0.5 * 6.0);
+  EXPECT_EQ(s[0][0], 0.5 * 15.0);    // q S sigma n n
+  EXPECT_EQ(s[1][0], 0.5 * 15.0);
 }
 
 TEST(Contact, LifeCycleStartOpenCloseWeld)

@@ -168,13 +168,12 @@ inline double pair_stiffness(double Gi, double qi, double Gj, double qj)
   return stiffness;
 }
 
-// Where the pair kernels add their results, for owned and ghost elements: forces, torques and
-// the volume-weighted stress sums of (4). The j side is written only if this rank owns j or
-// sums ghost contributions back to their owners (newton on).
+// Where the pair kernels add their results, for owned and ghost elements alike (each pair is
+// computed once; the ghosts' shares go back to their owners): forces, torques and the
+// volume-weighted stress sums of (4); nlocal: the number of owned elements.
 struct Accumulators {
   double **f, **torque, **stress_sum;
-  int nlocal, newton;
-  bool writes(int j) const { return newton || j < nlocal; }
+  int nlocal;
 };
 
 // Force and torque of a pair on both elements (3); F: the force on i.
@@ -191,11 +190,9 @@ MCA_HOT void add_pair_force(const Accumulators &acc, int i, int j, const PairGeo
     acc.f[i][k] += F[k];
     acc.torque[i][k] += g.qi * t[k];
   }
-  if (acc.writes(j)) {
-    for (int k = 0; k < 3; k++) {
-      acc.f[j][k] -= F[k];
-      acc.torque[j][k] += g.qj * t[k];
-    }
+  for (int k = 0; k < 3; k++) {
+    acc.f[j][k] -= F[k];
+    acc.torque[j][k] += g.qj * t[k];
   }
 }
 
@@ -207,10 +204,8 @@ MCA_HOT void add_pair_stress(const Accumulators &acc, int i, int j, const PairGe
   pair_stress_tensor(S, g.n, sigma, tau, t6);
   double *si = acc.stress_sum[i];
   for (int k = 0; k < 6; k++) si[k] += g.qi * t6[k];
-  if (acc.writes(j)) {
-    double *sj = acc.stress_sum[j];
-    for (int k = 0; k < 6; k++) sj[k] += g.qj * t6[k];
-  }
+  double *sj = acc.stress_sum[j];
+  for (int k = 0; k < 6; k++) sj[k] += g.qj * t6[k];
 }
 
 }    // namespace MCA

@@ -667,7 +667,7 @@ Accumulators PairMCA::accumulators() const
 {
   // every pair is computed once, by the rank of its record: a ghost's share always goes back to
   // its owner (LAMMPS does it for forces with newton on, reverse_ghost_forces() with newton off)
-  return {atom->f, atom->torque, stress_sum, atom->nlocal, 1};
+  return {atom->f, atom->torque, stress_sum, atom->nlocal};
 }
 
 /* ----------------------------------------------------------------------
