@@ -464,7 +464,6 @@ void PairMCA::init_style()
                  "records {}: let the pair style create it, or give it {} values",
                  store_local_id, std::max(fix_store_local->size_local_cols, 1), nvalues, nvalues);
     fix_store_local->nvalues = nvalues;
-    store_local_row.resize(store_local_values.size());
   }
   if (comm->me == 0)
     utils::logmesg(lmp, "pair mca: {}{}{}\n", any_plastic ? "plasticity, " : "",
@@ -629,21 +628,22 @@ void PairMCA::grow_work_arrays()
    the pair iterator of every pass, and what the passes share
 ------------------------------------------------------------------------- */
 
-template <class Visit> MCA_LOOP void PairMCA::for_each_pair(Visit &&visit)
+template <class Visit>
+MCA_LOOP void PairMCA::for_each_pair(int first_atom, int last_atom, Visit &&visit)
 {
-  const int nlocal = atom->nlocal;
   const int *first = store->first, *count = store->count;
   const int *partner = store->partner_index.data();
   double *records = store->records.data();
-  for (int i = 0; i < nlocal; i++) {
+  for (int i = first_atom; i < last_atom; i++) {
     const int end = first[i] + count[i];
     for (int k = first[i]; k < end; k++) visit(i, partner[k], &records[(size_t) H_SIZE * k]);
   }
 }
 
-template <class Visit> MCA_LOOP void PairMCA::for_each_interacting(Visit &&visit)
+template <class Visit>
+MCA_LOOP void PairMCA::for_each_interacting(int first_atom, int last_atom, Visit &&visit)
 {
-  for_each_pair([&](int i, int j, double *h) {
+  for_each_pair(first_atom, last_atom, [&](int i, int j, double *h) {
     if (interacts(h)) visit(i, j, h);
   });
 }
@@ -663,11 +663,26 @@ int PairMCA::find_record(int i, int j) const
   return -1;
 }
 
-Accumulators PairMCA::accumulators() const
+// One sink for all records. Every pair is computed once, by the rank of its record: a ghost's
+// share always goes back to its owner (LAMMPS does it for forces with newton on,
+// reverse_ghost_forces() with newton off).
+void PairMCA::run_pass(const Pass &pass, int)
 {
-  // every pair is computed once, by the rank of its record: a ghost's share always goes back to
-  // its owner (LAMMPS does it for forces with newton on, reverse_ghost_forces() with newton off)
-  return {atom->f, atom->torque, stress_sum, atom->nlocal};
+  const PassSink sink{{atom->f, atom->torque, stress_sum, atom->nlocal},
+                      atom_work,
+                      bond_events,
+                      &eng_vdwl,
+                      eatom,
+                      virial,
+                      vatom,
+                      &broken_bonds};
+  pass(0, atom->nlocal, sink);
+  store_broken_bonds(broken_bonds);
+}
+
+void PairMCA::end_force_sums(int, int)
+{
+  if (vflag_fdotr) virial_fdotr_compute();
 }
 
 /* ----------------------------------------------------------------------
@@ -1156,17 +1171,22 @@ void PairMCA::mean_stress_increments()
     const int nall = nlocal + atom->nghost;
     for (int i = 0; i < nall; i++) atom_work[i] = 0.0;
     // bonds and contacts carry the strain
-    for_each_interacting([=](int i, int j, double *h) {
-      const PairGeometry g(x[i], x[j]);
-      const double r = std::sqrt(g.rsq);
-      // a bond has no use for the contact distance: it keeps the length for the force pass
-      if (h[H_STATE] == BONDED) h[H_LENGTH_NOW] = r;
-      double share_i, share_j;
-      strain_trace_shares(h, g.rsq, r, radius[i], radius[j], type_pmod[type[i]], type_pmod[type[j]],
-                          share_i, share_j);
-      atom_work[i] += share_i;
-      atom_work[j] += share_j;
-    });
+    run_pass(
+        [=](int first, int last, const PassSink &sink) {
+          double *trace = sink.strain_trace;
+          for_each_interacting(first, last, [=](int i, int j, double *h) {
+            const PairGeometry g(x[i], x[j]);
+            const double r = std::sqrt(g.rsq);
+            // a bond has no use for the contact distance: it keeps the length for the force pass
+            if (h[H_STATE] == BONDED) h[H_LENGTH_NOW] = r;
+            double share_i, share_j;
+            strain_trace_shares(h, g.rsq, r, radius[i], radius[j], type_pmod[type[i]],
+                                type_pmod[type[j]], share_i, share_j);
+            trace[i] += share_i;
+            trace[j] += share_j;
+          });
+        },
+        SUMS_TRACE);
     commflag = COMM_SCALAR;
     comm->reverse_comm(this);
     for (int i = 0; i < nlocal; i++) {
@@ -1189,14 +1209,20 @@ void PairMCA::compute(int eflag, int vflag)
   grow_work_arrays();
   const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
   if (!force->newton_pair) {
-    // LAMMPS clears the ghosts' forces only with newton on; this style always writes them
-    for (int i = nlocal; i < nall; i++)
+    // LAMMPS clears the ghosts' forces, energy and virial only with newton on; this style always
+    // writes them
+    for (int i = nlocal; i < nall; i++) {
       for (int k = 0; k < 3; k++) atom->f[i][k] = atom->torque[i][k] = 0.0;
+      if (eflag_atom) eatom[i] = 0.0;
+      if (vflag_atom)
+        for (int k = 0; k < 6; k++) vatom[i][k] = 0.0;
+    }
   }
   if (update->setupflag || neighbor->ago == 0) update_pair_store();
   if (any_fracture || any_forming)
     for (int i = 0; i < nall; i++) bond_events[i][0] = bond_events[i][1] = 0.0;
 
+  begin_force_sums(eflag, vflag);
   mean_stress_increments();
 
   // the averaged stress enters the dynamics only with the lagged coupling or plasticity;
@@ -1227,8 +1253,8 @@ void PairMCA::compute(int eflag, int vflag)
       eval<0, 0, 0>(eflag);
   }
 
+  end_force_sums(eflag, vflag);
   if (any_fracture || any_forming) sum_bond_events();
-  if (vflag_fdotr) virial_fdotr_compute();
   if (!force->newton_pair) reverse_ghost_forces();
 }
 
@@ -1246,45 +1272,49 @@ template <int STRESS, int TRIAL, int CONTACTS> void PairMCA::eval(int eflag)
   // the elements turn by omega dt over a step; a setup call (no step taken: the positions are
   // those of the last step, or displaced by a command) must not turn them
   const double dt_turn = moving ? dt : 0.0;
-  const Accumulators acc = accumulators();
 
   if (STRESS) zero_stress_sums();
   // elements that were never bonded start a contact when their spheres touch
   if (CONTACTS) start_contacts();
-  double **events = bond_events;
 
   const bool lengths_known = this->lengths_known();
+  const int sums = (STRESS ? SUMS_STRESS : 0) | (CONTACTS && any_forming ? SUMS_EVENTS : 0);
 
-  for_each_pair([=](int i, int j, double *h) {
-    if (!CONTACTS && h[H_STATE] != BONDED) return;
-    const int itype = type[i], jtype = type[j];
-    PairGeometry g(x[i], x[j]);
-    // geometry of the minimum-image vector, so that affine box deformation and periodic images
-    // are seen as the pair's own deformation
-    finish_geometry(g, h, radius[i], radius[j], lengths_known);
-    if (CONTACTS && h[H_STATE] == SEPARATED &&
-        !close_if_touching(h, g, pair_friction[type_index(itype, jtype)]))
-      return;
-    PairStep step;
-    advance_pair(h, g, {type_G[itype], type_a[itype] * dmean[i], omega[i]},
-                 {type_G[jtype], type_a[jtype] * dmean[j], omega[j]}, dt_turn, step);
-    if (CONTACTS && h[H_STATE] == CONTACT) {
-      const int t = type_index(itype, jtype);
-      const ContactEvent event =
-          update_contact(h, g.r, step.stiffness, dt, moving, pair_friction[t], pair_forming[t]);
-      if (event == CONTACT_OPENED) return;
-      if (event == CONTACT_WELDED) {
-        events[i][1] += 1.0;
-        events[j][1] += 1.0;
-        h[H_LENGTH_NOW] = g.r;    // a bond now: the later passes of the step take its length
-      }
-    } else {
-      add_bond_work(h, step);
-    }
-    if (eflag) tally_energy(i, j, h[H_WORK]);
-    if (STRESS) add_pair_stress(acc, i, j, g, h[H_AREA], h[H_SIGMA], &h[H_TAU]);
-    if (!TRIAL) apply_pair_force(acc, i, j, g, h);
-  });
+  run_pass(
+      [=](int first, int last, const PassSink &sink) {
+        double **events = sink.bond_events;
+        for_each_pair(first, last, [=](int i, int j, double *h) {
+          if (!CONTACTS && h[H_STATE] != BONDED) return;
+          const int itype = type[i], jtype = type[j];
+          PairGeometry g(x[i], x[j]);
+          // geometry of the minimum-image vector, so that affine box deformation and periodic
+          // images are seen as the pair's own deformation
+          finish_geometry(g, h, radius[i], radius[j], lengths_known);
+          if (CONTACTS && h[H_STATE] == SEPARATED &&
+              !close_if_touching(h, g, pair_friction[type_index(itype, jtype)]))
+            return;
+          PairStep step;
+          advance_pair(h, g, {type_G[itype], type_a[itype] * dmean[i], omega[i]},
+                       {type_G[jtype], type_a[jtype] * dmean[j], omega[j]}, dt_turn, step);
+          if (CONTACTS && h[H_STATE] == CONTACT) {
+            const int t = type_index(itype, jtype);
+            const ContactEvent event = update_contact(h, g.r, step.stiffness, dt, moving,
+                                                      pair_friction[t], pair_forming[t]);
+            if (event == CONTACT_OPENED) return;
+            if (event == CONTACT_WELDED) {
+              events[i][1] += 1.0;
+              events[j][1] += 1.0;
+              h[H_LENGTH_NOW] = g.r;    // a bond now: the later passes of the step take its length
+            }
+          } else {
+            add_bond_work(h, step);
+          }
+          if (eflag) tally_energy(sink, i, j, h[H_WORK]);
+          if (STRESS) add_pair_stress(sink.acc, i, j, g, h[H_AREA], h[H_SIGMA], &h[H_TAU]);
+          if (!TRIAL) apply_pair_force(sink, i, j, g, h);
+        });
+      },
+      sums);
 
   if (STRESS) {
     reverse_stress_sums();
@@ -1305,23 +1335,32 @@ void PairMCA::coincident_error(int i, int j) const
 }
 
 // the work stored in a pair, half to each element
-inline void PairMCA::tally_energy(int i, int j, double work)
+inline void PairMCA::tally_energy(const PassSink &sink, int i, int j, double work) const
 {
-  if (eflag_global) eng_vdwl += work;
+  if (eflag_global) *sink.energy += work;
   if (eflag_atom) {
-    eatom[i] += 0.5 * work;
-    eatom[j] += 0.5 * work;
+    sink.eatom[i] += 0.5 * work;
+    sink.eatom[j] += 0.5 * work;
   }
 }
 
-// force and torque of a pair on both elements (3), and the virial
-inline void PairMCA::apply_pair_force(const Accumulators &acc, int i, int j, const PairGeometry &g,
-                                      const double *h)
+// force and torque of a pair on both elements (3), and the virial (half to each element)
+inline void PairMCA::apply_pair_force(const PassSink &sink, int i, int j, const PairGeometry &g,
+                                      const double *h) const
 {
   double F[3];
-  add_pair_force(acc, i, j, g, h[H_AREA], h[H_SIGMA], &h[H_TAU], F);
-  if (evflag)
-    ev_tally_xyz(i, j, acc.nlocal, 1, 0.0, 0.0, F[0], F[1], F[2], -g.d[0], -g.d[1], -g.d[2]);
+  add_pair_force(sink.acc, i, j, g, h[H_AREA], h[H_SIGMA], &h[H_TAU], F);
+  if (!vflag_either) return;
+  // F acts on i, and d points from i to j
+  const double v[6] = {-g.d[0] * F[0], -g.d[1] * F[1], -g.d[2] * F[2],
+                       -g.d[0] * F[1], -g.d[0] * F[2], -g.d[1] * F[2]};
+  if (vflag_global)
+    for (int k = 0; k < 6; k++) sink.virial[k] += v[k];
+  if (vflag_atom)
+    for (int k = 0; k < 6; k++) {
+      sink.vatom[i][k] += 0.5 * v[k];
+      sink.vatom[j][k] += 0.5 * v[k];
+    }
 }
 
 /* ----------------------------------------------------------------------
@@ -1338,24 +1377,27 @@ void PairMCA::break_bonds_and_apply_forces()
   double *radius = atom->radius;
   double **stress = avec->stress;
   int *type = atom->type;
-  const Accumulators acc = accumulators();
   const bool lengths_known = this->lengths_known();
-  for_each_interacting([=](int i, int j, double *h) {
-    PairGeometry g(x[i], x[j]);
-    finish_geometry(g, h, radius[i], radius[j], lengths_known);
-    if (h[H_STATE] == BONDED) {
-      const FractureCriterion &ci = side_criterion[type_index(type[i], type[j])];
-      const FractureCriterion &cj = side_criterion[type_index(type[j], type[i])];
-      const double fi = failure_ratio(ci, stress[i], g.n, h[H_SIGMA], &h[H_TAU]);
-      const double fj = failure_ratio(cj, stress[j], g.n, h[H_SIGMA], &h[H_TAU]);
-      if (fi >= 1.0 || fj >= 1.0) {
-        const FractureCriterion &c = fi >= fj ? ci : cj;
-        break_bond(i, j, h, g, c.kind, break_mode(c, h[H_SIGMA], &h[H_TAU]));
-        if (h[H_STATE] == SEPARATED) return;
-      }
-    }
-    apply_pair_force(acc, i, j, g, h);
-  });
+  run_pass(
+      [=](int first, int last, const PassSink &sink) {
+        for_each_interacting(first, last, [=](int i, int j, double *h) {
+          PairGeometry g(x[i], x[j]);
+          finish_geometry(g, h, radius[i], radius[j], lengths_known);
+          if (h[H_STATE] == BONDED) {
+            const FractureCriterion &ci = side_criterion[type_index(type[i], type[j])];
+            const FractureCriterion &cj = side_criterion[type_index(type[j], type[i])];
+            const double fi = failure_ratio(ci, stress[i], g.n, h[H_SIGMA], &h[H_TAU]);
+            const double fj = failure_ratio(cj, stress[j], g.n, h[H_SIGMA], &h[H_TAU]);
+            if (fi >= 1.0 || fj >= 1.0) {
+              const FractureCriterion &c = fi >= fj ? ci : cj;
+              break_bond(sink, i, j, h, g, c.kind, break_mode(c, h[H_SIGMA], &h[H_TAU]));
+              if (h[H_STATE] == SEPARATED) return;
+            }
+          }
+          apply_pair_force(sink, i, j, g, h);
+        });
+      },
+      SUMS_EVENTS);
   if (coupling == LAGGED) set_lagged_mean_increments();
 }
 
@@ -1379,11 +1421,12 @@ void PairMCA::reverse_ghost_forces()
   comm->reverse_comm(this);
 }
 
-void PairMCA::break_bond(int i, int j, double *h, const PairGeometry &g, int criterion, int mode)
+void PairMCA::break_bond(const PassSink &sink, int i, int j, double *h, const PairGeometry &g,
+                         int criterion, int mode) const
 {
-  if (fix_store_local) record_broken_bond(i, j, h, g, criterion, mode);
-  bond_events[i][0] += 1.0;
-  bond_events[j][0] += 1.0;
+  if (fix_store_local) record_broken_bond(*sink.broken, i, j, h, g, criterion, mode);
+  sink.bond_events[i][0] += 1.0;
+  sink.bond_events[j][0] += 1.0;
   const int ti = atom->type[i], tj = atom->type[j];
   const double stiffness = pair_stiffness(type_G[ti], g.qi, type_G[tj], g.qj);
   break_into_contact(h, g.r, stiffness, update->dt, !update->setupflag,
@@ -1391,13 +1434,15 @@ void PairMCA::break_bond(int i, int j, double *h, const PairGeometry &g, int cri
 }
 
 // a row of pair_style store/local for a bond that breaks now
-void PairMCA::record_broken_bond(int i, int j, const double *h, const PairGeometry &g,
-                                 int criterion, int mode)
+void PairMCA::record_broken_bond(BrokenBonds &broken, int i, int j, const double *h,
+                                 const PairGeometry &g, int criterion, int mode) const
 {
   const double *xi = atom->x[i];
-  for (size_t v = 0; v < store_local_values.size(); v++) {
-    double &out = store_local_row[v];
-    switch (store_local_values[v]) {
+  broken.atoms.push_back(i);
+  broken.atoms.push_back(j);
+  for (int value : store_local_values) {
+    double out = 0.0;
+    switch (value) {
       case SL_ID1:
         out = (double) atom->tag[i];
         break;
@@ -1410,7 +1455,7 @@ void PairMCA::record_broken_bond(int i, int j, const double *h, const PairGeomet
       case SL_X:
       case SL_Y:
       case SL_Z: {
-        const int k = store_local_values[v] - SL_X;
+        const int k = value - SL_X;
         out = xi[k] + g.qi * g.n[k];    // on the interaction surface
         break;
       }
@@ -1427,8 +1472,19 @@ void PairMCA::record_broken_bond(int i, int j, const double *h, const PairGeomet
         out = std::sqrt(dot3(&h[H_TAU], &h[H_TAU]));
         break;
     }
+    broken.values.push_back(out);
   }
-  fix_store_local->add_data(store_local_row.data(), i, j);
+}
+
+// the rows of the broken bonds to fix STORE/LOCAL, in the order they broke
+void PairMCA::store_broken_bonds(BrokenBonds &broken)
+{
+  const size_t nvalues = store_local_values.size();
+  for (size_t b = 0; b < broken.atoms.size() / 2; b++)
+    fix_store_local->add_data(&broken.values[b * nvalues], broken.atoms[2 * b],
+                              broken.atoms[2 * b + 1]);
+  broken.values.clear();
+  broken.atoms.clear();
 }
 
 // mean stress of each element before the step, for the lagged coupling's increment
@@ -1493,25 +1549,29 @@ void PairMCA::apply_corrected_forces(bool forces)
 {
   double **x = atom->x;
   double *radius = atom->radius;
-  const Accumulators acc = accumulators();
   const bool lengths_known = this->lengths_known();
   zero_stress_sums(atom->nlocal);
-  for_each_interacting([=](int i, int j, double *h) {
-    const int k = return_scale[i] <= return_scale[j] ? i : j;
-    const bool corrected = return_scale[k] < 1.0;
-    if (!corrected && !forces) return;
-    PairGeometry g(x[i], x[j]);
-    finish_geometry(g, h, radius[i], radius[j], lengths_known);
-    if (corrected) {
-      double *tau = &h[H_TAU];
-      const double sigma_trial = h[H_SIGMA], tau_trial[3] = {tau[0], tau[1], tau[2]};
-      correct_pair_stress(return_scale[k], return_alpha[k], return_mean[k], h[H_SIGMA], tau);
-      if (h[H_STATE] == CONTACT) h[H_SIGMA] = std::min(h[H_SIGMA], 0.0);    // no tension
-      const double dtau[3] = {tau[0] - tau_trial[0], tau[1] - tau_trial[1], tau[2] - tau_trial[2]};
-      add_pair_stress(acc, i, j, g, h[H_AREA], h[H_SIGMA] - sigma_trial, dtau);
-    }
-    if (forces) apply_pair_force(acc, i, j, g, h);
-  });
+  run_pass(
+      [=](int first, int last, const PassSink &sink) {
+        for_each_interacting(first, last, [=](int i, int j, double *h) {
+          const int k = return_scale[i] <= return_scale[j] ? i : j;
+          const bool corrected = return_scale[k] < 1.0;
+          if (!corrected && !forces) return;
+          PairGeometry g(x[i], x[j]);
+          finish_geometry(g, h, radius[i], radius[j], lengths_known);
+          if (corrected) {
+            double *tau = &h[H_TAU];
+            const double sigma_trial = h[H_SIGMA], tau_trial[3] = {tau[0], tau[1], tau[2]};
+            correct_pair_stress(return_scale[k], return_alpha[k], return_mean[k], h[H_SIGMA], tau);
+            if (h[H_STATE] == CONTACT) h[H_SIGMA] = std::min(h[H_SIGMA], 0.0);    // no tension
+            const double dtau[3] = {tau[0] - tau_trial[0], tau[1] - tau_trial[1],
+                                    tau[2] - tau_trial[2]};
+            add_pair_stress(sink.acc, i, j, g, h[H_AREA], h[H_SIGMA] - sigma_trial, dtau);
+          }
+          if (forces) apply_pair_force(sink, i, j, g, h);
+        });
+      },
+      SUMS_STRESS);
   reverse_stress_sums();
   finish_averaged_stress();
   double **stress = avec->stress;
@@ -1567,18 +1627,21 @@ void PairMCA::sum_bond_tensors(bool fabric)
   zero_stress_sums();
   double **x = atom->x;
   double *radius = atom->radius;
-  const Accumulators acc = accumulators();
-  const double zero[3] = {0.0, 0.0, 0.0};
-  for_each_interacting([&](int i, int j, const double *h) {
-    // the fabric is that of the bonds; the stress also has the contacts'
-    if (fabric && h[H_STATE] != BONDED) return;
-    PairGeometry g(x[i], x[j]);
-    g.finish(radius[i], radius[j]);
-    if (fabric)
-      add_pair_stress(acc, i, j, g, h[H_AREA], 1.0, zero);
-    else
-      add_pair_stress(acc, i, j, g, h[H_AREA], h[H_SIGMA], &h[H_TAU]);
-  });
+  run_pass(
+      [=](int first, int last, const PassSink &sink) {
+        const double zero[3] = {0.0, 0.0, 0.0};
+        for_each_interacting(first, last, [&](int i, int j, const double *h) {
+          // the fabric is that of the bonds; the stress also has the contacts'
+          if (fabric && h[H_STATE] != BONDED) return;
+          PairGeometry g(x[i], x[j]);
+          g.finish(radius[i], radius[j]);
+          if (fabric)
+            add_pair_stress(sink.acc, i, j, g, h[H_AREA], 1.0, zero);
+          else
+            add_pair_stress(sink.acc, i, j, g, h[H_AREA], h[H_SIGMA], &h[H_TAU]);
+        });
+      },
+      SUMS_STRESS);
   reverse_stress_sums();
 }
 
@@ -1614,7 +1677,7 @@ void PairMCA::bonds_per_atom(double *count)
   grow_work_arrays();
   const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
   for (int i = 0; i < nall; i++) atom_work[i] = 0.0;
-  for_each_interacting([&](int i, int j, const double *h) {
+  for_each_interacting(0, nlocal, [&](int i, int j, const double *h) {
     if (h[H_STATE] != BONDED) return;
     atom_work[i] += 1.0;
     atom_work[j] += 1.0;
@@ -1629,7 +1692,7 @@ void PairMCA::bonds_per_atom(double *count)
 void PairMCA::global_bond_counts(double *counts)
 {
   double local[3] = {0.0, 0.0, 0.0};
-  for_each_interacting([&](int, int, const double *h) {
+  for_each_interacting(0, atom->nlocal, [&](int, int, const double *h) {
     if (h[H_STATE] == BONDED)
       local[0] += 1.0;
     else if (h[H_STATE] == CONTACT)

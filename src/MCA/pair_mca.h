@@ -17,6 +17,7 @@ PairStyle(mca,PairMCA);
 #include "mca_pair.h"
 #include "pair.h"
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -148,7 +149,6 @@ class PairMCA : public Pair {
   bool store_local_created;    // by this pair style (a user's own fix is left alone)
   int store_local_every;
   std::vector<int> store_local_values;
-  std::vector<double> store_local_row;
   enum { SL_ID1, SL_ID2, SL_TIME, SL_X, SL_Y, SL_Z, SL_CRITERION, SL_MODE, SL_SIGMA, SL_TAU };
 
   // plasticity (9)-(10), per atom (owned + ghost): M_i, the mean stress it scales about and the
@@ -166,19 +166,46 @@ class PairMCA : public Pair {
   void check_timestep();
   void set_ghost_cutoff();
 
-  // The one pair iterator of the passes: visit(i, j, h) for every record h (mca_pair.h) of an
-  // owned element i with its partner j (owned or ghost), in the order of the records.
-  template <class Visit> void for_each_pair(Visit &&visit);
+  // The one pair iterator of the passes: visit(i, j, h) for every record h (mca_pair.h) of the
+  // owned elements i in [first, last) with its partner j (owned or ghost), in record order.
+  template <class Visit> void for_each_pair(int first, int last, Visit &&visit);
   // visit(i, j, h) for the bonds and the touching contacts. The hot passes capture by value, so
   // that the inlined loop keeps its pointers in registers instead of reloading them after every
   // store to a pair record.
-  template <class Visit> void for_each_interacting(Visit &&visit);
+  template <class Visit> void for_each_interacting(int first, int last, Visit &&visit);
+
+  // rows of pair_style store/local for the bonds broken in a pass, with the elements of each
+  struct BrokenBonds {
+    std::vector<double> values;
+    std::vector<int> atoms;
+  };
+  // Where a pass over the records adds what it sums over pairs, for owned and ghost elements:
+  // the serial style gives one sink for all records; pair_style mca/omp one per thread, with
+  // the thread's own copies of the sums, reduced after the pass.
+  struct PassSink {
+    MCA::Accumulators acc;     // forces, torques, stress sums (4)
+    double *strain_trace;      // shares of the strain-increment trace
+    double **bond_events;      // bonds broken, bonds formed
+    double *energy, *eatom;    // stored work: sum, per atom (if asked for)
+    double *virial, **vatom;
+    BrokenBonds *broken;
+  };
+  // the sums a pass adds to besides forces, energy and virial (which every force pass may)
+  enum PassSums { SUMS_TRACE = 1, SUMS_STRESS = 2, SUMS_EVENTS = 4 };
+  using Pass = std::function<void(int first, int last, const PassSink &sink)>;
+  // runs pass(first, last, sink) over the owned elements; sums: PassSums it adds to
+  virtual void run_pass(const Pass &pass, int sums);
+  // around the passes of a force evaluation: the thread sums of energy and virial prepared,
+  // and the forces, energy and virial complete
+  virtual void begin_force_sums(int eflag, int vflag) {}
+  virtual void end_force_sums(int eflag, int vflag);
+  BrokenBonds broken_bonds;
+  void store_broken_bonds(BrokenBonds &broken);
   // whether the record of the pair i-j (d: from i to j) belongs to i: the smaller atom ID, and
   // of an element and its own periodic image the image ahead
   static bool owns_pair(tagint ti, tagint tj, const double *d);
   // the record of owned element i for its partner j, or -1
   int find_record(int i, int j) const;
-  MCA::Accumulators accumulators() const;
 
   // at every reneighboring: the records in atom order, their partners' local indices, the
   // records of removed partners dropped, cells of elements that lost bonded partners closed
@@ -202,13 +229,14 @@ class PairMCA : public Pair {
   // centre distance, relative to the radius, below which two elements count as coincident
   static constexpr double COINCIDENT = 1e-6;
   [[noreturn]] void coincident_error(int i, int j) const;
-  void tally_energy(int i, int j, double work);
-  void apply_pair_force(const MCA::Accumulators &acc, int i, int j, const MCA::PairGeometry &g,
-                        const double *h);
+  void tally_energy(const PassSink &sink, int i, int j, double work) const;
+  void apply_pair_force(const PassSink &sink, int i, int j, const MCA::PairGeometry &g,
+                        const double *h) const;
   void break_bonds_and_apply_forces();
-  void break_bond(int i, int j, double *h, const MCA::PairGeometry &g, int criterion, int mode);
-  void record_broken_bond(int i, int j, const double *h, const MCA::PairGeometry &g, int criterion,
-                          int mode);
+  void break_bond(const PassSink &sink, int i, int j, double *h, const MCA::PairGeometry &g,
+                  int criterion, int mode) const;
+  void record_broken_bond(BrokenBonds &broken, int i, int j, const double *h,
+                          const MCA::PairGeometry &g, int criterion, int mode) const;
   void remember_means();
   void set_lagged_mean_increments();
   void plastic_return();
