@@ -18,65 +18,6 @@ using namespace mca_test;
 
 namespace {
 
-// A block with free surfaces in y (periodic in x and z), bonded, then perturbed so that the
-// motion is not homogeneous: displacements, velocities and spins at random.
-// The packing is written once by a serial instance, so that every run reads the same atom IDs
-// (create_atoms numbers atoms differently on different rank counts).
-std::string block_data()
-{
-  const std::string data = "mpi_block.data";
-  write_file("mpi_steel.mca",
-             "# UNITS: si\nmaterial m\n density 7800\n E 2e11\n nu 0.35\n"
-             "material p\n density 7800\n E 2e11\n nu 0.35\n yield 5e6\n"
-             " hardening linear 1e9\n"
-             "material f\n density 7800\n E 2e11\n nu 0.35\n yield 2e7\n"
-             " fracture drucker 4e7 4e8\n friction dieterich 0.6 0.01 0.015 0.1 1e-7\n"
-             " bond/form 1e6 1e-7 1e-2\n");
-  if (rank() == 0) {
-    Lammps L(true, MPI_COMM_SELF);
-    L.cmds({"units si", "atom_style mca", "boundary p f p",
-            "lattice fcc " + num(std::sqrt(2.0) * ELEMENT_D), "region box block 0 4 -1 5 0 4",
-            "region body block 0 4 0 4 0 4", "create_box 1 box", "create_atoms 1 region body",
-            "set type 1 diameter " + num(ELEMENT_D), "write_data " + data});
-  }
-  MPI_Barrier(MPI_COMM_WORLD);
-  return data;
-}
-
-// A block with free surfaces in y (periodic in x and z), bonded, then perturbed so that the
-// motion is not homogeneous: random displacements, a smooth velocity field and spins.
-void perturbed_block(Lammps &L, const std::string &newton, const std::string &material = "m")
-{
-  const std::string data = block_data();
-  L.cmds({"units si", "newton " + newton, "atom_style mca", "atom_modify map array",
-          "read_data " + data, "comm_modify vel yes", "neighbor 1e-5 bin", "pair_style mca",
-          "pair_coeff * * mpi_steel.mca " + material, "fix nve all nve/sphere", "timestep 2e-8",
-          "thermo 50", "run 0 post no", "displace_atoms all random 2e-7 2e-7 2e-7 4711 units box",
-          "set group all omega 1000 -500 200", "variable vx atom 0.5*sin(3000*y)",
-          "variable vy atom 0.3*cos(2000*x)", "variable vz atom 0.2*sin(1000*(x+y))",
-          "velocity all set v_vx v_vy v_vz"});
-}
-
-void expect_same_trajectory(const std::map<long, std::vector<double>> &a,
-                            const std::map<long, std::vector<double>> &b, double rtol,
-                            const std::string &what)
-{
-  ASSERT_EQ(a.size(), b.size()) << what;
-  // per field (x v omega f torque) scale
-  double scale[5] = {0, 0, 0, 0, 0};
-  for (const auto &[tag, va] : a)
-    for (int c = 0; c < 15; c++) scale[c / 3] = std::max(scale[c / 3], std::fabs(va[c]));
-  int bad = 0;
-  for (const auto &[tag, va] : a) {
-    const auto &vb = b.at(tag);
-    for (int c = 0; c < 15; c++)
-      if (std::fabs(va[c] - vb[c]) > rtol * scale[c / 3] && bad++ < 5)
-        ADD_FAILURE() << what << ": atom " << tag << " column " << c << ": " << va[c] << " vs "
-                      << vb[c];
-  }
-  EXPECT_EQ(bad, 0) << what;
-}
-
 std::map<long, std::vector<double>> run_block(MPI_Comm comm, const std::string &newton, int steps,
                                               const std::string &material = "m",
                                               std::vector<double> *bond_counts = nullptr)

@@ -170,6 +170,13 @@ void FixMCAPairs::remove_record(int i, int k)
   count[i]--;
 }
 
+void FixMCAPairs::compact_if_fragmented()
+{
+  size_t live = 0;
+  for (int i = 0; i < atom->nlocal; i++) live += count[i];
+  if (4 * (partner_tag.size() - live) > partner_tag.size()) compact();
+}
+
 void FixMCAPairs::compact()
 {
   if (!rearranged) return;

@@ -83,6 +83,9 @@ class FixMCAPairs : public Fix {
   void remove_record(int i, int k);
   // stores the records of the owned elements in atom order, without gaps, if they are not
   void compact();
+  // compact() when moved records leave more than a quarter of the array unused (new contacts
+  // move their element's records to the end, and a bonded scene may not reneighbor for long)
+  void compact_if_fragmented();
   // elements read from a data file without the "MCA Pairs" section since the last call
   bigint take_unbonded_from_data();
   // the known IDs of the ghosts (forward communication)

@@ -16,6 +16,9 @@
 #include "modify.h"
 #include "pair_mca.h"
 #include "version.h"
+#if defined(MCA_WITH_OPENMP)
+#include "pair_mca_omp.h"
+#endif
 
 #include <dlfcn.h>
 
@@ -25,6 +28,13 @@ static Pair *pair_mca_creator(LAMMPS *lmp)
 {
   return new PairMCA(lmp);
 }
+
+#if defined(MCA_WITH_OPENMP)
+static Pair *pair_mca_omp_creator(LAMMPS *lmp)
+{
+  return new PairMCAOMP(lmp);
+}
+#endif
 
 static Compute *compute_mca_atom_creator(LAMMPS *lmp, int argc, char **argv)
 {
@@ -60,6 +70,12 @@ extern "C" void lammpsplugin_init(void *lmpptr, void *handle, void *regfunc)
   plugin.info = "MCA many-body elastic pair style";
   plugin.creator.v1 = (lammpsplugin_factory1 *) &pair_mca_creator;
   (*register_plugin)(&plugin, lmp);
+#if defined(MCA_WITH_OPENMP)
+  plugin.name = "mca/omp";
+  plugin.info = "MCA many-body elastic pair style with OpenMP threads";
+  plugin.creator.v1 = (lammpsplugin_factory1 *) &pair_mca_omp_creator;
+  (*register_plugin)(&plugin, lmp);
+#endif
 
   plugin.style = "fix";
   plugin.name = "MCA/PAIRS";

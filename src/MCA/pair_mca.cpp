@@ -1169,7 +1169,10 @@ void PairMCA::mean_stress_increments()
     double *radius = atom->radius;
     const int *type = atom->type;
     const int nall = nlocal + atom->nghost;
-    for (int i = 0; i < nall; i++) atom_work[i] = 0.0;
+    double *work = atom_work;
+    for_atoms(0, nall, [=](int first, int last) {
+      std::fill(work + first, work + last, 0.0);
+    });
     // bonds and contacts carry the strain
     run_pass(
         [=](int first, int last, const PassSink &sink) {
@@ -1189,13 +1192,16 @@ void PairMCA::mean_stress_increments()
         SUMS_TRACE);
     commflag = COMM_SCALAR;
     comm->reverse_comm(this);
-    for (int i = 0; i < nlocal; i++) {
-      const int t = atom->type[i];
-      const double trace =
-          (type_material[t] >= 0 && avec->volume[i] > 0.0) ? atom_work[i] / avec->volume[i] : 0.0;
-      if (coupling == KINEMATIC) dmean[i] = type_Kmean[t] * trace;
-      if (planar) avec->szz[i] += type_lambda_zz[t] * trace;
-    }
+    const double *volume = avec->volume;
+    double *szz = avec->szz;
+    for_atoms(0, nlocal, [=](int first, int last) {
+      for (int i = first; i < last; i++) {
+        const int t = type[i];
+        const double trace = (type_material[t] >= 0 && volume[i] > 0.0) ? work[i] / volume[i] : 0.0;
+        if (coupling == KINEMATIC) dmean[i] = type_Kmean[t] * trace;
+        if (planar) szz[i] += type_lambda_zz[t] * trace;
+      }
+    });
   }
   commflag = COMM_DMEAN;
   comm->forward_comm(this);
@@ -1219,8 +1225,12 @@ void PairMCA::compute(int eflag, int vflag)
     }
   }
   if (update->setupflag || neighbor->ago == 0) update_pair_store();
-  if (any_fracture || any_forming)
-    for (int i = 0; i < nall; i++) bond_events[i][0] = bond_events[i][1] = 0.0;
+  if (any_fracture || any_forming) {
+    double **events = bond_events;
+    for_atoms(0, nall, [=](int first, int last) {
+      for (int i = first; i < last; i++) events[i][0] = events[i][1] = 0.0;
+    });
+  }
 
   begin_force_sums(eflag, vflag);
   mean_stress_increments();
@@ -1275,7 +1285,10 @@ template <int STRESS, int TRIAL, int CONTACTS> void PairMCA::eval(int eflag)
 
   if (STRESS) zero_stress_sums();
   // elements that were never bonded start a contact when their spheres touch
-  if (CONTACTS) start_contacts();
+  if (CONTACTS) {
+    start_contacts();
+    store->compact_if_fragmented();
+  }
 
   const bool lengths_known = this->lengths_known();
   const int sums = (STRESS ? SUMS_STRESS : 0) | (CONTACTS && any_forming ? SUMS_EVENTS : 0);
@@ -1407,11 +1420,13 @@ void PairMCA::sum_bond_events()
 {
   commflag = COMM_EVENTS;
   comm->reverse_comm(this);
-  for (int i = 0; i < atom->nlocal; i++) {
-    avec->damage[i] += bond_events[i][0];
-    if (store->bonds_expected[i] >= 0.0)
-      store->bonds_expected[i] += bond_events[i][1] - bond_events[i][0];
-  }
+  for_atoms(0, atom->nlocal, [this](int first, int last) {
+    double *expected = store->bonds_expected;
+    for (int i = first; i < last; i++) {
+      avec->damage[i] += bond_events[i][0];
+      if (expected[i] >= 0.0) expected[i] += bond_events[i][1] - bond_events[i][0];
+    }
+  });
 }
 
 // newton off: LAMMPS does not sum the ghosts' forces into their owners
@@ -1508,9 +1523,18 @@ void PairMCA::set_lagged_mean_increments()
 
 void PairMCA::plastic_return()
 {
+  for_atoms(0, atom->nlocal, [this](int first, int last) {
+    plastic_return(first, last);
+  });
+  commflag = COMM_RETURN;
+  comm->forward_comm(this);
+}
+
+void PairMCA::plastic_return(int first, int last)
+{
   double **stress = avec->stress;
   double *epl = avec->epl;
-  for (int i = 0; i < atom->nlocal; i++) {
+  for (int i = first; i < last; i++) {
     const int t = atom->type[i];
     return_scale[i] = return_alpha[i] = 1.0;
     return_mean[i] = mean_stress(stress[i]);
@@ -1536,8 +1560,6 @@ void PairMCA::plastic_return()
     if (domain->dimension == 2)
       avec->szz[i] = (avec->szz[i] - return_mean[i]) * rr.scale + return_mean[i];
   }
-  commflag = COMM_RETURN;
-  comm->forward_comm(this);
 }
 
 // (10): each bond and contact takes the smaller M of its elements, about that element's mean
@@ -1574,14 +1596,16 @@ void PairMCA::apply_corrected_forces(bool forces)
       SUMS_STRESS);
   reverse_stress_sums();
   finish_averaged_stress();
-  double **stress = avec->stress;
-  for (int i = 0; i < atom->nlocal; i++) {
-    yield_violation[i] = 0.0;
-    if (return_scale[i] >= 1.0) continue;
-    const Material &m = library.materials[type_material[atom->type[i]]];
-    const double sy = m.plasticity.yield_stress(avec->epl[i]);
-    yield_violation[i] = (stress_intensity(stress[i]) - sy) / sy;
-  }
+  for_atoms(0, atom->nlocal, [this](int first, int last) {
+    double **stress = avec->stress;
+    for (int i = first; i < last; i++) {
+      yield_violation[i] = 0.0;
+      if (return_scale[i] >= 1.0) continue;
+      const Material &m = library.materials[type_material[atom->type[i]]];
+      const double sy = m.plasticity.yield_stress(avec->epl[i]);
+      yield_violation[i] = (stress_intensity(stress[i]) - sy) / sy;
+    }
+  });
   if (coupling == LAGGED && forces) set_lagged_mean_increments();
 }
 
@@ -1592,9 +1616,10 @@ void PairMCA::apply_corrected_forces(bool forces)
 // from: the first atom index to zero (atom->nlocal: the ghosts only)
 void PairMCA::zero_stress_sums(int from)
 {
-  const int nall = atom->nlocal + atom->nghost;
-  for (int i = from; i < nall; i++)
-    for (int k = 0; k < 6; k++) stress_sum[i][k] = 0.0;
+  double **sums = stress_sum;
+  for_atoms(from, atom->nlocal + atom->nghost, [=](int first, int last) {
+    if (last > first) std::fill(&sums[first][0], &sums[last - 1][6], 0.0);
+  });
 }
 
 void PairMCA::reverse_stress_sums()
@@ -1607,13 +1632,15 @@ void PairMCA::reverse_stress_sums()
 void PairMCA::finish_averaged_stress()
 {
   const bool planar = domain->dimension == 2;
-  double **stress = avec->stress;
-  for (int i = 0; i < atom->nlocal; i++) {
-    const double V = avec->volume[i];
-    if (type_material[atom->type[i]] < 0 || V <= 0.0) continue;
-    for (int k = 0; k < 6; k++) stress[i][k] = stress_sum[i][k] / V;
-    if (planar) stress[i][2] = avec->szz[i];
-  }
+  for_atoms(0, atom->nlocal, [=](int first, int last) {
+    double **stress = avec->stress;
+    for (int i = first; i < last; i++) {
+      const double V = avec->volume[i];
+      if (type_material[atom->type[i]] < 0 || V <= 0.0) continue;
+      for (int k = 0; k < 6; k++) stress[i][k] = stress_sum[i][k] / V;
+      if (planar) stress[i][2] = avec->szz[i];
+    }
+  });
   stress_step = update->ntimestep;
 }
 

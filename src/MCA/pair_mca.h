@@ -200,6 +200,10 @@ class PairMCA : public Pair {
   virtual void begin_force_sums(int eflag, int vflag) {}
   virtual void end_force_sums(int eflag, int vflag);
   BrokenBonds broken_bonds;
+  // runs loop(first, last) over the atoms [begin, end) (mca/omp: split among the threads); the
+  // loop writes per-atom values of its own atoms only
+  using AtomLoop = std::function<void(int first, int last)>;
+  virtual void for_atoms(int begin, int end, const AtomLoop &loop) { loop(begin, end); }
   void store_broken_bonds(BrokenBonds &broken);
   // whether the record of the pair i-j (d: from i to j) belongs to i: the smaller atom ID, and
   // of an element and its own periodic image the image ahead
@@ -240,6 +244,7 @@ class PairMCA : public Pair {
   void remember_means();
   void set_lagged_mean_increments();
   void plastic_return();
+  void plastic_return(int first, int last);
   void apply_corrected_forces(bool forces);
   void zero_stress_sums(int from = 0);
   void reverse_stress_sums();

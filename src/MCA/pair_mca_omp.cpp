@@ -1,0 +1,216 @@
+/* ----------------------------------------------------------------------
+   MCA package for LAMMPS. Copyright (c) 2026 the MCA for LAMMPS developers.
+   SPDX-License-Identifier: GPL-2.0-only (see LICENSE)
+
+   pair_style mca/omp: the passes of pair_style mca on OpenMP threads
+------------------------------------------------------------------------- */
+
+#include "pair_mca_omp.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "fix_mca_pairs.h"
+#include "memory.h"
+#include "suffix.h"
+#include "timer.h"
+#include "update.h"
+
+#include <algorithm>
+#include <cstring>
+
+#if defined(_OPENMP)
+#include <omp.h>
+#endif
+
+using namespace LAMMPS_NS;
+
+PairMCAOMP::PairMCAOMP(LAMMPS *lmp) :
+    PairMCA(lmp), ThrOMP(lmp, THR_PAIR), copies_nmax(0), copies_count(0), trace_copies(nullptr),
+    stress_copies(nullptr), events_copies(nullptr), split_step(-1), split_nlocal(-1),
+    split_records(0)
+{
+  suffix_flag |= Suffix::OMP;
+  respa_enable = 0;
+}
+
+PairMCAOMP::~PairMCAOMP()
+{
+  destroy_copies();
+}
+
+void PairMCAOMP::destroy_copies()
+{
+  memory->destroy(trace_copies);
+  memory->destroy(stress_copies);
+  memory->destroy(events_copies);
+  copies_nmax = copies_count = 0;
+}
+
+// copies for threads 1.. of the sums the scene has (stress sums and bond events only if the
+// serial style has them)
+void PairMCAOMP::grow_copies(int nthreads)
+{
+  const bool stress = stress_sum != nullptr, events = bond_events != nullptr;
+  if (copies_count == nthreads - 1 && copies_nmax >= atom->nmax &&
+      stress == (stress_copies != nullptr) && events == (events_copies != nullptr))
+    return;
+  destroy_copies();
+  copies_count = nthreads - 1;
+  copies_nmax = atom->nmax;
+  if (copies_count == 0) return;
+  memory->create(trace_copies, copies_count, copies_nmax, "pair:trace_copies");
+  if (stress) memory->create(stress_copies, copies_count, copies_nmax, 6, "pair:stress_copies");
+  if (events) memory->create(events_copies, copies_count, copies_nmax, 2, "pair:events_copies");
+}
+
+// contiguous ranges of owned elements with about the same number of records each; redone when
+// the records may have changed (each step: contacts start, bonds open)
+void PairMCAOMP::split_elements(int nthreads)
+{
+  const int nlocal = atom->nlocal;
+  const size_t nrecords = store->records.size();
+  if ((int) thread_first.size() == nthreads + 1 && split_step == update->ntimestep &&
+      split_nlocal == nlocal && split_records == nrecords)
+    return;
+  split_step = update->ntimestep;
+  split_nlocal = nlocal;
+  split_records = nrecords;
+  thread_first.assign(nthreads + 1, nlocal);
+  thread_first[0] = 0;
+  bigint total = 0;
+  for (int i = 0; i < nlocal; i++) total += store->count[i];
+  bigint seen = 0;
+  int t = 1;
+  for (int i = 0; i < nlocal && t < nthreads; i++) {
+    while (t < nthreads && seen >= total * t / nthreads) thread_first[t++] = i;
+    seen += store->count[i];
+  }
+}
+
+void PairMCAOMP::run_pass(const Pass &pass, int sums)
+{
+  const int nthreads = comm->nthreads;
+  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
+  grow_copies(nthreads);
+  split_elements(nthreads);
+  thread_energy.assign(nthreads, 0.0);
+  thread_virial.assign(6 * (size_t) nthreads, 0.0);
+  thread_broken.resize(nthreads);
+  // per-thread energy and virial arrays exist only in a force evaluation that asks for them
+  double *eatom_all = eflag_atom ? eatom : nullptr;
+  double **vatom_all = vflag_atom ? vatom : nullptr;
+
+#if defined(_OPENMP)
+#pragma omp parallel
+#endif
+  {
+#if defined(_OPENMP)
+    const int tid = omp_get_thread_num();
+#else
+    const int tid = 0;
+#endif
+    ThrData *thr = fix->get_thr(tid);
+    thr->timer(Timer::START);
+    double *trace = atom_work, **stress = stress_sum, **events = bond_events;
+    if (tid > 0) {
+      if (sums & SUMS_TRACE) {
+        trace = trace_copies[tid - 1];
+        std::fill(trace, trace + nall, 0.0);
+      }
+      if (sums & SUMS_STRESS) {
+        stress = stress_copies[tid - 1];
+        std::fill(&stress[0][0], &stress[0][0] + 6 * (size_t) nall, 0.0);
+      }
+      if (sums & SUMS_EVENTS) {
+        events = events_copies[tid - 1];
+        std::fill(&events[0][0], &events[0][0] + 2 * (size_t) nall, 0.0);
+      }
+    }
+    const PassSink sink{{thr->get_f(), thr->get_torque(), stress, nlocal},
+                        trace,
+                        events,
+                        &thread_energy[tid],
+                        eatom_all ? eatom_all + (size_t) tid * nall : nullptr,
+                        &thread_virial[6 * (size_t) tid],
+                        vatom_all ? vatom_all + (size_t) tid * nall : nullptr,
+                        &thread_broken[tid]};
+    pass(thread_first[tid], thread_first[tid + 1], sink);
+    thr->timer(Timer::PAIR);
+
+    if (nthreads > 1 && sums) {
+      // every thread sums a slice of the atoms over the copies (the loop waits for the pass)
+      sync_threads();
+#if defined(_OPENMP)
+#pragma omp for schedule(static)
+#endif
+      for (int i = 0; i < nall; i++)
+        for (int c = 0; c < nthreads - 1; c++) {
+          if (sums & SUMS_TRACE) atom_work[i] += trace_copies[c][i];
+          if (sums & SUMS_STRESS)
+            for (int k = 0; k < 6; k++) stress_sum[i][k] += stress_copies[c][i][k];
+          if (sums & SUMS_EVENTS)
+            for (int k = 0; k < 2; k++) bond_events[i][k] += events_copies[c][i][k];
+        }
+      thr->timer(Timer::PAIR);
+    }
+  }
+
+  for (int t = 0; t < nthreads; t++) {
+    eng_vdwl += thread_energy[t];
+    for (int k = 0; k < 6; k++) virial[k] += thread_virial[6 * (size_t) t + k];
+    if (!thread_broken[t].atoms.empty()) store_broken_bonds(thread_broken[t]);
+  }
+}
+
+void PairMCAOMP::for_atoms(int begin, int end, const AtomLoop &loop)
+{
+#if defined(_OPENMP)
+#pragma omp parallel
+  {
+    const int nthreads = omp_get_num_threads(), tid = omp_get_thread_num();
+    const bigint n = end - begin;
+    loop(begin + (int) (n * tid / nthreads), begin + (int) (n * (tid + 1) / nthreads));
+  }
+#else
+  loop(begin, end);
+#endif
+}
+
+void PairMCAOMP::begin_force_sums(int eflag, int vflag)
+{
+  const int nall = atom->nlocal + atom->nghost;
+#if defined(_OPENMP)
+#pragma omp parallel
+#endif
+  {
+#if defined(_OPENMP)
+    const int tid = omp_get_thread_num();
+#else
+    const int tid = 0;
+#endif
+    ev_setup_thr(eflag, vflag, nall, eatom, vatom, nullptr, fix->get_thr(tid));
+  }
+}
+
+// the threads' forces, torques, per-atom energy and virial into atom->f, atom->torque and the
+// style's arrays (and the virial from F dot r, per thread, if asked for that way)
+void PairMCAOMP::end_force_sums(int eflag, int vflag)
+{
+#if defined(_OPENMP)
+#pragma omp parallel
+#endif
+  {
+#if defined(_OPENMP)
+    const int tid = omp_get_thread_num();
+#else
+    const int tid = 0;
+#endif
+    reduce_thr(this, eflag, vflag, fix->get_thr(tid));
+  }
+}
+
+double PairMCAOMP::memory_usage()
+{
+  const int per_atom = 1 + (stress_copies ? 6 : 0) + (events_copies ? 2 : 0);
+  return PairMCA::memory_usage() + (double) copies_count * copies_nmax * per_atom * sizeof(double);
+}
