@@ -3,8 +3,9 @@
 # pair_style mca (elastic; elastic-plastic while yielding; elastic-plastic with fracture, contacts
 # and welding), pair_style gran/hooke/history, pair_style granular hertz/material,
 # bond_style bpm/rotational and pair_style peri/lps, on 1 and 2 MPI ranks; fastest of REPEATS
-# interleaved runs each, memory per element, and the targets checked. Writes doc/benchmarks.md.
-#   bash scripts/benchmark.sh            (n = 20: 32000 elements, 200 steps; about 13 minutes)
+# interleaved runs each, memory per element, OpenMP threads against MPI ranks (pair_style
+# mca/omp, gran/hooke/history/omp), and the targets checked. Writes doc/benchmarks.md.
+#   bash scripts/benchmark.sh            (n = 20: 32000 elements, 200 steps; about 25 minutes)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/build-dir.sh
@@ -14,10 +15,12 @@ out=doc/benchmarks.md
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 natoms=$((4 * N * N * N))
 
-run_once() {    # style ranks -> "loop_time|pair/bond/comm/neigh split"   (N: the packing)
+run_once() {    # style ranks [threads] -> "loop_time|pair/bond/comm/neigh split"   (N: the packing)
   local log; log=$(mktemp)
+  # threads: the OPENMP styles (mca/omp, gran/hooke/history/omp) with that many threads per rank
+  local omp=(); [ -n "${3:-}" ] && omp=(-sf omp -pk omp "$3")
   (cd bench && mpirun -np "$2" "$MCA_BUILD_DIR/lmp" -in in.bench -var style "$1" -var n "$N" \
-     -var steps "$STEPS" -log none -echo none >"$log" 2>&1) || { cat "$log" >&2; exit 1; }
+     -var steps "$STEPS" -log none -echo none "${omp[@]}" >"$log" 2>&1) || { cat "$log" >&2; exit 1; }
   echo "$(awk '/^Loop time/ {print $4}' "$log")|$(awk '/^(Pair|Bond|Neigh|Comm) +\|/ {printf "%s %.1f%% ", $1, $NF}' "$log")"
   rm -f "$log"
 }
@@ -107,6 +110,39 @@ done
   awk -v n="$large" -v m="${TL[mca]}" -v p="${TL[mcaplastic]}" -v f="${TL[mcafracture]}" -v g="${TL[gran]}" \
     'function verdict(ok) { return ok ? "met" : "NOT met" } BEGIN {
       printf "\nAt %d elements against gran/hooke/history: elastic %.2fx (target 1.0x, %s), elastic-plastic %.2fx (0.7x, %s), with fracture %.2fx (0.5x, %s).\n", n, g/m, verdict(g/m >= 1.0), g/p, verdict(g/p >= 0.7), g/f, verdict(g/f >= 0.5) }'
+} >>"$out"
+# OpenMP threads against MPI ranks: 1 rank x 1 thread, 1 rank x 2 threads, 2 ranks x 1 thread
+REPEATS_OMP=${REPEATS_OMP:-5}
+OMP_STYLES="mca mcaplastic mcafracture gran"
+declare -A TO
+for rep in $(seq "$REPEATS_OMP"); do
+  for style in $OMP_STYLES; do
+    for config in 1x1 1x2 2x1; do
+      r=$(run_once "$style" "${config%x*}" "${config#*x}"); t=${r%%|*}
+      if [ -z "${TO[$style$config]:-}" ] || awk "BEGIN {exit !($t < ${TO[$style$config]})}"; then
+        TO[$style$config]=$t
+      fi
+      echo "[mca-bench] omp run $rep: $style, $config (ranks x threads): $t s" >&2
+    done
+  done
+done
+{
+  echo
+  echo "OpenMP threads (\`-sf omp -pk omp N\`: pair_style mca/omp, gran/hooke/history/omp, fix"
+  echo "nve/sphere/omp) against MPI ranks, $natoms elements, fastest of $REPEATS_OMP interleaved runs:"
+  echo
+  echo "| style | 1 rank x 1 thread (s) | 1 rank x 2 threads (s) | speed-up 1 -> 2 threads | 2 ranks x 1 thread (s) | speed-up 1 -> 2 ranks |"
+  echo "|---|---|---|---|---|---|"
+  for style in $OMP_STYLES; do
+    awk -v a="${TO[${style}1x1]}" -v b="${TO[${style}1x2]}" -v c="${TO[${style}2x1]}" -v name="$(name $style)" \
+      'BEGIN {printf "| %s | %.3f | %.3f | %.2f | %.3f | %.2f |\n", name, a, b, a/b, c, a/c}'
+  done
+  awk -v m="${TO[mca1x1]}/${TO[mca1x2]}" -v p="${TO[mcaplastic1x1]}/${TO[mcaplastic1x2]}" \
+      -v f="${TO[mcafracture1x1]}/${TO[mcafracture1x2]}" -v g="${TO[gran1x1]}/${TO[gran1x2]}" \
+    'function ratio(s,  a) { split(s, a, "/"); return a[1] / a[2] }
+     function verdict(ok) { return ok ? "met" : "NOT met" } BEGIN {
+      printf "\nTarget: at least 1.8x from 1 to 2 threads: elastic %.2fx, %s; elastic-plastic %.2fx, %s; with fracture %.2fx, %s (gran/hooke/history/omp: %.2fx).\n",
+        ratio(m), verdict(ratio(m) >= 1.8), ratio(p), verdict(ratio(p) >= 1.8), ratio(f), verdict(ratio(f) >= 1.8), ratio(g) }'
 } >>"$out"
 # the issue's targets, checked on the numbers above
 awk -v n="$natoms" -v s="$STEPS" \

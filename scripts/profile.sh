@@ -119,12 +119,13 @@ is bound by the latency of those chains, not by memory. The table shows it too: 
 gran/hooke/history the ratio stays about the same from 4000 elements (records in the caches) to
 108000, where with the records in the neighbor-list history it fell from 1.1x to 0.53x (the
 benchmark quoted in issue 14); the rates themselves vary by 10-30% from run to run here.
-What would cut the time further: fewer divisions per
-bond (the rotation of the shear stress and the split share the pair's geometry), vector
-instructions over several bonds at a time (the records would need a layout by field), and
-threads (an OpenMP variant, below).
+Folding the three divisions into one (the two divisors times r need no 1/r, so one reciprocal
+of their product with r gives all three) was tried and measured 15% slower on this machine (the
+chain before that one division is longer than the two it saves); what remains to try are vector
+instructions over several bonds at a time (the records would need a layout by field). Threads:
+`pair_style mca/omp` (below, and doc/benchmarks.md).
 
-## What an OpenMP or KOKKOS variant reuses, and what it needs
+## The OpenMP variant, and what a KOKKOS variant would need
 
 Every pass of `PairMCA` is one loop over the pair iterator (`for_each_pair`,
 `for_each_interacting`) whose body calls the kernels with plain arrays: `PairGeometry`,
@@ -132,11 +133,15 @@ Every pass of `PairMCA` is one loop over the pair iterator (`for_each_pair`,
 (mca_contact.h), `failure_ratio`, `correct_pair_stress`, `radial_return` and the friction laws.
 They touch no LAMMPS object and allocate nothing; the results go through `Accumulators` (forces,
 torques, stress sums), and events (a broken or welded bond) are returned, not counted inside.
-A threaded or device variant keeps these bodies and changes the plumbing around them:
-- the j-side writes of `Accumulators` (forces, torques, stress sums, strain traces, broken
-  counts) race between threads: per-thread arrays reduced after the loop (LAMMPS' OPENMP
-  `ThrData`) or atomics / `Kokkos::Experimental::ScatterView`; the pair records are written only
-  by the pair's own iteration and need nothing;
+Each pass hands its loop to `run_pass()` with a sink for what it sums over pairs (forces,
+torques, stress sums, strain traces, bond events, energy, virial, broken-bond rows), and each
+per-atom loop to `for_atoms()`. `pair_style mca/omp` (pair_mca_omp.cpp) overrides just these:
+ranges of elements with equal record counts per thread, the j-side sums in per-thread copies
+(forces and torques in LAMMPS' `ThrData`) reduced in thread order after the pass; the pair
+records are written only by the pair's own iteration and need nothing. A device variant keeps
+the bodies too and changes the plumbing around them:
+- the j-side writes race between device threads: atomics or
+  `Kokkos::Experimental::ScatterView`;
 - the pair records live in one flat array of fix MCA/PAIRS, in atom order with the partners'
   local indices beside them: a KOKKOS variant can take it as a view as it is;
 - the per-type tables (moduli, criteria, friction laws, forming rules) are trivially copyable
