@@ -40,6 +40,15 @@ for style in $STYLES; do
              $1 = ""; $2 = ""; sub(/^ +/, ""); sub(/[ -]+$/, ""); printf "| %s%% | `%s` |\n", p, $0 }'
   } >>"$out"
 done
+# the force pass of the elastic scene instruction by instruction: how many, how many are scalar
+# floating-point arithmetic, and the samples on those and on the divisions and square roots
+force_pass=$(perf report -i "$data/mca.data" --no-children --sort symbol --stdio 2>/dev/null |
+  grep -o 'std::_Function_handler<.*eval<0, 0, 0>.*_M_invoke' | head -n 1)
+annotation=$(perf annotate -i "$data/mca.data" --stdio -s "$force_pass" 2>/dev/null |
+  awk '/^ +[0-9.]+ +:/ { p = $1; n++; t += p
+         if ($0 ~ /(div|sqrt)[sp]d/) { d += p; nd++ }
+         if ($0 ~ /(add|sub|mul)[sp]d/) { f += p; nf++ } }
+       END { printf "%d instructions, %d of them scalar additions, subtractions and multiplications holding %.0f%% of its samples; its %d divisions and square roots hold %.1f%%", n, nf, 100 * f / t, nd, 100 * d / t }')
 rm -rf "$data"
 # the elastic loop over packings from cache-sized to memory-sized: 4000, 32000, 108000 elements
 {
@@ -71,6 +80,9 @@ for _ in range(5):
 print('%.1f' % (2 * a.nbytes / best / 1e9))")
   echo
   echo "One core of this machine copies memory at $bandwidth GB/s (read plus write, a 1 GiB array)."
+  echo
+  echo "\`perf annotate\` of the elastic force pass: $annotation (a long instruction's wait shows"
+  echo "on the instructions that use its result, so the last share is a lower bound)."
   # record traffic of the elastic step per element: 6 records of 112 bytes read and written by
   # the force pass, and the cache lines (64 bytes) of their first values read by the strain pass
   awk -v r="$rate32k" 'BEGIN {b = 6 * (2 * 112 + 64);
@@ -113,9 +125,10 @@ divisions (1/r, the rotation of the stored shear stress, the 2x2 split; the leng
 the first pass). At 6
 records per element that is the record traffic per element-step given above, a small part of
 what one core's memory moves.
-`perf annotate` of the force pass shows scalar SSE code
-whose samples sit on the instructions that wait for the square root and the divisions: the loop
-is bound by the latency of those chains, not by memory. The table shows it too: against
+The build targets baseline x86-64 (SSE2: no FMA, no AVX, as LAMMPS' own is built), and the
+annotation above shows the samples spread over the scalar arithmetic: the loop is bound by the
+throughput of its floating-point work (the count above), not by memory. The table
+shows it too: against
 gran/hooke/history the ratio stays about the same from 4000 elements (records in the caches) to
 108000, where with the records in the neighbor-list history it fell from 1.1x to 0.53x (the
 benchmark quoted in issue 14); the rates themselves vary by 10-30% from run to run here.

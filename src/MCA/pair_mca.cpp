@@ -59,7 +59,7 @@ PairMCA::PairMCA(LAMMPS *lmp) :
     natoms_checked(-1), nmax(0), atom_work(nullptr), stress_sum(nullptr), stress_sums_wanted(false),
     face_round_first(0), commflag(COMM_DMEAN), bond_events(nullptr), fix_store_local(nullptr),
     store_local_created(false), store_local_every(0), return_scale(nullptr), return_mean(nullptr),
-    return_alpha(nullptr), trial_intensity(nullptr), yield_violation(nullptr)
+    return_alpha(nullptr), yield_violation(nullptr)
 {
   if (lmp->citeme) lmp->citeme->add(cite_mca);
   single_enable = 0;
@@ -595,7 +595,6 @@ void PairMCA::destroy_work_arrays()
   memory->destroy(return_scale);
   memory->destroy(return_mean);
   memory->destroy(return_alpha);
-  memory->destroy(trial_intensity);
   memory->destroy(yield_violation);
   memory->destroy(bond_events);
 }
@@ -615,7 +614,6 @@ void PairMCA::grow_work_arrays()
     memory->create(return_scale, nmax, "pair:return_scale");
     memory->create(return_mean, nmax, "pair:return_mean");
     memory->create(return_alpha, nmax, "pair:return_alpha");
-    memory->create(trial_intensity, nmax, "pair:trial_intensity");
     memory->create(yield_violation, nmax, "pair:yield_violation");
     for (int i = 0; i < nmax; i++) yield_violation[i] = 0.0;
   }
@@ -1538,7 +1536,6 @@ void PairMCA::plastic_return(int first, int last)
     const int t = atom->type[i];
     return_scale[i] = return_alpha[i] = 1.0;
     return_mean[i] = mean_stress(stress[i]);
-    trial_intensity[i] = stress_intensity(stress[i]);
     if (type_material[t] < 0 || avec->volume[i] <= 0.0) continue;
     const Material &m = library.materials[type_material[t]];
     if (!m.plastic()) continue;
@@ -1553,7 +1550,8 @@ void PairMCA::plastic_return(int first, int last)
       epl[i] += ps.depl;
       continue;
     }
-    const RadialReturn rr = radial_return(trial_intensity[i], type_G[t], epl[i], m.plasticity);
+    const RadialReturn rr =
+        radial_return(stress_intensity(stress[i]), type_G[t], epl[i], m.plasticity);
     return_scale[i] = rr.scale;
     epl[i] += rr.depl;
     // 2d plane strain: the out-of-plane stress returns with the in-plane pairs (9)
@@ -1873,7 +1871,7 @@ void PairMCA::unpack_reverse_comm(int n, int *list_, double *buf)
 double PairMCA::memory_usage()
 {
   // per-atom work arrays, and the contact list's flags
-  const int plastic = return_scale ? 5 : 0, events = bond_events ? 2 : 0, sums = stress_sum ? 6 : 0;
+  const int plastic = return_scale ? 4 : 0, events = bond_events ? 2 : 0, sums = stress_sum ? 6 : 0;
   return (double) nmax * sizeof(double) * (1 + sums + plastic + events) +
       (double) pair_settled.capacity() + (double) pair_settled_first.capacity() * sizeof(int);
 }

@@ -152,9 +152,9 @@ class PairMCA : public Pair {
   enum { SL_ID1, SL_ID2, SL_TIME, SL_X, SL_Y, SL_Z, SL_CRITERION, SL_MODE, SL_SIGMA, SL_TAU };
 
   // plasticity (9)-(10), per atom (owned + ghost): M_i, the mean stress it scales about and the
-  // scale of that mean (1 except in 2d plane stress), the trial intensity, and the relative
+  // scale of that mean (1 except in 2d plane stress), and the relative
   // distance of the corrected averaged stress from the yield surface
-  double *return_scale, *return_mean, *return_alpha, *trial_intensity, *yield_violation;
+  double *return_scale, *return_mean, *return_alpha, *yield_violation;
   std::vector<double> previous_mean;
 
   void set_defaults();
