@@ -5,6 +5,7 @@
 // and minimize refused with a reason.
 #include "mca_scenes.h"
 
+#include "atom.h"
 #include "input.h"
 #include "lammps.h"
 #include "variable.h"
@@ -78,6 +79,19 @@ TEST(Workflows, MinimizeIsRefusedWithAReason)
   Lammps L;
   build_scene(L, {"fcc", "", 2, 2, 2}, 0.3);
   EXPECT_LAMMPS_ERROR(L, "minimize 0 1e-8 100 1000", "does not support minimize.*damping");
+}
+
+// a spin that is not a number (set here through the API: no command takes one) makes forces
+// that are not numbers: the run stops at its setup and names the element
+TEST(Workflows, ForceThatIsNotANumberIsAnError)
+{
+  Lammps L;
+  build_scene(L, {"fcc", "", 2, 2, 2}, 0.3);
+  L.cmd("run 0 post no");
+  auto *atom = L.lmp()->atom;
+  const int i = atom->map(5);
+  if (i >= 0 && i < atom->nlocal) atom->omega[i][2] = std::nan("");
+  EXPECT_LAMMPS_ERROR(L, "run 0 post no", "the force on element [0-9]+ is not a number at step 0");
 }
 
 TEST(Workflows, MessagesNameTheCause)

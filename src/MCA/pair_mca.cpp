@@ -1264,6 +1264,25 @@ void PairMCA::compute(int eflag, int vflag)
   end_force_sums(eflag, vflag);
   if (any_fracture || any_forming) sum_bond_events();
   if (!force->newton_pair) reverse_ghost_forces();
+  // a force that is not a number would only show as nan in the thermo output: at the setup of a
+  // run and at every energy evaluation, stop instead, naming an element
+  if (update->setupflag || eflag_global) check_finite_forces();
+}
+
+void PairMCA::check_finite_forces()
+{
+  tagint bad = MAXTAGINT;
+  for (int i = 0; i < atom->nlocal; i++)
+    for (int k = 0; k < 3; k++)
+      if (!std::isfinite(atom->f[i][k]) || !std::isfinite(atom->torque[i][k]))
+        bad = std::min(bad, atom->tag[i]);
+  MPI_Allreduce(MPI_IN_PLACE, &bad, 1, MPI_LMP_TAGINT, MPI_MIN, world);
+  if (bad == MAXTAGINT) return;
+  error->all(FLERR,
+             "Pair style mca: the force on element {} is not a number at step {} (the first "
+             "of its kind by atom ID): a position or velocity that is not a number, or a time "
+             "step far above the stable one",
+             bad, update->ntimestep);
 }
 
 // STRESS: sum the averaged stress; TRIAL: stresses only, the forces follow the return and the

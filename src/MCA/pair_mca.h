@@ -225,6 +225,7 @@ class PairMCA : public Pair {
   void compute_cells();
   void sum_bond_events();
   void reverse_ghost_forces();
+  void check_finite_forces();
   void mean_stress_increments();
   // whether the strain-trace pass of mean_stress_increments() ran in this step, leaving the bonds'
   // lengths in their records (H_LENGTH_NOW) for the passes after it
