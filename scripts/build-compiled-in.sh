@@ -43,6 +43,6 @@ echo "$out" | grep -E "^(styles|bonds|K/K0)"
 echo "$out" | grep -q "^K/K0 1.000" && echo "$out" | grep -q "compute mca/bonds 1" || { echo "$out" | tail -n 20; echo "[mca] smoke test FAILED"; exit 1; }
 # the same with 2 OpenMP threads (pair_style mca/omp through the suffix)
 out=$(cd unittest && "$build/lmp" -log none -sf omp -pk omp 2 -in in.compiled_in_smoke)
-echo "$out" | grep -E "^(K/K0|  using|.*OpenMP thread)" | sed 's/^/[omp] /'
+echo "$out" | grep -E "^K/K0|OpenMP thread" | sed 's/^/[omp] /'
 echo "$out" | grep -q "^K/K0 1.000" && echo "$out" | grep -q "pair mca/omp" || { echo "$out" | tail -n 20; echo "[mca] smoke test with mca/omp FAILED"; exit 1; }
 echo "[mca] compiled-in build passed its smoke test ($build/lmp)"
