@@ -18,8 +18,9 @@ natoms=$((4 * N * N * N))
 run_once() {    # style ranks [threads] -> "loop_time|pair/bond/comm/neigh split"   (N: the packing)
   local log; log=$(mktemp)
   # threads: the OPENMP styles (mca/omp, gran/hooke/history/omp) with that many threads per rank
-  local omp=(); [ -n "${3:-}" ] && omp=(-sf omp -pk omp "$3")
-  (cd bench && mpirun -np "$2" "$MCA_BUILD_DIR/lmp" -in in.bench -var style "$1" -var n "$N" \
+  # (mpirun binds a rank to one core unless told otherwise: its threads need the cores free)
+  local omp=() bind=(); [ -n "${3:-}" ] && { omp=(-sf omp -pk omp "$3"); bind=(--bind-to none); }
+  (cd bench && mpirun "${bind[@]}" -np "$2" "$MCA_BUILD_DIR/lmp" -in in.bench -var style "$1" -var n "$N" \
      -var steps "$STEPS" -log none -echo none "${omp[@]}" >"$log" 2>&1) || { cat "$log" >&2; exit 1; }
   echo "$(awk '/^Loop time/ {print $4}' "$log")|$(awk '/^(Pair|Bond|Neigh|Comm) +\|/ {printf "%s %.1f%% ", $1, $NF}' "$log")"
   rm -f "$log"
@@ -129,7 +130,9 @@ done
 {
   echo
   echo "OpenMP threads (\`-sf omp -pk omp N\`: pair_style mca/omp, gran/hooke/history/omp, fix"
-  echo "nve/sphere/omp) against MPI ranks, $natoms elements, fastest of $REPEATS_OMP interleaved runs:"
+  echo "nve/sphere/omp) against MPI ranks, $natoms elements, fastest of $REPEATS_OMP interleaved runs"
+  echo "(\`mpirun --bind-to none\`: Open MPI binds each rank to one core by default, which would put"
+  echo "a rank's threads on that one core):"
   echo
   echo "| style | 1 rank x 1 thread (s) | 1 rank x 2 threads (s) | speed-up 1 -> 2 threads | 2 ranks x 1 thread (s) | speed-up 1 -> 2 ranks |"
   echo "|---|---|---|---|---|---|"
