@@ -126,12 +126,13 @@ the first pass). At 6
 records per element that is the record traffic per element-step given above, a small part of
 what one core's memory moves.
 The build targets baseline x86-64 (SSE2: no FMA, no AVX, as LAMMPS' own is built), and the
-annotation above shows the samples spread over the scalar arithmetic: the loop is bound by the
-throughput of its floating-point work (the count above), not by memory. The table
-shows it too: against
-gran/hooke/history the ratio stays about the same from 4000 elements (records in the caches) to
-108000, where with the records in the neighbor-list history it fell from 1.1x to 0.53x (the
-benchmark quoted in issue 14); the rates themselves vary by 10-30% from run to run here.
+annotation above shows the samples spread over the scalar arithmetic: with the data in the caches
+(the 4000-element row of the table) the loop runs at the rate of its floating-point work (the
+count above). Larger packings run slower against gran/hooke/history (the table; the rates vary
+by 10-30% from run to run here): the record traffic is far below what a core copies, but the
+loads of the partners' positions, spins and forces, spread over the atom arrays, wait on memory
+once they leave the caches. With the records in the neighbor-list history the ratio fell from
+1.1x to 0.53x over the same sizes (the benchmark quoted in issue 14).
 Folding the three divisions into one (the two divisors times r need no 1/r, so one reciprocal
 of their product with r gives all three) was tried and measured 15% slower on this machine (the
 chain before that one division is longer than the two it saves); what remains to try are vector
