@@ -58,9 +58,17 @@ void PairMCAOMP::grow_copies(int nthreads)
   copies_count = nthreads - 1;
   copies_nmax = atom->nmax;
   if (copies_count == 0) return;
+  const size_t n = (size_t) copies_count * copies_nmax;
   memory->create(trace_copies, copies_count, copies_nmax, "pair:trace_copies");
-  if (stress) memory->create(stress_copies, copies_count, copies_nmax, 6, "pair:stress_copies");
-  if (events) memory->create(events_copies, copies_count, copies_nmax, 2, "pair:events_copies");
+  std::fill(&trace_copies[0][0], &trace_copies[0][0] + n, 0.0);
+  if (stress) {
+    memory->create(stress_copies, copies_count, copies_nmax, 6, "pair:stress_copies");
+    std::fill(&stress_copies[0][0][0], &stress_copies[0][0][0] + 6 * n, 0.0);
+  }
+  if (events) {
+    memory->create(events_copies, copies_count, copies_nmax, 2, "pair:events_copies");
+    std::fill(&events_copies[0][0][0], &events_copies[0][0][0] + 2 * n, 0.0);
+  }
 }
 
 // contiguous ranges of owned elements with about the same number of records each; redone when
@@ -111,20 +119,16 @@ void PairMCAOMP::run_pass(const Pass &pass, int sums)
 #endif
     ThrData *thr = fix->get_thr(tid);
     thr->timer(Timer::START);
+    // threads 1.. add to their copies of the sums the pass declares, and to no other (a sum it
+    // did not declare would fail at once instead of racing); the copies are zero between
+    // passes (the reduction below clears what it adds)
     double *trace = atom_work, **stress = stress_sum, **events = bond_events;
     if (tid > 0) {
-      if (sums & SUMS_TRACE) {
-        trace = trace_copies[tid - 1];
-        std::fill(trace, trace + nall, 0.0);
-      }
-      if (sums & SUMS_STRESS) {
-        stress = stress_copies[tid - 1];
-        std::fill(&stress[0][0], &stress[0][0] + 6 * (size_t) nall, 0.0);
-      }
-      if (sums & SUMS_EVENTS) {
-        events = events_copies[tid - 1];
-        std::fill(&events[0][0], &events[0][0] + 2 * (size_t) nall, 0.0);
-      }
+      trace = nullptr;
+      stress = events = nullptr;
+      if (sums & SUMS_TRACE) trace = trace_copies[tid - 1];
+      if (sums & SUMS_STRESS) stress = stress_copies[tid - 1];
+      if (sums & SUMS_EVENTS) events = events_copies[tid - 1];
     }
     const PassSink sink{{thr->get_f(), thr->get_torque(), stress, nlocal},
                         trace,
@@ -138,18 +142,28 @@ void PairMCAOMP::run_pass(const Pass &pass, int sums)
     thr->timer(Timer::PAIR);
 
     if (nthreads > 1 && sums) {
-      // every thread sums a slice of the atoms over the copies (the loop waits for the pass)
+      // every thread sums a slice of the atoms over the copies and clears them, which shares the
+      // clearing among the threads (the loop waits for the pass)
       sync_threads();
 #if defined(_OPENMP)
 #pragma omp for schedule(static)
 #endif
       for (int i = 0; i < nall; i++)
         for (int c = 0; c < nthreads - 1; c++) {
-          if (sums & SUMS_TRACE) atom_work[i] += trace_copies[c][i];
+          if (sums & SUMS_TRACE) {
+            atom_work[i] += trace_copies[c][i];
+            trace_copies[c][i] = 0.0;
+          }
           if (sums & SUMS_STRESS)
-            for (int k = 0; k < 6; k++) stress_sum[i][k] += stress_copies[c][i][k];
+            for (int k = 0; k < 6; k++) {
+              stress_sum[i][k] += stress_copies[c][i][k];
+              stress_copies[c][i][k] = 0.0;
+            }
           if (sums & SUMS_EVENTS)
-            for (int k = 0; k < 2; k++) bond_events[i][k] += events_copies[c][i][k];
+            for (int k = 0; k < 2; k++) {
+              bond_events[i][k] += events_copies[c][i][k];
+              events_copies[c][i][k] = 0.0;
+            }
         }
       thr->timer(Timer::PAIR);
     }
