@@ -24,6 +24,16 @@
 
 using namespace LAMMPS_NS;
 
+// the calling thread's number in the enclosing parallel region
+static int thread_id()
+{
+#if defined(_OPENMP)
+  return omp_get_thread_num();
+#else
+  return 0;
+#endif
+}
+
 PairMCAOMP::PairMCAOMP(LAMMPS *lmp) :
     PairMCA(lmp), ThrOMP(lmp, THR_PAIR), copies_nmax(0), copies_count(0), trace_copies(nullptr),
     stress_copies(nullptr), events_copies(nullptr), split_step(-1), split_nlocal(-1),
@@ -109,14 +119,10 @@ void PairMCAOMP::run_pass(const Pass &pass, int sums)
   double **vatom_all = vflag_atom ? vatom : nullptr;
 
 #if defined(_OPENMP)
-#pragma omp parallel
+#pragma omp parallel num_threads(comm->nthreads)
 #endif
   {
-#if defined(_OPENMP)
-    const int tid = omp_get_thread_num();
-#else
-    const int tid = 0;
-#endif
+    const int tid = thread_id();
     ThrData *thr = fix->get_thr(tid);
     thr->timer(Timer::START);
     // threads 1.. add to their copies of the sums the pass declares, and to no other (a sum it
@@ -178,30 +184,25 @@ void PairMCAOMP::run_pass(const Pass &pass, int sums)
 
 void PairMCAOMP::for_atoms(int begin, int end, const AtomLoop &loop)
 {
+  const int nthreads = comm->nthreads;
+  const bigint n = end - begin;
 #if defined(_OPENMP)
-#pragma omp parallel
+#pragma omp parallel num_threads(comm->nthreads)
+#endif
   {
-    const int nthreads = omp_get_num_threads(), tid = omp_get_thread_num();
-    const bigint n = end - begin;
+    const int tid = thread_id();
     loop(begin + (int) (n * tid / nthreads), begin + (int) (n * (tid + 1) / nthreads));
   }
-#else
-  loop(begin, end);
-#endif
 }
 
 void PairMCAOMP::begin_force_sums(int eflag, int vflag)
 {
   const int nall = atom->nlocal + atom->nghost;
 #if defined(_OPENMP)
-#pragma omp parallel
+#pragma omp parallel num_threads(comm->nthreads)
 #endif
   {
-#if defined(_OPENMP)
-    const int tid = omp_get_thread_num();
-#else
-    const int tid = 0;
-#endif
+    const int tid = thread_id();
     ev_setup_thr(eflag, vflag, nall, eatom, vatom, nullptr, fix->get_thr(tid));
   }
 }
@@ -211,14 +212,10 @@ void PairMCAOMP::begin_force_sums(int eflag, int vflag)
 void PairMCAOMP::end_force_sums(int eflag, int vflag)
 {
 #if defined(_OPENMP)
-#pragma omp parallel
+#pragma omp parallel num_threads(comm->nthreads)
 #endif
   {
-#if defined(_OPENMP)
-    const int tid = omp_get_thread_num();
-#else
-    const int tid = 0;
-#endif
+    const int tid = thread_id();
     reduce_thr(this, eflag, vflag, fix->get_thr(tid));
   }
 }
