@@ -7,6 +7,7 @@
 #include "lammps.h"
 #include "variable.h"
 
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -70,10 +71,22 @@ double mean_of(Lammps &L, const std::string &quantity)
 
 // The packing of perturbed_block(), written once by a serial instance, so that every run reads
 // the same atom IDs (create_atoms numbers atoms differently on different rank counts).
+// files of the block per test program and rank count, so that the tests ctest runs at once
+// (ctest -j) do not write each other's
+static std::string block_file(const std::string &what)
+{
+  return format("%s_np%d_%s", program_invocation_short_name, nranks(), what.c_str());
+}
+
+std::string block_material()
+{
+  return block_file("block.mca");
+}
+
 static std::string block_data()
 {
-  const std::string data = "mpi_block.data";
-  write_file("mpi_steel.mca",
+  const std::string data = block_file("block.data");
+  write_file(block_material(),
              "# UNITS: si\nmaterial m\n density 7800\n E 2e11\n nu 0.35\n"
              "material p\n density 7800\n E 2e11\n nu 0.35\n yield 5e6\n"
              " hardening linear 1e9\n"
@@ -98,7 +111,7 @@ void perturbed_block(Lammps &L, const std::string &newton, const std::string &ma
   L.cmds({"units si", "newton " + newton, "atom_style mca", "atom_modify map array"});
   L.cmds(before_box);
   L.cmds({"read_data " + data, "comm_modify vel yes", "neighbor 1e-5 bin",
-          "pair_style " + pair_style, "pair_coeff * * mpi_steel.mca " + material,
+          "pair_style " + pair_style, "pair_coeff * * " + block_material() + " " + material,
           "fix nve all nve/sphere", "timestep 2e-8", "thermo 50", "run 0 post no",
           "displace_atoms all random 2e-7 2e-7 2e-7 4711 units box",
           "set group all omega 1000 -500 200", "variable vx atom 0.5*sin(3000*y)",

@@ -35,11 +35,13 @@ double mean_of(Lammps &L, const std::string &quantity);
 
 // A block with free surfaces in y (periodic in x and z), bonded, then perturbed so that the
 // motion is not homogeneous: random displacements, a smooth velocity field and spins. Materials
-// (mpi_steel.mca): m elastic, p elastic-plastic, f with fracture, friction and welding.
+// (block_material()): m elastic, p elastic-plastic, f with fracture, friction and welding.
 // before_box: commands before read_data (e.g. package omp).
 void perturbed_block(Lammps &L, const std::string &newton, const std::string &material = "m",
                      const std::vector<std::string> &before_box = {},
                      const std::string &pair_style = "mca");
+// the material file of perturbed_block()
+std::string block_material();
 // x, v, omega, f and torque of every atom equal to rtol of each field's largest magnitude
 void expect_same_trajectory(const std::map<long, std::vector<double>> &a,
                             const std::map<long, std::vector<double>> &b, double rtol,

@@ -67,7 +67,8 @@ TEST(PairMCAParallel, RestartContinuesTheRun)
   {
     Lammps L;
     L.cmds({"read_restart " + file, "neighbor 1e-5 bin", "pair_style mca",
-            "pair_coeff * * mpi_steel.mca m", "fix nve all nve/sphere", "run 100 post no"});
+            "pair_coeff * * " + block_material() + " m", "fix nve all nve/sphere",
+            "run 100 post no"});
     restarted = trajectory_state(L.lmp());
   }
   expect_same_trajectory(straight, restarted, 1e-9, "restarted vs straight run");
@@ -101,7 +102,7 @@ TEST(PairMCAParallel, RestartInPlasticFlowContinuesTheRun)
   {
     Lammps L;
     L.cmds({"read_restart " + file, "neighbor 1e-5 bin", "pair_style mca",
-            "pair_coeff * * mpi_steel.mca p", "fix nve all nve/sphere",
+            "pair_coeff * * " + block_material() + " p", "fix nve all nve/sphere",
             "compute e all mca/atom epl", "compute es all reduce sum c_e",
             "thermo_style custom step c_es", "run 100 post no"});
     restarted = trajectory_state(L.lmp());
@@ -154,7 +155,7 @@ TEST(PairMCAParallel, RestartWithBrokenBondsAndContactsContinuesTheRun)
   {
     Lammps L;
     L.cmds({"read_restart " + file, "neighbor 1e-5 bin", "pair_style mca",
-            "pair_coeff * * mpi_steel.mca f", "fix nve all nve/sphere"});
+            "pair_coeff * * " + block_material() + " f", "fix nve all nve/sphere"});
     L.cmds(output);
     L.cmd("run 100 post no");
     restarted = trajectory_state(L.lmp());
@@ -192,7 +193,7 @@ TEST(PairMCAParallel, DataFileWithPairRecordsContinuesTheRun)
     L.cmds({"units si", "atom_style mca",
             "read_data " + file + " fix MCA_PAIRS \"mca pairs\" \"MCA Pairs\"",
             "comm_modify vel yes", "neighbor 1e-5 bin", "pair_style mca",
-            "pair_coeff * * mpi_steel.mca f", "fix nve all nve/sphere", "timestep 2e-8",
+            "pair_coeff * * " + block_material() + " f", "fix nve all nve/sphere", "timestep 2e-8",
             "compute b all mca/bonds", "thermo_style custom step c_b[1] c_b[2] c_b[3]",
             "run 100 post no"});
     continued = trajectory_state(L.lmp());
@@ -220,7 +221,7 @@ TEST(PairMCAParallel, DataFileWithoutPairRecordsBondsAfresh)
   }
   Lammps L;
   L.cmds({"units si", "atom_style mca", "read_data " + file, "comm_modify vel yes",
-          "neighbor 1e-5 bin", "pair_style mca", "pair_coeff * * mpi_steel.mca m",
+          "neighbor 1e-5 bin", "pair_style mca", "pair_coeff * * " + block_material() + " m",
           "fix nve all nve/sphere", "timestep 2e-8", "compute b all mca/bonds",
           "thermo_style custom step c_b[1]", "log " + log, "run 0 post no", "log none"});
   EXPECT_EQ(L.lmp()->input->variable->compute_equal("c_b[1]"), bonds_before);
