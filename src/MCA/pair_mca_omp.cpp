@@ -60,14 +60,15 @@ void PairMCAOMP::destroy_copies()
 // serial style has them)
 void PairMCAOMP::grow_copies(int nthreads)
 {
-  const bool stress = stress_sum != nullptr, events = bond_events != nullptr;
-  if (copies_count == nthreads - 1 && copies_nmax >= atom->nmax &&
+  const int count = nthreads - 1;
+  const bool stress = count > 0 && stress_sum, events = count > 0 && bond_events;
+  if (copies_count == count && (count == 0 || copies_nmax >= atom->nmax) &&
       stress == (stress_copies != nullptr) && events == (events_copies != nullptr))
     return;
   destroy_copies();
-  copies_count = nthreads - 1;
+  if (count == 0) return;
+  copies_count = count;
   copies_nmax = atom->nmax;
-  if (copies_count == 0) return;
   const size_t n = (size_t) copies_count * copies_nmax;
   memory->create(trace_copies, copies_count, copies_nmax, "pair:trace_copies");
   std::fill(&trace_copies[0][0], &trace_copies[0][0] + n, 0.0);
