@@ -138,6 +138,26 @@ with open(os.path.join(os.path.dirname(os.path.abspath(__file__)), "cantilever_r
     for m, wext, _, _ in summary:
         f.write(f"{m} {wext:.6f}\n")
 
+def cpu_of(path):
+    """User + sys CPU seconds of a run's time file (user sys wall)."""
+    return sum(float(v) for v in open(path).read().split()[:2])
+
+
+def plate_fem_meshes(path):
+    """Per hole radius a of plate.md (not the long plate): (N, CPU, Kt) of each mesh."""
+    out, a = {}, None
+    for line in open(path):
+        head = re.match(r"### a = (\d+):", line)
+        if head:
+            a = None if "as long" in line else int(head.group(1))
+            continue
+        c = [x.strip() for x in line.strip().strip("|").split("|")]
+        if a is not None and len(c) >= 6 and c[0].isdigit():
+            out.setdefault(a, []).append((int(c[0]), float(c[4]), float(c[5])))
+    return out
+
+
+cost_cantilever, cost_plate = {}, {}
 mca = mca_runs() if glob.glob(f"{runs}/mca_m*.log") else {}
 if mca:
     E = float(open(f"{runs}/mca_E.txt").read())
@@ -154,6 +174,7 @@ if mca:
         a = 2 * r["h"] / (2 * m + 1)
         wf = fem[m] * r["P"] / (E * a) if m in fem else float("nan")
         wt = timoshenko(m) * r["P"] / (E * a)
+        cost_cantilever[m] = (cpu_of(f"{runs}/mca_m{m}.time"), r["w"] / wf - 1, r["natoms"])
         L.append(f"| {m} | {2 * m + 1} | {r['natoms']} | {r['P']:.5g} | {r['w']:.5e} | {wf:.5e} | "
                  f"{100 * (r['w'] / wf - 1):+.2f}% | {wt:.5e} | {100 * (r['w'] / wt - 1):+.2f}% | "
                  f"{100 * (r['w'] / r['w80'] - 1):+.2f}% |")
@@ -206,11 +227,76 @@ if os.path.exists(f"{runs}/plate_kt.txt") and glob.glob(f"{runs}/plate_mca_a*.du
             continue
         r = analyse(f)
         kf = kt_fem[a]
+        cost_plate[a] = (cpu_of(f"{runs}/plate_mca_a{a}.time"), r["kt"] / kf - 1, r["elements"])
         L.append(f"| {a} | {r['elements']} | {r['a_eff'] / r['d']:.3f} | {r['kt']:.4f} | {kf:.4f} | "
                  f"{100 * (r['kt'] / kf - 1):+.1f}% | {r['kt_ref']:.4f} | {100 * (r['kt'] / r['kt_ref'] - 1):+.1f}% | "
                  f"{100 * (r['kt_ref'] / kf - 1):+.1f}% | "
                  f"{100 * (r['kt_ref'] / analyse_heywood(2 * a * r['d'] / r['width']) - 1):+.2f}% |")
     L.append("")
+if cost_cantilever or cost_plate:
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.5))
+    L.append("## 4. Error against CPU time\n")
+    L.append("What each method pays for its error on these bodies: CPU seconds (user + sys; MCA on 2 "
+             "MPI ranks, both counted, including the relaxation to static equilibrium; CalculiX on one "
+             "thread) against the error of the quantity above, each against the FEM reference of its "
+             "own body (MCA's resolution is its body: a thicker beam, a larger hole in elements). "
+             "CalculiX's coarse meshes are what a user would pick instead. For the plate, MCA's error "
+             "also holds the staircase hole the lattice cuts, which the FEM of the circular hole does "
+             "not have (section 3). The notched bar has no FEM reference yet. The DEM styles' "
+             "cantilevers, with their CPU times, are in doc/validation.md (section 3, against "
+             "Timoshenko).\n")
+    L.append("![error against CPU time](validation_fem_cost.png)\n")
+    L.append("| body | MCA elements | MCA CPU (s) | MCA error | cheapest CalculiX mesh below that error | its CPU (s) | its error |")
+    L.append("|---|---|---|---|---|---|---|")
+    ax = axes[0]
+    for m in sorted(res):
+        rows = res[m]
+        _, wext = richardson([r["w"] for r in rows])
+        ax.loglog([r["cpu"] for r in rows], [100 * abs(r["w"] / wext - 1) for r in rows], "o-",
+                  ms=4, label=f"CalculiX C3D20R, body m = {m}")
+        if m in cost_cantilever:
+            cpu, err, n = cost_cantilever[m]
+            below = [r for r in rows if abs(r["w"] / wext - 1) < abs(err)]
+            b = min(below, key=lambda r: r["cpu"]) if below else None
+            L.append(f"| cantilever m = {m} ({2 * m + 1} planes) | {n} | {cpu:.1f} | {100 * err:+.2f}% | "
+                     + (f"n = {b['n']} ({b['el']} elements) | {b['cpu']:.2f} | {100 * (b['w'] / wext - 1):+.3f}% |"
+                        if b else "none | | |"))
+    ms = sorted(cost_cantilever)
+    ax.loglog([cost_cantilever[m][0] for m in ms], [100 * abs(cost_cantilever[m][1]) for m in ms],
+              "ks-", ms=7, label="MCA, m = " + ", ".join(str(m) for m in ms))
+    ax.set_title("cantilever: tip deflection")
+    ax.set_xlabel("CPU time (s)")
+    ax.set_ylabel("|error| against the FEM of the same body (%)")
+    ax.legend(fontsize=8)
+    ax.grid(True, which="both", alpha=0.3)
+    ax = axes[1]
+    meshes = plate_fem_meshes(pl) if os.path.exists(pl) else {}
+    for a in sorted(meshes):
+        kref = kt_fem[a]
+        ax.loglog([c for _, c, _ in meshes[a]], [100 * abs(k / kref - 1) for _, _, k in meshes[a]], "o-",
+                  ms=4, label=f"CalculiX CPS8R, a = {a} d")
+        if a in cost_plate:
+            cpu, err, n = cost_plate[a]
+            below = [(c, N, k) for N, c, k in meshes[a] if abs(k / kref - 1) < abs(err)]
+            b = min(below) if below else None
+            L.append(f"| plate with a hole, a = {a} d (Kt) | {n} | {cpu:.1f} | {100 * err:+.1f}% | "
+                     + (f"N = {b[1]} | {b[0]:.2f} | {100 * (b[2] / kref - 1):+.2f}% |" if b else "none | | |"))
+    pa = sorted(cost_plate)
+    if pa:
+        ax.loglog([cost_plate[a][0] for a in pa], [100 * abs(cost_plate[a][1]) for a in pa], "ks-",
+                  ms=7, label="MCA, a = " + ", ".join(f"{a} d" for a in pa))
+    ax.set_title("plate with a hole: Kt")
+    ax.set_xlabel("CPU time (s)")
+    ax.legend(fontsize=8)
+    ax.grid(True, which="both", alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(os.path.join(os.path.dirname(os.path.abspath(out)), "validation_fem_cost.png"), dpi=90)
+    L.append("")
+
+
 def times(pattern):
     """Sums of CPU (user + sys) and wall time of the runs whose time files match."""
     cpu = wall = 0.0
@@ -232,6 +318,8 @@ L.append("""## Not done yet
 
 - The plate with the staircase hole the lattice cuts (the union of the remaining elements'
   hexagonal cells): the FEM here has the nominal circular hole only.
+- The notched bar (examples/notched_bar, plane strain, elastic-plastic) as a FEM body, and its
+  error against CPU time.
 - The cantilever's finest mesh (n = 16) for m = 1, 2 and 4 (`NMAX=16`; each costs what m = 3's
   n = 16 above does, and several GB of memory): their references are extrapolated from n = 2, 4, 8.
 """)
