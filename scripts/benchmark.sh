@@ -113,7 +113,7 @@ done
       printf "\nAt %d elements against gran/hooke/history: elastic %.2fx (target 1.0x, %s), elastic-plastic %.2fx (0.7x, %s), with fracture %.2fx (0.5x, %s).\n", n, g/m, verdict(g/m >= 1.0), g/p, verdict(g/p >= 0.7), g/f, verdict(g/f >= 0.5) }'
 } >>"$out"
 # OpenMP threads against MPI ranks: 1 rank x 1 thread, 1 rank x 2 threads, 2 ranks x 1 thread
-REPEATS_OMP=${REPEATS_OMP:-5}
+REPEATS_OMP=${REPEATS_OMP:-9}
 OMP_STYLES="mca mcaplastic mcafracture gran"
 declare -A TO
 for rep in $(seq "$REPEATS_OMP"); do
