@@ -152,8 +152,8 @@ class PairMCA : public Pair {
   enum { SL_ID1, SL_ID2, SL_TIME, SL_X, SL_Y, SL_Z, SL_CRITERION, SL_MODE, SL_SIGMA, SL_TAU };
 
   // plasticity (9)-(10), per atom (owned + ghost): M_i, the mean stress it scales about and the
-  // scale of that mean (1 except in 2d plane stress), and the relative
-  // distance of the corrected averaged stress from the yield surface
+  // scale of that mean (1 except in 2d plane stress), and the relative distance of the corrected
+  // averaged stress from the yield surface
   double *return_scale, *return_mean, *return_alpha, *yield_violation;
   std::vector<double> previous_mean;
 
@@ -199,7 +199,7 @@ class PairMCA : public Pair {
   // and the forces, energy and virial complete
   virtual void begin_force_sums(int eflag, int vflag) {}
   virtual void end_force_sums(int eflag, int vflag);
-  BrokenBonds broken_bonds;
+  BrokenBonds broken_bonds;    // the serial sink's rows
   // runs loop(first, last) over the atoms [begin, end) (mca/omp: split among the threads); the
   // loop writes per-atom values of its own atoms only
   using AtomLoop = std::function<void(int first, int last)>;
