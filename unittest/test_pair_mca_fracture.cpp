@@ -6,8 +6,10 @@
 // velocity step of rate-and-state friction, welding, and the errors for bad input.
 #include "mca_scenes.h"
 
+#include "fix.h"
 #include "input.h"
 #include "lammps.h"
+#include "modify.h"
 #include "variable.h"
 
 #include <cmath>
@@ -416,4 +418,25 @@ TEST(Fracture, BrazilianDiscSplitsAtTheExpectedLoad)
   if (rank() == 0) std::printf("Brazilian disc, 20 elements across: sigma_t/ST %.4f\n", ratio);
   EXPECT_NEAR(ratio / 1.0736, 1.0, 0.03);    // 1.0982 measured
   EXPECT_GT(value(L, "c_b[2]"), 100.0) << "the disc split";
+}
+
+// new contacts move their element's records to the end of the records array; a bonded scene
+// may never reneighbor, so the style compacts the array when it fragments: its memory stays
+// within the growth of the live records (a quarter unused at most, and the vectors' slack)
+TEST(Fracture, RecordsStayCompactWhileContactsStart)
+{
+  Lammps L;
+  perturbed_block(L, "on", "f");
+  LAMMPS_NS::Fix *pairs = L.lmp()->modify->get_fix_by_id("MCA_PAIRS");
+  ASSERT_NE(pairs, nullptr);
+  L.cmds({"compute b all mca/bonds", "thermo_style custom step c_b[1] c_b[2] c_b[3]",
+          "run 0 post no"});
+  const double live0 = L.lmp()->input->variable->compute_equal("c_b[1]+c_b[3]");
+  const double bytes0 = pairs->memory_usage();
+  L.cmd("run 300 post no");
+  const double contacts = L.lmp()->input->variable->compute_equal("c_b[3]");
+  const double live = L.lmp()->input->variable->compute_equal("c_b[1]+c_b[3]");
+  ASSERT_GT(contacts, 10.0);    // contacts started
+  // (without the compaction this block reaches twice the memory it started with)
+  EXPECT_LT(pairs->memory_usage(), 1.6 * bytes0 * std::max(1.0, live / live0));
 }
