@@ -3,7 +3,8 @@
 //
 // Fracture (11)-(12), unbonded contacts with friction and bond formation, in LAMMPS: single
 // bonds broken along loading paths against the analytic strength, a block on an incline, a
-// velocity step of rate-and-state friction, welding, and the errors for bad input.
+// velocity step of rate-and-state friction, welding, the errors for bad input, and the records
+// array kept compact while contacts start.
 #include "mca_scenes.h"
 
 #include "fix.h"
