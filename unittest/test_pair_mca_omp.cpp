@@ -25,14 +25,22 @@ struct BlockRun {
   std::vector<double> globals;    // bonds (intact, broken, contacts), pe, pressure components
 };
 
-// threads 0: pair_style mca; otherwise mca/omp on that many threads
+// the block of perturbed_block() with pair_style mca (threads 0), or mca/omp on that many
+// threads; pair_settings: keywords of the pair style
+void block(Lammps &L, int threads, const std::string &material, const std::string &newton = "on",
+           const std::string &pair_settings = "")
+{
+  std::vector<std::string> before;
+  if (threads > 0) before.push_back("package omp " + std::to_string(threads));
+  perturbed_block(L, newton, material, before,
+                  std::string(threads > 0 ? "mca/omp" : "mca") + pair_settings);
+}
+
 BlockRun run_block(MPI_Comm comm, int threads, const std::string &material, int steps,
                    const std::string &newton = "on")
 {
   Lammps L(true, comm);
-  std::vector<std::string> before;
-  if (threads > 0) before.push_back("package omp " + std::to_string(threads));
-  perturbed_block(L, newton, material, before, threads > 0 ? "mca/omp" : "mca");
+  block(L, threads, material, newton);
   L.cmds({"compute b all mca/bonds", "compute pea all pe/atom", "compute pes all reduce sum c_pea",
           "compute sa all stress/atom NULL", "compute ss all reduce sum c_sa[1] c_sa[2] c_sa[4]",
           "thermo_style custom step pe press pxx pxy c_b[1] c_b[2] c_b[3] c_pes c_ss[1] c_ss[2] "
@@ -98,11 +106,7 @@ TEST(PairMCAOMP, BrokenBondRowsComeInTheSerialOrder)
   // the rows of the bonds broken over 100 steps, as pair_style store/local records them
   auto rows = [](int threads) {
     Lammps L(true, MPI_COMM_SELF);
-    std::vector<std::string> before;
-    if (threads > 0) before.push_back("package omp " + std::to_string(threads));
-    perturbed_block(L, "on", "f", before,
-                    std::string(threads > 0 ? "mca/omp" : "mca") +
-                        " store/local brk 100 id1 id2 time sigma");
+    block(L, threads, "f", "on", " store/local brk 100 id1 id2 time sigma");
     L.cmds({"run 200 post no"});
     const LAMMPS_NS::Fix *fix = L.lmp()->modify->get_fix_by_id("brk");
     std::vector<double> values;
