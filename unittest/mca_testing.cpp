@@ -114,7 +114,8 @@ MCAFields::MCAFields(LAMMPS_NS::LAMMPS *lmp) :
     epl((double *) peratom_field(lmp, "mca_epl")),
     volume((double *) peratom_field(lmp, "mca_volume")),
     damage((double *) peratom_field(lmp, "mca_damage")),
-    szz((double *) peratom_field(lmp, "mca_szz"))
+    szz((double *) peratom_field(lmp, "mca_szz")),
+    trace_scale((double *) peratom_field(lmp, "mca_trace_scale"))
 {
 }
 

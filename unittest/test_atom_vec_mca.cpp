@@ -17,7 +17,7 @@ using namespace mca_test;
 namespace {
 
 // x v omega radius rmass stress[6] dmean epl volume damage type szz
-constexpr int NCOLS = 3 + 3 + 3 + 1 + 1 + 6 + 1 + 1 + 1 + 1 + 1 + 1;
+constexpr int NCOLS = 3 + 3 + 3 + 1 + 1 + 6 + 1 + 1 + 1 + 1 + 1 + 1 + 1;
 
 // A deterministic, non-round value for field c of atom t: bit-exact comparisons are meaningful.
 double field_value(long t, int c)
@@ -49,6 +49,7 @@ void build_system(Lammps &L)
     avec->volume[i] = 1.0 + std::fabs(field_value(t, 19));
     avec->damage[i] = std::fabs(field_value(t, 20)) / 10.0;
     avec->szz[i] = field_value(t, 22);
+    avec->trace_scale[i] = 0.5 + std::fabs(field_value(t, 23));
   }
 }
 
@@ -71,6 +72,7 @@ std::vector<double> pack_fields(LAMMPS_NS::LAMMPS *lmp, int n)
     out.push_back(avec->damage[i]);
     out.push_back((double) a->type[i]);
     out.push_back(avec->szz[i]);
+    out.push_back(avec->trace_scale[i]);
   }
   return out;
 }
@@ -80,12 +82,12 @@ std::map<long, std::vector<double>> snapshot(Lammps &L)
   return gather_by_tag(L.lmp(), pack_fields(L.lmp(), L.lmp()->atom->nlocal), NCOLS);
 }
 
-// columns of the state derived from bonds, which data files do not carry, and the cell volume:
-// a data file without pair records (no "MCA Pairs" section) makes its elements new ones (volume
-// 0), which bond afresh
+// columns of the state derived from bonds, which data files do not carry, and the cell (volume
+// and trace scale): a data file without pair records (no "MCA Pairs" section) makes its elements
+// new ones (volume 0), which bond afresh
 bool derived_column(int c)
 {
-  return (c >= 11 && c <= 17) || c == 19 || c == 20;
+  return (c >= 11 && c <= 17) || c == 19 || c == 20 || c == 23;
 }
 
 void expect_bitwise_equal(const std::map<long, std::vector<double>> &a,
@@ -191,10 +193,11 @@ TEST(AtomVecMCA, DataFileWithBadValuesIsAnError)
     const char *line, *message;
   };
   const Case cases[] = {
-      {"1 1 -1.0 1.0 1.0 0 0 0.5 0.5 0.5", "Invalid diameter -1"},
-      {"1 1 1.0 0.0 1.0 0 0 0.5 0.5 0.5", "Invalid mass 0"},
-      {"1 1 1.0 1.0 -2 0 0 0.5 0.5 0.5", "Invalid volume -2"},
-      {"1 1 1.0 1.0 1.0 -0.1 0 0.5 0.5 0.5", "Invalid plastic strain -0.1"},
+      {"1 1 -1.0 1.0 1.0 1 0 0 0.5 0.5 0.5", "Invalid diameter -1"},
+      {"1 1 1.0 0.0 1.0 1 0 0 0.5 0.5 0.5", "Invalid mass 0"},
+      {"1 1 1.0 1.0 -2 1 0 0 0.5 0.5 0.5", "Invalid volume -2"},
+      {"1 1 1.0 1.0 1.0 0 0 0 0.5 0.5 0.5", "Invalid trace scale 0"},
+      {"1 1 1.0 1.0 1.0 1 -0.1 0 0.5 0.5 0.5", "Invalid plastic strain -0.1"},
   };
   int n = 0;
   for (const auto &c : cases) {

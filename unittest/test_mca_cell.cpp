@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: GPL-2.0-only (see LICENSE)
 //
 // The cell of an element (mca_cell.h), without LAMMPS: the Laguerre cells of sc, fcc and hcp
-// packings, surface and corner cells closed by mirrors, several periodic images of one
+// packings, surface, edge and corner cells closed by mirrors, several periodic images of one
 // partner, and cells that cannot be built.
 #include "mca_cell.h"
 #include "mca_physics.h"
@@ -125,35 +125,80 @@ TEST(Cell, FccSurfaceCellIsClosedByMirrors)
   EXPECT_EQ(c.fabric_residual, 0.0);    // not reported for surface cells
 }
 
+TEST(Cell, FccSurfaceFabricHasHalfItsNormalComponent)
+{
+  // after the scaling, the (100) face's fabric is the bulk one in the plane and 1/2 along the
+  // normal: the trace scale of its kinematic mean stress is 2 (1 - 2 nu) / (2 (1 - nu) - nu)
+  std::vector<std::array<double, 3>> below;
+  for (const auto &v : fcc_neighbours())
+    if (v[2] <= 0.0) below.push_back(v);
+  const ElementCell c = laguerre_cell(0.5, partners_at(below, 1.0), 3, 0.0);
+  const double expected[6] = {1.0, 1.0, 0.5, 0.0, 0.0, 0.0};
+  for (int k = 0; k < 6; k++) EXPECT_NEAR(c.fabric[k], expected[k], 1e-12) << k;
+}
+
 TEST(Cell, EdgeCellIsTheCube)
 {
   // an element on an edge of a simple cubic block: partners along the edge, one on each face;
-  // the mirrors through the plane normal to the mean bond direction close the cube exactly. The
-  // faces along the edge are tangent to the surface: scaled by 3/2, which makes the tangential
-  // trace of the fabric 2, its bulk value (1/2 from the other two faces, 1 from these two).
+  // the mirrors through the two open axis planes and their compound close the cube exactly. The
+  // faces along the edge carry the force along it as in the bulk: not scaled (factor 1).
   const double d = 1e-3;
   const ElementCell c =
       laguerre_cell(0.5 * d, partners_at({{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, d), 3, 0.0);
   EXPECT_TRUE(c.surface);
   EXPECT_NEAR(c.volume, d * d * d, 1e-12 * d * d * d);
   ASSERT_EQ(c.faces.size(), 4u);
-  for (const auto &f : c.faces)
-    EXPECT_NEAR(f.area, f.normal[0] != 0.0 ? 1.5 * d * d : d * d, 1e-12 * d * d);
+  for (const auto &f : c.faces) EXPECT_NEAR(f.area, d * d, 1e-12 * d * d);
 }
 
-TEST(Cell, CornerCellIsClosed)
+TEST(Cell, FccEdgeCellIsTheBulkCell)
+{
+  // the edge along z of an fcc block with (100) faces: 5 partners. The mean bond direction is
+  // the diagonal, whose mirror plane gives 7/6 of the bulk cell; the axis mirrors give it
+  // exactly. The 4 faces with a component along the edge are scaled by 2, which makes the
+  // fabric along the edge 1; across it the fabric is 3/4 (diagonal) and 1/2.
+  const double d = 1e-3;
+  std::vector<std::array<double, 3>> inside;
+  for (const auto &v : fcc_neighbours())
+    if (v[0] <= 0.0 && v[1] <= 0.0) inside.push_back(v);
+  ASSERT_EQ(inside.size(), 5u);
+  const ElementCell c = laguerre_cell(0.5 * d, partners_at(inside, d), 3, 0.0);
+  EXPECT_TRUE(c.surface);
+  EXPECT_FALSE(c.closed_at_radius);
+  EXPECT_NEAR(c.volume, d * d * d / SQ2, 1e-12 * d * d * d);
+  ASSERT_EQ(c.faces.size(), 5u);
+  const double S = d * d / (2 * SQ2);
+  for (const auto &f : c.faces)
+    EXPECT_NEAR(f.area, f.normal[2] != 0.0 ? 2.0 * S : S, 1e-12 * d * d) << f.normal[2];
+  const double expected[6] = {0.625, 0.625, 1.0, 0.125, 0.0, 0.0};
+  for (int k = 0; k < 6; k++) EXPECT_NEAR(c.fabric[k], expected[k], 1e-12) << k;
+}
+
+TEST(Cell, CornerCellIsTheCube)
 {
   // The corner element of a simple cubic block: three partners, open on three sides. The
-  // mirrors through the plane normal to (1,1,1) close it, but not as the cube: 9/8 of its
-  // volume, and faces of 9/8 d^2 (the known corner error of the mirror closure).
+  // mirrors through the three axis planes and their compounds close it as the cube (the mean
+  // normal (1,1,1) would give 9/8 of it); a corner has no tangent direction: no scaling.
   const double d = 1e-3;
   const ElementCell c =
       laguerre_cell(0.5 * d, partners_at({{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, d), 3, 0.0);
   EXPECT_TRUE(c.surface);
   EXPECT_FALSE(c.closed_at_radius);
-  EXPECT_NEAR(c.volume, 1.125 * d * d * d, 1e-12 * d * d * d);
+  EXPECT_NEAR(c.volume, d * d * d, 1e-12 * d * d * d);
   ASSERT_EQ(c.faces.size(), 3u);
-  for (const auto &f : c.faces) EXPECT_NEAR(f.area, 1.125 * d * d, 1e-12 * d * d);
+  for (const auto &f : c.faces) EXPECT_NEAR(f.area, d * d, 1e-12 * d * d);
+}
+
+TEST(Cell, FccCornerCellIsTheBulkCell)
+{
+  const double d = 1e-3;
+  std::vector<std::array<double, 3>> inside;
+  for (const auto &v : fcc_neighbours())
+    if (v[0] <= 0.0 && v[1] <= 0.0 && v[2] <= 0.0) inside.push_back(v);
+  ASSERT_EQ(inside.size(), 3u);
+  const ElementCell c = laguerre_cell(0.5 * d, partners_at(inside, d), 3, 0.0);
+  EXPECT_FALSE(c.closed_at_radius);
+  EXPECT_NEAR(c.volume, d * d * d / SQ2, 1e-12 * d * d * d);
 }
 
 TEST(Cell, LooseElementIsItsCube)

@@ -123,6 +123,44 @@ TEST(Physics, SurfaceAreaFactorIsExactForCubicFaces)
   EXPECT_NEAR(surface_area_factor(5, w.data(), n.data(), u), 1.0, 1e-14);
 }
 
+TEST(Physics, EdgeAreaFactorRestoresTheFabricAlongTheEdge)
+{
+  // the edge along z of an fcc block: 5 bonds of weight 1/4, 4 of them with n_z^2 = 1/2
+  const double r = 1.0 / std::sqrt(2.0), e[3] = {0, 0, 1};
+  std::vector<double> n = {-r, -r, 0, -r, 0, r, -r, 0, -r, 0, -r, r, 0, -r, -r};
+  std::vector<double> w(5, 0.25);
+  EXPECT_NEAR(edge_area_factor(5, w.data(), n.data(), e), 2.0, 1e-14);
+  // sc: the two bonds along the edge carry it as in the bulk
+  n = {0, 0, 1, 0, 0, -1, -1, 0, 0, 0, -1, 0};
+  w = {0.5, 0.5, 0.5, 0.5};
+  EXPECT_NEAR(edge_area_factor(4, w.data(), n.data(), e), 1.0, 1e-14);
+}
+
+TEST(Physics, SurfaceTraceScaleGivesTheTraceOfTheSurfaceStrain)
+{
+  for (double nu : {-0.3, 0.0, 0.25, 0.3, 0.45}) {
+    const double bulk[3] = {1, 1, 1}, corner[3] = {0.5, 0.5, 0.5};
+    EXPECT_EQ(surface_trace_scale(bulk, nu), 1.0);
+    EXPECT_EQ(surface_trace_scale(corner, nu), 1.0);
+    // a face with the normal fabric l0: plane stress, equal strains e in the plane; its fabric
+    // weighs the normal contraction -2 nu/(1 - nu) e by l0
+    for (double l0 : {0.5, 0.7}) {
+      const double l[3] = {l0, 1.0, 1.0}, e = 1e-3;
+      const double ezz = -2.0 * nu / (1.0 - nu) * e;
+      EXPECT_NEAR(surface_trace_scale(l, nu) * (l[1] * e + l[2] * e + l0 * ezz), 2 * e + ezz, 1e-15)
+          << nu << " " << l0;
+    }
+    // an edge with fabric (1/2, 3/4) across it and 1 along it, stretched along it (uniaxial)
+    const double l[3] = {0.5, 0.75, 1.0}, e = 1e-3;
+    EXPECT_NEAR(surface_trace_scale(l, nu) * (l[2] * e - nu * e * (l[0] + l[1])), (1 - 2 * nu) * e,
+                1e-15)
+        << nu;
+  }
+  // the (100) fcc face at nu = 0.3: the measured trace is 1.375 times the true one
+  const double face[3] = {0.5, 1.0, 1.0};
+  EXPECT_NEAR(surface_trace_scale(face, 0.3), 1.0 / 1.375, 1e-14);
+}
+
 TEST(Physics, StressIntensityOfUniaxialAndShear)
 {
   const double uni[6] = {5, 0, 0, 0, 0, 0}, shear[6] = {0, 0, 0, 1, 0, 0};

@@ -348,6 +348,8 @@ TEST(PairMCAInput, BadInputIsAClearError)
     EXPECT_LAMMPS_ERROR(L, "pair_style mca tolerance -1", "tolerance -1: must be in");
     EXPECT_LAMMPS_ERROR(L, "pair_style mca coupling maybe",
                         "coupling maybe: use kinematic or lagged");
+    EXPECT_LAMMPS_ERROR(L, "pair_style mca surface_trace scaled",
+                        "surface_trace scaled: use free or measured");
     L.cmd("pair_style mca");
     EXPECT_LAMMPS_ERROR(L, "pair_coeff * * " + lib + " steel_like unobtainium",
                         "Material unobtainium for atom type 2 is not in material file");
@@ -427,45 +429,71 @@ TEST(PairMCAInput, BadInputIsAClearError)
   }
 }
 
-TEST(ElasticSurfaces, BarInUniaxialTensionHasYoungsModulus)
+namespace {
+
+// E of a bar periodic along x, free in y and z, m x m fcc cells in section (2m + 1 atomic
+// planes), stretched along x (bench/in.bar is the same scene as an input script); checks at its
+// start that the cells fill the section and the trace scales of its cells
+double bar_youngs_modulus(int m, const std::string &pair_style)
 {
-  // periodic along x, free in y and z: the surface layer must carry the in-plane force of the
-  // bulk (bench/in.bar is the same scene as an input script)
-  Lammps L;
   const auto file = material_file(E_TEST, 0.3);
   const double a = std::sqrt(2.0) * ELEMENT_D;
+  Lammps L;
   L.cmds({"units si",
           "atom_style mca",
           "atom_modify map array",
           "boundary p f f",
           "comm_modify vel yes",
           "lattice fcc " + num(a),
-          "region box block 0 4 -2 5 -2 5",
+          "region box block 0 4 -2 " + std::to_string(m + 2) + " -2 " + std::to_string(m + 2),
           "create_box 1 box",
-          "region bar block 0 4 0 3 0 3",
+          "region bar block 0 4 0 " + std::to_string(m) + " 0 " + std::to_string(m),
           "create_atoms 1 region bar",
           "set type 1 diameter " + num(ELEMENT_D),
           "neighbor 1e-5 bin",
-          "pair_style mca",
+          pair_style,
           "pair_coeff * * " + file + " m",
           "timestep 2e-8",
           "fix 1 all nve/sphere",
           "fix 2 all damping/cundall 0.7 0.7",
-          "compute s all mca/atom sxx vol",
+          "compute s all mca/atom sxx vol tscale",
           "variable sv atom c_s[1]*c_s[2]",
           "compute force all reduce sum v_sv",
-          "thermo_style custom step c_force",
+          "compute cells all reduce sum c_s[2]",
+          "compute scales all reduce min c_s[3]",
+          "compute interior all reduce max c_s[3]",
+          "thermo_style custom step c_force c_cells c_scales c_interior",
           "thermo 1000",
           "run 0 post no"});
   auto *var = L.lmp()->input->variable;
   const double lx0 = var->compute_equal("lx");
+  const double area = (m + 0.5) * a * (m + 0.5) * a;    // 2m + 1 atomic planes of a/2
+  EXPECT_NEAR(var->compute_equal("c_cells") / (lx0 * area), 1.0, 1e-12) << m;
+  // the trace scales: 1 inside, (1 - 2 nu)/(1 - 1.25 nu) at the edges (fabric 1/2, 3/4, 1)
+  EXPECT_NEAR(var->compute_equal("c_scales"), 0.4 / 0.625, 1e-12) << m;
+  EXPECT_NEAR(var->compute_equal("c_interior"), 1.0, 1e-12) << m;
   L.cmds(
       {"fix 3 all deform 1 x erate 50 remap x", "run 5000 post no", "unfix 3", "run 5000 post no"});
   const double lx = var->compute_equal("lx"), eps = lx / lx0 - 1;
-  const double area = 3.5 * a * 3.5 * a;    // 7 atomic planes of a/2 in y and z
-  const double E_eff = var->compute_equal("c_force") / lx / area / eps;
-  if (rank() == 0) std::printf("bar 7x7 planes: E_eff/E = %.4f\n", E_eff / E_TEST);
-  EXPECT_NEAR(E_eff / E_TEST, 1.0, 0.01);
+  return var->compute_equal("c_force") / lx / area / eps;
+}
+
+}    // namespace
+
+TEST(ElasticSurfaces, BarInUniaxialTensionHasYoungsModulus)
+{
+  // the surface layer must carry the force of the bulk: within 0.5% at 5 and 7 planes
+  for (int m : {2, 3}) {
+    const double E_eff = bar_youngs_modulus(m, "pair_style mca");
+    if (rank() == 0)
+      std::printf("bar %dx%d planes: E_eff/E = %.4f\n", 2 * m + 1, 2 * m + 1, E_eff / E_TEST);
+    EXPECT_NEAR(E_eff / E_TEST, 1.0, 0.005) << m;
+  }
+  // with the trace as measured, the surface elements overestimate their mean stress
+  const double E_measured = bar_youngs_modulus(2, "pair_style mca surface_trace measured");
+  if (rank() == 0)
+    std::printf("bar 5x5 planes, trace as measured: E_eff/E = %.4f\n", E_measured / E_TEST);
+  EXPECT_GT(E_measured / E_TEST, 1.02);
 }
 
 TEST(PairMCABonds, InterfaceBlockDecidesWhetherUnlikeMaterialsBond)
@@ -490,14 +518,18 @@ TEST(PairMCABonds, InterfaceBlockDecidesWhetherUnlikeMaterialsBond)
           "pair_style mca",
           "pair_coeff * * " + lib + " steel_like soft",
           "timestep 1e-9",
-          "compute nb all mca/atom nbond",
-          "compute total all reduce sum c_nb",
-          "thermo_style custom step c_total",
+          "compute nb all mca/atom nbond tscale",
+          "compute total all reduce sum c_nb[1]",
+          "compute scale all reduce min c_nb[2]",
+          "thermo_style custom step c_total c_scale",
           "run 0 post no"});
   // 64 elements, 12 bonds each; at each of the two places where the halves meet (z = 2a and,
   // periodically, z = 0) the 8 elements of the plane on either side lose their 4 crossing bonds
   const double bond_ends = L.lmp()->input->variable->compute_equal("c_total");
   EXPECT_DOUBLE_EQ(bond_ends, 64 * 12 - 2 * 2 * 8 * 4);
+  // their cells are closed as at a free surface, but the other half presses on them there: the
+  // trace of their strain keeps its scale 1
+  EXPECT_EQ(L.lmp()->input->variable->compute_equal("c_scale"), 1.0);
 }
 
 namespace {

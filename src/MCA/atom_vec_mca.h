@@ -20,8 +20,8 @@ namespace LAMMPS_NS {
 
 // Finite-size elements (spheres or discs) carrying the many-body state of the MCA formalism:
 // the averaged element stress, its mean-stress increment, accumulated plastic strain, cell
-// volume, damage and (2d plane strain) out-of-plane stress. The per-bond state lives in the
-// records of fix MCA/PAIRS (fix_mca_pairs.h).
+// volume and trace scale, damage and (2d plane strain) out-of-plane stress. The per-bond state
+// lives in the records of fix MCA/PAIRS (fix_mca_pairs.h).
 class AtomVecMCA : public AtomVec {
  public:
   AtomVecMCA(class LAMMPS *);
@@ -37,12 +37,13 @@ class AtomVecMCA : public AtomVec {
 
   // Per-atom MCA fields; their names (prefix "mca_") are registered in Atom::peratom so that
   // AtomVec's generic comm, exchange, restart and data code handles them.
-  double **stress;    // averaged stress: xx yy zz xy xz yz (tension positive)
-  double *dmean;      // increment of the mean stress over the last step
-  double *epl;        // accumulated equivalent plastic strain
-  double *volume;     // cell volume (0 until pair mca sets it from the packing)
-  double *damage;     // number of the element's bonds that have broken
-  double *szz;        // out-of-plane stress of a 2d element (plane strain), else 0
+  double **stress;        // averaged stress: xx yy zz xy xz yz (tension positive)
+  double *dmean;          // increment of the mean stress over the last step
+  double *epl;            // accumulated equivalent plastic strain
+  double *volume;         // cell volume (0 until pair mca sets it from the packing)
+  double *damage;         // number of the element's bonds that have broken
+  double *szz;            // out-of-plane stress of a 2d element (plane strain), else 0
+  double *trace_scale;    // factor on the kinematic strain trace of a surface cell (1 inside)
 
  private:
   double *radius, *rmass;

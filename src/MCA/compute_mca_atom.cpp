@@ -24,18 +24,18 @@
 using namespace LAMMPS_NS;
 
 static const std::map<std::string, ComputeMCAAtom::Quantity> KEYWORDS = {
-    {"sxx", ComputeMCAAtom::SXX},         {"syy", ComputeMCAAtom::SYY},
-    {"szz", ComputeMCAAtom::SZZ},         {"sxy", ComputeMCAAtom::SXY},
-    {"sxz", ComputeMCAAtom::SXZ},         {"syz", ComputeMCAAtom::SYZ},
-    {"p", ComputeMCAAtom::PRESSURE},      {"sint", ComputeMCAAtom::SINT},
-    {"s1", ComputeMCAAtom::S1},           {"s2", ComputeMCAAtom::S2},
-    {"s3", ComputeMCAAtom::S3},           {"n1x", ComputeMCAAtom::N1X},
-    {"n1y", ComputeMCAAtom::N1Y},         {"n1z", ComputeMCAAtom::N1Z},
-    {"vol", ComputeMCAAtom::VOLUME},      {"nbond", ComputeMCAAtom::NBOND},
-    {"nbroken", ComputeMCAAtom::NBROKEN}, {"energy", ComputeMCAAtom::ENERGY},
-    {"epl", ComputeMCAAtom::EPL},         {"damage", ComputeMCAAtom::DAMAGE},
-    {"dmean", ComputeMCAAtom::DMEAN},     {"resid", ComputeMCAAtom::RESID},
-    {"yviol", ComputeMCAAtom::YVIOL}};
+    {"sxx", ComputeMCAAtom::SXX},       {"syy", ComputeMCAAtom::SYY},
+    {"szz", ComputeMCAAtom::SZZ},       {"sxy", ComputeMCAAtom::SXY},
+    {"sxz", ComputeMCAAtom::SXZ},       {"syz", ComputeMCAAtom::SYZ},
+    {"p", ComputeMCAAtom::PRESSURE},    {"sint", ComputeMCAAtom::SINT},
+    {"s1", ComputeMCAAtom::S1},         {"s2", ComputeMCAAtom::S2},
+    {"s3", ComputeMCAAtom::S3},         {"n1x", ComputeMCAAtom::N1X},
+    {"n1y", ComputeMCAAtom::N1Y},       {"n1z", ComputeMCAAtom::N1Z},
+    {"vol", ComputeMCAAtom::VOLUME},    {"tscale", ComputeMCAAtom::TRACE_SCALE},
+    {"nbond", ComputeMCAAtom::NBOND},   {"nbroken", ComputeMCAAtom::NBROKEN},
+    {"energy", ComputeMCAAtom::ENERGY}, {"epl", ComputeMCAAtom::EPL},
+    {"damage", ComputeMCAAtom::DAMAGE}, {"dmean", ComputeMCAAtom::DMEAN},
+    {"resid", ComputeMCAAtom::RESID},   {"yviol", ComputeMCAAtom::YVIOL}};
 
 ComputeMCAAtom::ComputeMCAAtom(LAMMPS *lmp, int narg, char **arg) :
     Compute(lmp, narg, arg), nmax(0), vector(nullptr), array(nullptr), bonds(nullptr),
@@ -132,6 +132,9 @@ void ComputeMCAAtom::compute_peratom()
             break;
           case VOLUME:
             v = avec->volume[i];
+            break;
+          case TRACE_SCALE:
+            v = avec->trace_scale[i];
             break;
           case NBOND:
             v = bonds[i];

@@ -48,6 +48,7 @@ class ComputeMCAAtom : public Compute {
     N1Y,
     N1Z,
     VOLUME,
+    TRACE_SCALE,
     NBOND,
     NBROKEN,
     ENERGY,

@@ -118,7 +118,7 @@ void FixMCAPairs::set_arrays(int i)
   }
   auto avec = dynamic_cast<AtomVecMCA *>(atom->style_match("mca"));
   if (!data_section_read && avec && avec->volume[i] > 0.0) {
-    avec->volume[i] = 0.0;
+    avec->volume[i] = avec->trace_scale[i] = 0.0;
     unbonded_from_data++;
   }
   if (i == atom->nlocal - 1) data_section_read = false;

@@ -42,6 +42,24 @@ void cut(voro::voronoicell_neighbor &cell, const double *m, double Ri, double Rj
   cut(cell, m, dot3(m, m) + Ri * Ri - Rj * Rj, id);
 }
 
+// Sides of the coordinate axes without any partner, where the other side has some: +1 or -1
+// in open_side per axis (0 if both or neither side has partners). Returns how many axes have one.
+int open_axis_sides(const std::vector<CellPartner> &partners, int *open_side)
+{
+  int count = 0;
+  for (int k = 0; k < 3; k++) {
+    bool plus = false, minus = false;
+    for (const CellPartner &p : partners) {
+      const double tol = 1e-9 * std::sqrt(dot3(p.d, p.d));
+      plus = plus || p.d[k] > tol;
+      minus = minus || p.d[k] < -tol;
+    }
+    open_side[k] = plus == minus ? 0 : (plus ? -1 : 1);
+    if (open_side[k]) count++;
+  }
+  return count;
+}
+
 }    // namespace
 
 ElementCell MCA::laguerre_cell(double Ri, const std::vector<CellPartner> &partners, int dimension,
@@ -71,7 +89,30 @@ ElementCell MCA::laguerre_cell(double Ri, const std::vector<CellPartner> &partne
   result.surface = slen > 1e-6 && std::any_of(ids.begin(), ids.end(), [&](int id) {
                      return is_box_wall(id, nwalls);
                    });
-  if (result.surface) {
+  int open_side[3] = {0, 0, 0};
+  const int nopen = dimension == 3 ? open_axis_sides(partners, open_side) : 0;
+  if (result.surface && nopen >= 2) {
+    // an edge or corner of an axis-aligned block: the mean normal is a diagonal, and its mirror
+    // plane would give the cell the wrong volume (7/6 of the bulk cell at an fcc edge); the
+    // mirrors through the open axis planes and their compounds close it as the bulk cell
+    for (int subset = 1; subset < 8; subset++) {
+      bool usable = true;
+      for (int k = 0; k < 3; k++)
+        if (((subset >> k) & 1) && !open_side[k]) usable = false;
+      if (!usable) continue;
+      for (const CellPartner &p : partners) {
+        double m[3] = {p.d[0], p.d[1], p.d[2]};
+        bool moved = true;
+        for (int k = 0; k < 3; k++) {
+          if (!((subset >> k) & 1)) continue;
+          // a partner in one of the planes has this image from a smaller subset already
+          if (std::fabs(m[k]) <= 1e-9 * std::sqrt(dot3(p.d, p.d))) moved = false;
+          m[k] = -m[k];
+        }
+        if (moved) cut(cell, m, Ri, p.radius, MIRROR);
+      }
+    }
+  } else if (result.surface) {
     for (int k = 0; k < 3; k++) u[k] = -s[k] / slen;
     for (const CellPartner &p : partners) {
       // partners in the surface plane (du zero up to round-off) are not mirrored: their image
@@ -132,24 +173,35 @@ ElementCell MCA::laguerre_cell(double Ri, const std::vector<CellPartner> &partne
     weights.push_back(surface_distance(r, Ri, p.radius) * areas[f] / result.volume);
     result.faces.push_back(face);
   }
+  // the faces a surface takes the outer bonds' share from: in the tangent plane of a face, with a
+  // component along an edge (a corner has no tangent direction)
   const int nf = (int) result.faces.size();
-  const double factor =
-      result.surface ? surface_area_factor(nf, weights.data(), normals.data(), u, dimension) : 1.0;
-  double fabric[6] = {0, 0, 0, 0, 0, 0};
+  double edge[3] = {0.0, 0.0, 0.0};
+  double factor = 1.0;
+  if (result.surface && nopen == 2) {
+    for (int k = 0; k < 3; k++)
+      if (!open_side[k]) edge[k] = 1.0;
+    factor = edge_area_factor(nf, weights.data(), normals.data(), edge);
+  } else if (result.surface && nopen < 2) {
+    factor = surface_area_factor(nf, weights.data(), normals.data(), u, dimension);
+  }
+  for (int k = 0; k < 6; k++) result.fabric[k] = 0.0;
   const double zero[3] = {0, 0, 0};
   for (int f = 0; f < nf; f++) {
     CellFace &face = result.faces[f];
-    if (result.surface && std::fabs(dot3(face.normal, u)) < TANGENT_COS) {
+    const bool scaled = nopen == 2 ? std::fabs(dot3(face.normal, edge)) >= TANGENT_COS
+                                   : std::fabs(dot3(face.normal, u)) < TANGENT_COS;
+    if (result.surface && scaled) {
       face.area *= factor;
       weights[f] *= factor;
     }
     double t6[6];
     pair_stress_tensor(1.0, face.normal, 1.0, zero, t6);
-    for (int k = 0; k < 6; k++) fabric[k] += weights[f] * t6[k];
+    for (int k = 0; k < 6; k++) result.fabric[k] += weights[f] * t6[k];
   }
   // the identity (1/V) sum q S n n = I of (4) holds for closed interior cells; open faces make
   // a surface cell's fabric differ by design
-  if (!result.surface) result.fabric_residual = fabric_deviation(fabric, dimension);
+  if (!result.surface) result.fabric_residual = fabric_deviation(result.fabric, dimension);
   return result;
 }
 

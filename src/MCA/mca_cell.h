@@ -37,6 +37,7 @@ struct ElementCell {
   bool surface = false;             // the partners leave the cell open: closed by mirror planes
   bool closed_at_radius = false;    // a side without any partner, closed at one radius
   double fabric_residual = 0.0;     // max |(1/V) sum q S n n - I| (interior cells only, else 0)
+  double fabric[6] = {0, 0, 0, 0, 0, 0};    // (1/V) sum q S n n of the faces (Voigt), as scaled
   std::vector<CellFace> faces;
 };
 
@@ -53,9 +54,12 @@ constexpr int MAX_CELL_FACES = 64;
 // until the partners close it; 2d (dimension 2): a prism of height thickness with faces normal
 // to z only. At a free surface (the partners leave the cell open) the cell is closed by mirror
 // images of the partners through the plane normal to the mean bond direction, which is exact
-// for the faces and edges of sc, fcc and hcp packings; at corners that this does not close, by
-// mirrors through the open axes; a side without any partner is closed at one radius. The areas
-// of the surface faces in the tangent plane are then scaled by surface_area_factor().
+// for the faces of sc, fcc and hcp packings; at the edges and corners of an axis-aligned block
+// (two or three axes with partners on one side only) by the mirrors through those axis planes
+// and their compounds, exact for sc and fcc; where this leaves a side open, by mirrors through
+// the open axes; a side without any partner is closed at one radius. The areas of the faces in
+// the tangent plane of a face are then scaled by surface_area_factor(), of those along an edge
+// by edge_area_factor().
 ElementCell laguerre_cell(double R, const std::vector<CellPartner> &partners, int dimension,
                           double thickness);
 

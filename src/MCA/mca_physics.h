@@ -138,6 +138,44 @@ inline double surface_area_factor(int nfaces, const double *weight, const double
   return c < 1.0 ? 1.0 : (c > 3.0 ? 3.0 : c);
 }
 
+// The edge of an axis-aligned block (unit direction e) lacks the bonds of two sides, and its
+// bonds with a component along e carry less of the force along the edge than in the bulk (fcc:
+// 1/2). Their areas (|n.e| >= TANGENT_COS) are scaled by the factor that makes the element's
+// fabric along the edge, (1/V) sum q S (n.e)^2, equal to its bulk value 1: 2 for fcc, 1 for sc.
+inline double edge_area_factor(int nfaces, const double *weight, const double *n, const double *e)
+{
+  double along = 0.0, other = 0.0;
+  for (int f = 0; f < nfaces; f++) {
+    const double ne = dot3(&n[3 * f], e);
+    if (std::fabs(ne) >= TANGENT_COS)
+      along += weight[f] * ne * ne;
+    else
+      other += weight[f] * ne * ne;
+  }
+  if (along <= 0.0) return 1.0;
+  const double c = (1.0 - other) / along;
+  return c < 1.0 ? 1.0 : (c > 3.0 ? 3.0 : c);
+}
+
+// The kinematic mean stress K (1/V) sum q S n.deps.n = K F:deps of an element whose fabric F
+// lacks its outer bonds overestimates the trace of its strain: its open sides are free of
+// traction, and the strain normal to them is the Poisson contraction, which F weighs by less
+// than 1 (a (100) fcc face: F = diag(1, 1, 1/2), the trace 1.375 times too large at nu = 0.3).
+// The factor on F:deps that gives the true trace for the stress state of the surface, from the
+// eigenvalues l0 <= l1 <= l2 of F (an eigenvalue below PARTIAL_FABRIC is an open direction):
+// one open direction (a face, plane stress in the l1-l2 plane, equibiaxial weighting)
+// 2 (1 - 2 nu) / ((1 - nu)(l1 + l2) - 2 nu l0); two (an edge, uniaxial stress along l2)
+// (1 - 2 nu) / (l2 - nu (l0 + l1)); none (the bulk, F = I) and three (a corner) 1.
+constexpr double PARTIAL_FABRIC = 0.9;
+
+inline double surface_trace_scale(const double *l, double nu)
+{
+  const int open = (l[0] < PARTIAL_FABRIC) + (l[1] < PARTIAL_FABRIC) + (l[2] < PARTIAL_FABRIC);
+  if (open == 1) return 2.0 * (1.0 - 2.0 * nu) / ((1.0 - nu) * (l[1] + l[2]) - 2.0 * nu * l[0]);
+  if (open == 2) return (1.0 - 2.0 * nu) / (l[2] - nu * (l[0] + l[1]));
+  return 1.0;
+}
+
 // Largest component of (1/V) sum q S n n - I (Voigt fabric), the identity being the in-plane one
 // in 2d (where no bond has a z component).
 inline double fabric_deviation(const double *fabric, int dimension)

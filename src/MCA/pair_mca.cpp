@@ -28,6 +28,7 @@
 #include "mca_fracture.h"
 #include "mca_physics.h"
 #include "mca_plasticity.h"
+#include "mca_principal_stress.h"
 
 #include <algorithm>
 #include <cmath>
@@ -99,6 +100,7 @@ void PairMCA::set_defaults()
   tolerance = 0.01;
   coupling = KINEMATIC;
   dt_factor = 0.4;
+  free_surface_trace = true;
   plane = PLANE_STRAIN;
   thickness = 1.0;
   contact_setting = CONTACT_AUTO;
@@ -206,6 +208,13 @@ void PairMCA::settings(int narg, char **arg)
         contact_setting = CONTACT_OFF;
       else
         error->all(FLERR, "Illegal pair_style mca contact {}: use auto, yes or no", value);
+    } else if (key == "surface_trace") {
+      if (value == "free")
+        free_surface_trace = true;
+      else if (value == "measured")
+        free_surface_trace = false;
+      else
+        error->all(FLERR, "Illegal pair_style mca surface_trace {}: use free or measured", value);
     } else if (key == "dtfactor") {
       dt_factor = utils::numeric(FLERR, value, false, lmp);
       if (dt_factor <= 0.0)
@@ -1071,7 +1080,7 @@ void PairMCA::compute_cells()
   int *type = atom->type;
   const int nall = atom->nlocal + atom->nghost;
   double max_residual = 0.0;
-  bigint nsurface = 0, nopen = 0;
+  bigint nsurface = 0, nopen = 0, nscaled = 0;
 
   cell_is_new.assign(nall, 0);
   face_begin.assign(nall, 0);
@@ -1079,19 +1088,25 @@ void PairMCA::compute_cells()
   cell_faces.clear();
 
   std::vector<CellPartner> partners;
+  std::vector<double> others;    // unit vectors to the listed neighbours that are no partners
   for (int ii = 0; ii < list_full->inum; ii++) {
     const int i = list_full->ilist[ii];
     if (type_material[type[i]] < 0 || volume[i] != 0.0) continue;
     partners.clear();
+    others.clear();
     const int *jlist = list_full->firstneigh[i];
     for (int jj = 0; jj < list_full->numneigh[i]; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
-      if (!interacting_types(type[i], type[j]) || !type_bondable[type[i]][type[j]]) continue;
+      if (!interacting_types(type[i], type[j])) continue;
       const PairGeometry g(x[i], x[j]);
       const double r = std::sqrt(g.rsq);
-      if (r < COINCIDENT * radius[i]) coincident_error(i, j);
-      if (r - radius[i] - radius[j] > tolerance * 2.0 * std::min(radius[i], radius[j])) continue;
-      partners.push_back({{g.d[0], g.d[1], g.d[2]}, radius[j], (int64_t) tag[j]});
+      if (type_bondable[type[i]][type[j]] &&
+          r - radius[i] - radius[j] <= tolerance * 2.0 * std::min(radius[i], radius[j])) {
+        if (r < COINCIDENT * radius[i]) coincident_error(i, j);
+        partners.push_back({{g.d[0], g.d[1], g.d[2]}, radius[j], (int64_t) tag[j]});
+      } else {
+        for (int k = 0; k < 3; k++) others.push_back(g.d[k] / r);
+      }
     }
     ElementCell cell;
     try {
@@ -1104,11 +1119,13 @@ void PairMCA::compute_cells()
     }
     cell_is_new[i] = 1;
     volume[i] = cell.volume;
+    avec->trace_scale[i] = cell_trace_scale(cell, type[i], neighbour_beyond(partners, others));
     rmass[i] = type_rho[type[i]] * volume[i];
     face_begin[i] = (int) cell_faces.size();
     face_count[i] = (int) cell.faces.size();
     cell_faces.insert(cell_faces.end(), cell.faces.begin(), cell.faces.end());
     if (cell.surface) nsurface++;
+    if (avec->trace_scale[i] != 1.0) nscaled++;
     if (cell.closed_at_radius) nopen++;
     max_residual = std::max(max_residual, cell.fabric_residual);
   }
@@ -1126,6 +1143,7 @@ void PairMCA::compute_cells()
   MPI_Allreduce(MPI_IN_PLACE, &max_residual, 1, MPI_DOUBLE, MPI_MAX, world);
   MPI_Allreduce(MPI_IN_PLACE, &nsurface, 1, MPI_LMP_BIGINT, MPI_SUM, world);
   MPI_Allreduce(MPI_IN_PLACE, &nopen, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  MPI_Allreduce(MPI_IN_PLACE, &nscaled, 1, MPI_LMP_BIGINT, MPI_SUM, world);
   if (nopen > 0 && comm->me == 0)
     utils::logmesg(lmp,
                    "pair mca: {} elements have a side without partners (loose elements, "
@@ -1134,14 +1152,47 @@ void PairMCA::compute_cells()
   if (comm->me == 0)
     utils::logmesg(lmp,
                    "pair mca: cell geometry of new elements: {} surface elements closed by "
-                   "mirror planes; max |(1/V) sum q S n n - I| of interior elements = {:.3g}\n",
-                   nsurface, max_residual);
+                   "mirror planes, {} of them with a trace scale (free surfaces); max |(1/V) "
+                   "sum q S n n - I| of interior elements = {:.3g}\n",
+                   nsurface, nscaled, max_residual);
+}
+
+// The factor on the kinematic strain trace of an element with this cell (surface_trace_scale()),
+// where the body ends: 3d, and no element (bonded or not) beyond its open side, which is then
+// free of traction. Inside a packing bonded with a small tolerance an element may lack a half
+// space of bonds as well, but its unbonded neighbours still load it there: factor 1, as in 2d
+// (not measured there yet).
+double PairMCA::cell_trace_scale(const ElementCell &cell, int itype, bool neighbour_outside) const
+{
+  if (domain->dimension == 2 || !cell.surface || neighbour_outside) return 1.0;
+  double eigenvalues[3], direction[3];
+  principal_stresses(cell.fabric, eigenvalues, direction);
+  const double ascending[3] = {eigenvalues[2], eigenvalues[1], eigenvalues[0]};
+  return surface_trace_scale(ascending, library.materials[type_material[itype]].nu());
+}
+
+// Whether one of the unit vectors others lies on the open side of an element with these partners
+// (within 60 degrees of its outward mean normal).
+bool PairMCA::neighbour_beyond(const std::vector<CellPartner> &partners,
+                               const std::vector<double> &others)
+{
+  double s[3] = {0.0, 0.0, 0.0};
+  for (const CellPartner &p : partners) {
+    const double r = std::sqrt(dot3(p.d, p.d));
+    for (int k = 0; k < 3; k++) s[k] -= p.d[k] / r;
+  }
+  const double slen = std::sqrt(dot3(s, s));
+  if (slen <= 0.0) return !others.empty();
+  for (size_t o = 0; o < others.size(); o += 3)
+    if (dot3(&others[o], s) > 0.5 * slen) return true;
+  return false;
 }
 
 /* ----------------------------------------------------------------------
    Mean-stress increment of every element over this step (the a_i dsigma_mean^i of (6)).
    KINEMATIC: K_i times the trace of the element's averaged strain increment,
-   (1/V_i) sum_j S_ij dq_ij, from this step's pair displacements (strain_trace_shares()); it
+   (1/V_i) sum_j S_ij dq_ij, from this step's pair displacements (strain_trace_shares()), times
+   the trace scale of its cell (1 inside the body, cell_trace_scale() at free surfaces); it
    makes the ensemble's bulk response exact for any nu, and keeps a stiff element's mean stress
    from following the strain of its soft neighbours (which made inclusions of 100x contrast
    unstable). LAGGED: the paper's previous-step value.
@@ -1191,11 +1242,14 @@ void PairMCA::mean_stress_increments()
     commflag = COMM_SCALAR;
     comm->reverse_comm(this);
     const double *volume = avec->volume;
+    const double *trace_scale = free_surface_trace ? avec->trace_scale : nullptr;
     double *szz = avec->szz;
     for_atoms(0, nlocal, [=](int first, int last) {
       for (int i = first; i < last; i++) {
         const int t = type[i];
-        const double trace = (type_material[t] >= 0 && volume[i] > 0.0) ? work[i] / volume[i] : 0.0;
+        const double trace = (type_material[t] >= 0 && volume[i] > 0.0)
+            ? (trace_scale ? trace_scale[i] : 1.0) * work[i] / volume[i]
+            : 0.0;
         if (coupling == KINEMATIC) dmean[i] = type_Kmean[t] * trace;
         if (planar) szz[i] += type_lambda_zz[t] * trace;
       }

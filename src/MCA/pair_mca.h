@@ -70,12 +70,13 @@ class PairMCA : public Pair {
 
  protected:
   // settings
-  double tolerance;       // relative gap (of the smaller diameter) within which pairs bond
-  int coupling;           // mean-stress coupling: KINEMATIC (this step) or LAGGED (paper)
-  double dt_factor;       // critical step = dt_factor * d_min / c_p,max
-  int plane;              // 2d: PLANE_STRAIN or PLANE_STRESS
-  double thickness;       // 2d: thickness of the discs (cells are prisms of this height)
-  int contact_setting;    // CONTACT_AUTO, CONTACT_ON or CONTACT_OFF (pair_style contact)
+  double tolerance;           // relative gap (of the smaller diameter) within which pairs bond
+  int coupling;               // mean-stress coupling: KINEMATIC (this step) or LAGGED (paper)
+  double dt_factor;           // critical step = dt_factor * d_min / c_p,max
+  bool free_surface_trace;    // the trace scale of surface cells applies (surface_trace free)
+  int plane;                  // 2d: PLANE_STRAIN or PLANE_STRESS
+  double thickness;           // 2d: thickness of the discs (cells are prisms of this height)
+  int contact_setting;        // CONTACT_AUTO, CONTACT_ON or CONTACT_OFF (pair_style contact)
   enum { CONTACT_AUTO, CONTACT_ON, CONTACT_OFF };
 
   // materials
@@ -223,6 +224,9 @@ class PairMCA : public Pair {
   void start_contacts();
   bool create_bonds();
   void compute_cells();
+  double cell_trace_scale(const MCA::ElementCell &cell, int itype, bool neighbour_outside) const;
+  static bool neighbour_beyond(const std::vector<MCA::CellPartner> &partners,
+                               const std::vector<double> &others);
   void sum_bond_events();
   void reverse_ghost_forces();
   void check_finite_forces();
