@@ -2,7 +2,8 @@
 # FEM references of the validation bodies (CalculiX), and MCA's results against them; writes
 # doc/validation_fem.md (validation/fem/report.py). Runs and FEM decks in validation/fem/runs/.
 #   bash scripts/validate-fem.sh              (about 25 minutes on 2 shared cores)
-#   SKIP_MCA=1 bash scripts/validate-fem.sh   (FEM only: no LAMMPS build or MCA runs)
+#   SKIP_MCA=1 bash scripts/validate-fem.sh   (FEM only: no LAMMPS build or MCA runs; the
+#                                              notched bar's FEM body needs its MCA run)
 #   NMAX=16 bash scripts/validate-fem.sh      (finest cantilever mesh for every m; default 16 for
 #                                              m = 3, the body of examples/cantilever, 8 for the
 #                                              others: n = 16 takes about 6 CPU minutes and 4 GB)
@@ -86,6 +87,13 @@ if [ -z "${ANALYSE_ONLY:-}" ]; then
       mv "examples/plate_hole/plate_a${a}_fem.dump" "$runs/plate_mca_a$a.dump"
       mv "examples/plate_hole/plate_a${a}_fem.txt" "$runs/plate_mca_a$a.txt"
     done
+    # 4. notched bar: the example run in its own folder (its outputs stay there), then the FEM
+    # of the body its elements make
+    mkdir -p "$runs/notched_mca"
+    cp examples/notched_bar/notched.mca "$runs/notched_mca/"
+    lmp_run notched_mca "$runs/notched_mca" -in "$root/examples/notched_bar/in.notched_bar"
+    echo "[fem] notched bar" >&2
+    $py "$fem/notched.py" all "$runs"
   fi
   echo "$(( $(date +%s) - start ))" >"$runs/elapsed.txt"
 fi

@@ -472,8 +472,8 @@ double bar_youngs_modulus(int m, const std::string &pair_style)
   // the trace scales: 1 inside, (1 - 2 nu)/(1 - 1.25 nu) at the edges (fabric 1/2, 3/4, 1)
   EXPECT_NEAR(var->compute_equal("c_scales"), 0.4 / 0.625, 1e-12) << m;
   EXPECT_NEAR(var->compute_equal("c_interior"), 1.0, 1e-12) << m;
-  L.cmds(
-      {"fix 3 all deform 1 x erate 50 remap x", "run 5000 post no", "unfix 3", "run 5000 post no"});
+  L.cmds({"fix 3 all deform 1 x erate 0.05 remap x", "run 5000 post no", "unfix 3",
+          "run 5000 post no"});
   const double lx = var->compute_equal("lx"), eps = lx / lx0 - 1;
   return var->compute_equal("c_force") / lx / area / eps;
 }
@@ -482,12 +482,12 @@ double bar_youngs_modulus(int m, const std::string &pair_style)
 
 TEST(ElasticSurfaces, BarInUniaxialTensionHasYoungsModulus)
 {
-  // the surface layer must carry the force of the bulk: within 0.5% at 5 and 7 planes
+  // the surface layer must carry the force of the bulk: within 0.2% at 5 and 7 planes
   for (int m : {2, 3}) {
     const double E_eff = bar_youngs_modulus(m, "pair_style mca");
     if (rank() == 0)
       std::printf("bar %dx%d planes: E_eff/E = %.4f\n", 2 * m + 1, 2 * m + 1, E_eff / E_TEST);
-    EXPECT_NEAR(E_eff / E_TEST, 1.0, 0.005) << m;
+    EXPECT_NEAR(E_eff / E_TEST, 1.0, 0.002) << m;
   }
   // with the trace as measured, the surface elements overestimate their mean stress
   const double E_measured = bar_youngs_modulus(2, "pair_style mca surface_trace measured");

@@ -233,19 +233,79 @@ if os.path.exists(f"{runs}/plate_kt.txt") and glob.glob(f"{runs}/plate_mca_a*.du
                  f"{100 * (r['kt_ref'] / kf - 1):+.1f}% | "
                  f"{100 * (r['kt_ref'] / analyse_heywood(2 * a * r['d'] / r['width']) - 1):+.2f}% |")
     L.append("")
+
+
+def notched_fem():
+    """Per mesh of notched.py (coarsest first): largest element size h (d), info line, CPU,
+    and the load curve [(U, load)]."""
+    out = []
+    for d in glob.glob(f"{runs}/notched_h*"):
+        if not os.path.exists(f"{d}/load.txt"):
+            continue
+        info = open(f"{d}/load.txt").readline().split()
+        curve = np.loadtxt(f"{d}/load.txt", comments="#")
+        out.append(dict(h=float(d.rsplit("_h", 1)[1]), el=int(info[2]), nodes=int(info[4]),
+                        dof=int(info[6]), mca_el=int(info[8]), cpu=cpu_of(f"{d}/time.txt"),
+                        u=curve[:, 0], p=curve[:, 1]))
+    return sorted(out, key=lambda r: -r["h"])
+
+
+cost_notched = None
+nf = notched_fem()
+mca_load = f"{runs}/notched_mca/load.txt"
+if len(nf) >= 3 and os.path.exists(mca_load):
+    ref = nf[-1]
+    L.append("## 4. Notched bar (examples/notched_bar), 2d plane strain, elastic-plastic\n")
+    L.append("Body: the union of the hexagonal cells of the bar's free elements (`validation/fem/notched.py`; "
+             "the element positions from the MCA run's first load step): 60 d long between the grips, "
+             "its two notches the staircase of cells the lattice leaves where in.notched_bar deletes "
+             "the discs within 3 d of the notch centres (the nominal semicircles of radius 3 d are not "
+             "the body). The grips are rigid in MCA and every element is displaced by U x / L at each "
+             "load step: the edges the body shares with a grip's cells get ux = U x / L, uy = 0. "
+             "Plane strain, E = 200 GPa, nu = 0.3, von Mises yield 300 MPa with linear hardening "
+             "2 GPa (notched.mca), U to 0.12 mm in 30 equal increments (small strain). gmsh (mesher 6, "
+             "recombined into quadrilaterals, second order: CPE8R, CPE6 where a triangle is left), "
+             "refined by halving the largest element size h. Load: the x reaction on the left grip "
+             "per unit thickness.\n")
+    L.append("| h (d) | elements | nodes | DOF | CPU (s) | elastic slope (N/m per m) | load at U = 0.12 mm (N/m) | slope against finest | final load against finest |")
+    L.append("|---|---|---|---|---|---|---|---|---|")
+    for r in nf:
+        k, kref = r["p"][0] / r["u"][0], ref["p"][0] / ref["u"][0]
+        L.append(f"| {r['h']:g} | {r['el']} | {r['nodes']} | {r['dof']} | {r['cpu']:.1f} | {k:.5e} | "
+                 f"{r['p'][-1]:.5e} | {100 * (k / kref - 1):+.3f}% | {100 * (r['p'][-1] / ref['p'][-1] - 1):+.3f}% |")
+    L.append("")
+    m = np.loadtxt(mca_load, comments="#")
+    if len(m) != len(ref["u"]) or np.max(np.abs(m[:, 0] - ref["u"])) > 1e-12:
+        raise SystemExit("report.py: the MCA and FEM load steps of the notched bar differ")
+    err = m[:, 1] / ref["p"] - 1
+    worst = int(np.argmax(np.abs(err)))
+    L.append("### MCA against FEM\n")
+    L.append("MCA: `examples/notched_bar/in.notched_bar` (run in validation/fem/runs/notched_mca; "
+             "load: the force on the frozen left grip, `f_hold[1]`, after each load step's "
+             "relaxation). FEM: the finest mesh above.\n")
+    L.append("| U (mm) | MCA load (N/m) | FEM load (N/m) | MCA / FEM - 1 |")
+    L.append("|---|---|---|---|")
+    for i in (0, 1, 2, 4, 9, 14, 19, 24, 29):
+        L.append(f"| {1e3 * m[i, 0]:.3f} | {m[i, 1]:.5e} | {ref['p'][i]:.5e} | {100 * err[i]:+.2f}% |")
+    L.append("")
+    L.append(f"Elastic slope (the first step): MCA {100 * err[0]:+.2f}% against the FEM; along the "
+             f"whole curve the largest difference is {100 * err[worst]:+.2f}% (at U = "
+             f"{1e3 * m[worst, 0]:.3f} mm).\n")
+    cost_notched = (cpu_of(f"{runs}/notched_mca.time"), float(err[worst]), nf, ref)
 if cost_cantilever or cost_plate:
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    fig, axes = plt.subplots(1, 2, figsize=(11, 4.5))
-    L.append("## 4. Error against CPU time\n")
+    fig, axes = plt.subplots(1, 3 if cost_notched else 2, figsize=(16 if cost_notched else 11, 4.5))
+    L.append("## 5. Error against CPU time\n")
     L.append("What each method pays for its error on these bodies: CPU seconds (user + sys; MCA on 2 "
              "MPI ranks, both counted, including the relaxation to static equilibrium; CalculiX on one "
              "thread) against the error of the quantity above, each against the FEM reference of its "
              "own body (MCA's resolution is its body: a thicker beam, a larger hole in elements). "
              "CalculiX's coarse meshes are what a user would pick instead. For the plate, MCA's error "
              "also holds the staircase hole the lattice cuts, which the FEM of the circular hole does "
-             "not have (section 3). The notched bar has no FEM reference yet. The DEM styles' "
+             "not have (section 3). For the notched bar, the largest load error along the curve, MCA at "
+             "the one resolution of the example. The DEM styles' "
              "cantilevers, with their CPU times, are in doc/validation.md (section 3, against "
              "Timoshenko).\n")
     L.append("![error against CPU time](validation_fem_cost.png)\n")
@@ -292,6 +352,24 @@ if cost_cantilever or cost_plate:
     ax.set_xlabel("CPU time (s)")
     ax.legend(fontsize=8)
     ax.grid(True, which="both", alpha=0.3)
+    if cost_notched:
+        cpu, err, meshes, ref = cost_notched
+        coarse = [r for r in meshes if r is not ref]
+        errs = [float(np.max(np.abs(r["p"] / ref["p"] - 1))) for r in coarse]
+        ax = axes[2]
+        ax.loglog([r["cpu"] for r in coarse], [100 * e for e in errs], "o-", ms=4,
+                  label="CalculiX CPE8R, against its finest mesh")
+        ax.loglog([cpu], [100 * abs(err)], "ks", ms=7,
+                  label=f"MCA, the example ({ref['mca_el']} elements)")
+        ax.set_title("notched bar: largest load error along the curve")
+        ax.set_xlabel("CPU time (s)")
+        ax.legend(fontsize=8)
+        ax.grid(True, which="both", alpha=0.3)
+        below = [(r["cpu"], r, e) for r, e in zip(coarse, errs) if e < abs(err)]
+        b = min(below, key=lambda t: t[0]) if below else None
+        L.append(f"| notched bar (load along the curve) | {ref['mca_el']} | {cpu:.1f} | "
+                 f"{100 * err:+.2f}% | " + (f"h = {b[1]['h']:g} d ({b[1]['el']} elements) | {b[0]:.2f} | "
+                                              f"{100 * b[2]:.3f}% |" if b else "none | | |"))
     fig.tight_layout()
     fig.savefig(os.path.join(os.path.dirname(os.path.abspath(out)), "validation_fem_cost.png"), dpi=90)
     L.append("")
@@ -308,18 +386,20 @@ def times(pattern):
 
 fc, fw = times(f"{runs}/*_n*/time.txt")
 pc, pw = times(f"{runs}/plate_a*_N*/time.txt")
+nc, nw = times(f"{runs}/notched_h*/time.txt")
 mc, mw = times(f"{runs}/*.time")
 L.append("## Runtime\n")
 L.append(f"`bash scripts/validate-fem.sh` on this machine (2 cores, shared with other jobs), the sums over "
          f"its runs: cantilever FEM {fc:.0f} s CPU, {fw:.0f} s wall; plate FEM {pc:.0f} s CPU, {pw:.0f} s "
-         f"wall; MCA (2 MPI ranks) {mc:.0f} s CPU, {mw:.0f} s wall; in all {(fw + pw + mw) / 60:.0f} minutes "
+         f"wall; notched bar FEM {nc:.0f} s CPU, {nw:.0f} s wall; MCA (2 MPI ranks) {mc:.0f} s CPU, "
+         f"{mw:.0f} s wall; in all {(fw + pw + nw + mw) / 60:.0f} minutes "
          "wall, most of it the finest cantilever mesh.\n")
 L.append("""## Not done yet
 
 - The plate with the staircase hole the lattice cuts (the union of the remaining elements'
   hexagonal cells): the FEM here has the nominal circular hole only.
-- The notched bar (examples/notched_bar, plane strain, elastic-plastic) as a FEM body, and its
-  error against CPU time.
+- The notched bar at other resolutions (each its own staircase body), and with its nominal
+  R = 3 d notches on a packing that follows them.
 - The cantilever's finest mesh (n = 16) for m = 1, 2 and 4 (`NMAX=16`; each costs what m = 3's
   n = 16 above does, and several GB of memory): their references are extrapolated from n = 2, 4, 8.
 """)
