@@ -234,3 +234,44 @@ TEST(PairMCAParallel, DataFileWithoutPairRecordsBondsAfresh)
     std::remove(file.c_str());
   }
 }
+
+// A bond stretched in a run past the ghost cutoff set at its start (twice the largest radius
+// plus the skin) keeps its partner: the cutoff grows at the reneighborings (the two elements lie
+// on two ranks; with one rank there are no ghosts to miss)
+TEST(PairMCAParallel, StretchedBondWidensTheGhostCutoff)
+{
+  const auto log = temp_path("stretch.log");
+  Lammps L;
+  L.cmds({"units si",
+          "atom_style mca",
+          "atom_modify map array",
+          "boundary f f f",
+          "processors * 1 1",
+          "comm_modify vel yes",
+          "region box block -4e-3 4e-3 -2e-3 2e-3 -2e-3 2e-3 units box",
+          "create_box 1 box",
+          "create_atoms 1 single -0.5e-3 0 0 units box",
+          "create_atoms 1 single 0.5e-3 0 0 units box",
+          "set type 1 diameter 1e-3",
+          "group moved id 2",
+          "neighbor 1e-5 bin",
+          "pair_style mca",
+          "pair_coeff * * " + material_file(2e11, 0.3) + " m",
+          "fix pull moved move linear 15 0 0",
+          "timestep 1e-8",
+          "compute b all mca/bonds",
+          "thermo_style custom step c_b[1]",
+          "thermo 500",
+          "log " + log,
+          "run 2000 post no",
+          "log none"});
+  auto *var = L.lmp()->input->variable;
+  EXPECT_EQ(var->compute_equal("c_b[1]"), 1.0);
+  EXPECT_NEAR(var->compute_equal("bound(moved,xmin)"), 0.5e-3 + 15 * 2e-5, 1e-9);
+  if (nranks() > 1 && rank() == 0) {
+    std::ifstream in(log);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_THAT(text, ::testing::ContainsRegex("pair mca: communication cutoff"));
+  }
+  if (rank() == 0) std::remove(log.c_str());
+}

@@ -12,8 +12,10 @@
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
+#include "force.h"
 #include "memory.h"
 #include "modify.h"
+#include "pair_mca.h"
 #include "tokenizer.h"
 
 #include "mca_pair.h"
@@ -363,6 +365,17 @@ double FixMCAPairs::memory_usage()
    ID1 ID2 and the first 7 record values, then the other 7 (mca_pair.h), each double in its
    shortest exact form
 ------------------------------------------------------------------------- */
+
+int FixMCAPairs::setmask()
+{
+  return FixConst::PRE_EXCHANGE;
+}
+
+// at a reneighboring, before the atoms migrate: the ghosts must reach every record's partner
+void FixMCAPairs::pre_exchange()
+{
+  if (auto *pair = dynamic_cast<PairMCA *>(force->pair_match("^mca", 0))) pair->grow_ghost_cutoff();
+}
 
 // write_data calls init() on all ranks before it writes the header on rank 0 alone
 void FixMCAPairs::init()

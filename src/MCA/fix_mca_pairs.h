@@ -35,8 +35,9 @@ class FixMCAPairs : public Fix {
 
   FixMCAPairs(class LAMMPS *, int, char **);
   ~FixMCAPairs() override;
-  int setmask() override { return 0; }
+  int setmask() override;
   void init() override;
+  void pre_exchange() override;
 
   void grow_arrays(int) override;
   void copy_arrays(int, int, int) override;

@@ -489,8 +489,9 @@ void PairMCA::init_list(int id, NeighList *ptr)
 }
 
 // The partner of a record must be a ghost on the rank of the record: the ghosts reach at least
-// the longest pair plus the skin (as PERI sizes them by its bonds).
-void PairMCA::set_ghost_cutoff()
+// the longest pair plus the skin (as PERI sizes them by its bonds). Returns whether the cutoff
+// grew. Collective.
+bool PairMCA::set_ghost_cutoff()
 {
   double longest = 0.0;
   for (int i = 0; i < atom->nlocal; i++)
@@ -500,12 +501,22 @@ void PairMCA::set_ghost_cutoff()
   double pair_cut = 0.0;
   for (int t = 1; t <= atom->ntypes; t++) pair_cut = std::max(pair_cut, 2.0 * maxrad[t]);
   const double needed = longest + neighbor->skin;
-  if (longest <= pair_cut || needed <= comm->cutghostuser) return;
+  if (longest <= pair_cut || needed <= comm->cutghostuser) return false;
   comm->cutghostuser = needed;
   // a bond stretched by a few percent is no news
   if (longest > 1.05 * pair_cut && comm->me == 0)
     utils::logmesg(lmp, "pair mca: communication cutoff {:.6g} (longest pair {:.6g} plus skin)\n",
                    needed, longest);
+  return true;
+}
+
+// Between two reneighborings a pair grows by at most the skin (each atom moves at most half
+// of it): a cutoff of the longest pair plus the skin, set before the atoms migrate, keeps every
+// partner a ghost until the next one. LAMMPS sets up the ghost exchange again only when the box
+// changes; this does it when the cutoff grows.
+void PairMCA::grow_ghost_cutoff()
+{
+  if (set_ghost_cutoff()) comm->setup();
 }
 
 double PairMCA::init_one(int i, int j)

@@ -64,6 +64,9 @@ class PairMCA : public Pair {
   void update_averaged_stress();
   // per owned element: max |(1/V) sum q S n n - I| over the components (collective)
   void fabric_residual(double *residual);
+  // before atoms migrate at a reneighboring (fix MCA/PAIRS): a pair that grew past the ghost
+  // cutoff (a stretched bond, the contact a stretched bond broke into) widens it
+  void grow_ghost_cutoff();
   // per owned element: (stress intensity - yield stress)/yield stress after the last return
   // (0 for elements that did not yield in the last step)
   const double *yield_violations() const { return yield_violation; }
@@ -165,7 +168,7 @@ class PairMCA : public Pair {
   void read_material_file(const std::string &);
   void check_sizes();
   void check_timestep();
-  void set_ghost_cutoff();
+  bool set_ghost_cutoff();
 
   // The one pair iterator of the passes: visit(i, j, h) for every record h (mca_pair.h) of the
   // owned elements i in [first, last) with its partner j (owned or ghost), in record order.
