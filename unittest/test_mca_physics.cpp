@@ -161,6 +161,21 @@ TEST(Physics, SurfaceTraceScaleGivesTheTraceOfTheSurfaceStrain)
   EXPECT_NEAR(surface_trace_scale(face, 0.3), 1.0 / 1.375, 1e-14);
 }
 
+TEST(Physics, PlanarSurfaceTraceScaleGivesTheInPlaneTraceOfTheEdgeStrain)
+{
+  // an edge of a 2d body stretched along it (uniaxial): the strain across it is -nu2 e, which
+  // its fabric weighs by l0; nu2 = nu in plane stress, nu/(1 - nu) in plane strain
+  for (double nu : {-0.3, 0.0, 0.25, 0.3, 0.45})
+    for (double nu2 : {nu, nu / (1 - nu)})
+      for (double l0 : {0.5, 0.7}) {
+        const double l[2] = {l0, 1.0}, e = 1e-3;
+        EXPECT_NEAR(planar_surface_trace_scale(l, nu2) * (e - nu2 * e * l0), (1 - nu2) * e, 1e-15);
+      }
+  const double bulk[2] = {1.0, 1.0}, corner[2] = {0.5, 0.5};
+  EXPECT_EQ(planar_surface_trace_scale(bulk, 0.3), 1.0);
+  EXPECT_EQ(planar_surface_trace_scale(corner, 0.3), 1.0);
+}
+
 TEST(Physics, StressIntensityOfUniaxialAndShear)
 {
   const double uni[6] = {5, 0, 0, 0, 0, 0}, shear[6] = {0, 0, 0, 1, 0, 0};

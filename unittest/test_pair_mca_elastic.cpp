@@ -593,6 +593,59 @@ TEST(ElasticModuli2d, PlaneStrainAndPlaneStressOnHexagonalDiscs)
   }
 }
 
+TEST(ElasticSurfaces2d, StripInUniaxialTensionHasItsModulus)
+{
+  // hexagonal discs, periodic along x, free edges in y: uniaxial stress, sxx = E eps in plane
+  // stress and E/(1 - nu^2) eps in plane strain (ezz = 0); the edge rows' cells have the trace
+  // scale (1 - nu2)/(1 - nu2/2) (in-plane fabric 1/2 across the edge)
+  const double nu = 0.3;
+  const auto file = material_file(E_TEST, nu);
+  for (bool plane_stress : {false, true}) {
+    const double nu2 = plane_stress ? nu : nu / (1 - nu);
+    const double modulus = plane_stress ? E_TEST : E_TEST / (1 - nu * nu);
+    for (int m : {2, 4}) {
+      Lammps L;
+      L.cmds({"dimension 2",
+              "units si",
+              "atom_style mca",
+              "atom_modify map array",
+              "boundary p f p",
+              "comm_modify vel yes",
+              "lattice hex " + num(ELEMENT_D),
+              "region box block 0 8 -2 " + std::to_string(m + 2) + " -0.5 0.5",
+              "create_box 1 box",
+              "region strip block 0 8 0 " + std::to_string(m) + " -0.5 0.5",
+              "create_atoms 1 region strip",
+              "set type 1 diameter " + num(ELEMENT_D),
+              "neighbor 1e-5 bin",
+              std::string("pair_style mca plane ") + (plane_stress ? "stress" : "strain"),
+              "pair_coeff * * " + file + " m",
+              "timestep 2e-8",
+              "fix 1 all nve/sphere disc",
+              "fix 2 all damping/cundall 0.7 0.7",
+              "compute s all mca/atom sxx vol tscale",
+              "variable sv atom c_s[1]*c_s[2]",
+              "compute force all reduce sum v_sv",
+              "compute cells all reduce sum c_s[2]",
+              "compute scales all reduce min c_s[3]",
+              "thermo_style custom step c_force c_cells c_scales",
+              "thermo 1000",
+              "run 0 post no"});
+      auto *var = L.lmp()->input->variable;
+      EXPECT_NEAR(var->compute_equal("c_scales"), (1 - nu2) / (1 - 0.5 * nu2), 1e-12);
+      const double lx0 = var->compute_equal("lx");
+      L.cmds({"fix 3 all deform 1 x erate 0.05 remap x", "run 5000 post no", "unfix 3",
+              "run 5000 post no"});
+      const double eps = var->compute_equal("lx") / lx0 - 1;
+      const double E_eff = var->compute_equal("c_force") / var->compute_equal("c_cells") / eps;
+      if (rank() == 0)
+        std::printf("strip %s, %d rows: sxx/(modulus eps) = %.4f\n",
+                    plane_stress ? "plane stress" : "plane strain", 2 * m + 1, E_eff / modulus);
+      EXPECT_NEAR(E_eff / modulus, 1.0, 0.001) << m;
+    }
+  }
+}
+
 TEST(PairMCABonds, UnlikeElementsConserveMomentumAndAngularMomentum)
 {
   // a free fcc block of two materials (G, K ten times apart) with diameters scattered by +-10%:

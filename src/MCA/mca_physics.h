@@ -176,6 +176,16 @@ inline double surface_trace_scale(const double *l, double nu)
   return 1.0;
 }
 
+// 2d, the in-plane trace: an edge of the body (one open direction of the in-plane fabric,
+// eigenvalues l0 <= l1) in uniaxial stress along it contracts across it by nu2 times the strain
+// along it, with nu2 = nu in plane stress and nu/(1 - nu) in plane strain: the factor
+// (1 - nu2)/(l1 - nu2 l0); 1 in the bulk and at corners.
+inline double planar_surface_trace_scale(const double *l, double nu2)
+{
+  const int open = (l[0] < PARTIAL_FABRIC) + (l[1] < PARTIAL_FABRIC);
+  return open == 1 ? (1.0 - nu2) / (l[1] - nu2 * l[0]) : 1.0;
+}
+
 // Largest component of (1/V) sum q S n n - I (Voigt fabric), the identity being the in-plane one
 // in 2d (where no bond has a z component).
 inline double fabric_deviation(const double *fabric, int dimension)

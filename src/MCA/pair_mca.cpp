@@ -1168,14 +1168,22 @@ void PairMCA::compute_cells()
                    nsurface, nscaled, max_residual);
 }
 
-// The factor on the kinematic strain trace of an element with this cell (surface_trace_scale()),
-// where the body ends: 3d, and no element (bonded or not) beyond its open side, which is then
-// free of traction. Inside a packing bonded with a small tolerance an element may lack a half
-// space of bonds as well, but its unbonded neighbours still load it there: factor 1, as in 2d
-// (not measured there yet).
+// The factor on the kinematic strain trace of an element with this cell (surface_trace_scale(),
+// planar_surface_trace_scale() of the in-plane fabric in 2d), where the body ends: no element
+// (bonded or not) beyond its open side, which is then free of traction. Inside a packing bonded
+// with a small tolerance an element may lack a half space of bonds as well, but its unbonded
+// neighbours still load it there: factor 1.
 double PairMCA::cell_trace_scale(const ElementCell &cell, int itype, bool neighbour_outside) const
 {
-  if (domain->dimension == 2 || !cell.surface || neighbour_outside) return 1.0;
+  if (!cell.surface || neighbour_outside) return 1.0;
+  if (domain->dimension == 2) {
+    const double *F = cell.fabric;
+    const double nu = library.materials[type_material[itype]].nu();
+    const double mean = 0.5 * (F[0] + F[1]);
+    const double radius = std::sqrt(0.25 * (F[0] - F[1]) * (F[0] - F[1]) + F[3] * F[3]);
+    const double ascending[2] = {mean - radius, mean + radius};
+    return planar_surface_trace_scale(ascending, plane == PLANE_STRESS ? nu : nu / (1.0 - nu));
+  }
   double eigenvalues[3], direction[3];
   principal_stresses(cell.fabric, eigenvalues, direction);
   const double ascending[3] = {eigenvalues[2], eigenvalues[1], eigenvalues[0]};
