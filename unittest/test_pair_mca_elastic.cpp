@@ -14,6 +14,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <string>
 #include <vector>
 
 using namespace mca_test;
@@ -431,6 +432,26 @@ TEST(PairMCAInput, BadInputIsAClearError)
 
 namespace {
 
+// Relaxation and the sums a stretched bar or strip is measured by: c_force (sum of sxx V),
+// c_cells (sum of V) and c_scales (the smallest trace scale)
+const std::vector<std::string> STRETCH_OUTPUT = {"timestep 2e-8",
+                                                 "fix 2 all damping/cundall 0.7 0.7",
+                                                 "compute s all mca/atom sxx vol tscale",
+                                                 "variable sv atom c_s[1]*c_s[2]",
+                                                 "compute force all reduce sum v_sv",
+                                                 "compute cells all reduce sum c_s[2]",
+                                                 "compute scales all reduce min c_s[3]"};
+
+// stretches the box along x by 5e-6 (fix deform), relaxes, and returns the strain
+double stretch_along_x(Lammps &L)
+{
+  auto *var = L.lmp()->input->variable;
+  const double lx0 = var->compute_equal("lx");
+  L.cmds({"fix 3 all deform 1 x erate 0.05 remap x", "run 5000 post no", "unfix 3",
+          "run 5000 post no"});
+  return var->compute_equal("lx") / lx0 - 1;
+}
+
 // E of a bar periodic along x, free in y and z, m x m fcc cells in section (2m + 1 atomic
 // planes), stretched along x (bench/in.bar is the same scene as an input script); checks at its
 // start that the cells fill the section and the trace scales of its cells
@@ -439,31 +460,16 @@ double bar_youngs_modulus(int m, const std::string &pair_style)
   const auto file = material_file(E_TEST, 0.3);
   const double a = std::sqrt(2.0) * ELEMENT_D;
   Lammps L;
-  L.cmds({"units si",
-          "atom_style mca",
-          "atom_modify map array",
-          "boundary p f f",
-          "comm_modify vel yes",
-          "lattice fcc " + num(a),
+  L.cmds({"units si", "atom_style mca", "atom_modify map array", "boundary p f f",
+          "comm_modify vel yes", "lattice fcc " + num(a),
           "region box block 0 4 -2 " + std::to_string(m + 2) + " -2 " + std::to_string(m + 2),
           "create_box 1 box",
           "region bar block 0 4 0 " + std::to_string(m) + " 0 " + std::to_string(m),
-          "create_atoms 1 region bar",
-          "set type 1 diameter " + num(ELEMENT_D),
-          "neighbor 1e-5 bin",
-          pair_style,
-          "pair_coeff * * " + file + " m",
-          "timestep 2e-8",
-          "fix 1 all nve/sphere",
-          "fix 2 all damping/cundall 0.7 0.7",
-          "compute s all mca/atom sxx vol tscale",
-          "variable sv atom c_s[1]*c_s[2]",
-          "compute force all reduce sum v_sv",
-          "compute cells all reduce sum c_s[2]",
-          "compute scales all reduce min c_s[3]",
-          "compute interior all reduce max c_s[3]",
-          "thermo_style custom step c_force c_cells c_scales c_interior",
-          "thermo 1000",
+          "create_atoms 1 region bar", "set type 1 diameter " + num(ELEMENT_D), "neighbor 1e-5 bin",
+          pair_style, "pair_coeff * * " + file + " m", "fix 1 all nve/sphere"});
+  L.cmds(STRETCH_OUTPUT);
+  L.cmds({"compute interior all reduce max c_s[3]",
+          "thermo_style custom step c_force c_cells c_scales c_interior", "thermo 1000",
           "run 0 post no"});
   auto *var = L.lmp()->input->variable;
   const double lx0 = var->compute_equal("lx");
@@ -472,10 +478,8 @@ double bar_youngs_modulus(int m, const std::string &pair_style)
   // the trace scales: 1 inside, (1 - 2 nu)/(1 - 1.25 nu) at the edges (fabric 1/2, 3/4, 1)
   EXPECT_NEAR(var->compute_equal("c_scales"), 0.4 / 0.625, 1e-12) << m;
   EXPECT_NEAR(var->compute_equal("c_interior"), 1.0, 1e-12) << m;
-  L.cmds({"fix 3 all deform 1 x erate 0.05 remap x", "run 5000 post no", "unfix 3",
-          "run 5000 post no"});
-  const double lx = var->compute_equal("lx"), eps = lx / lx0 - 1;
-  return var->compute_equal("c_force") / lx / area / eps;
+  const double eps = stretch_along_x(L);
+  return var->compute_equal("c_force") / var->compute_equal("lx") / area / eps;
 }
 
 }    // namespace
@@ -605,38 +609,19 @@ TEST(ElasticSurfaces2d, StripInUniaxialTensionHasItsModulus)
     const double modulus = plane_stress ? E_TEST : E_TEST / (1 - nu * nu);
     for (int m : {2, 4}) {
       Lammps L;
-      L.cmds({"dimension 2",
-              "units si",
-              "atom_style mca",
-              "atom_modify map array",
-              "boundary p f p",
-              "comm_modify vel yes",
-              "lattice hex " + num(ELEMENT_D),
-              "region box block 0 8 -2 " + std::to_string(m + 2) + " -0.5 0.5",
-              "create_box 1 box",
+      L.cmds({"dimension 2", "units si", "atom_style mca", "atom_modify map array",
+              "boundary p f p", "comm_modify vel yes", "lattice hex " + num(ELEMENT_D),
+              "region box block 0 8 -2 " + std::to_string(m + 2) + " -0.5 0.5", "create_box 1 box",
               "region strip block 0 8 0 " + std::to_string(m) + " -0.5 0.5",
-              "create_atoms 1 region strip",
-              "set type 1 diameter " + num(ELEMENT_D),
+              "create_atoms 1 region strip", "set type 1 diameter " + num(ELEMENT_D),
               "neighbor 1e-5 bin",
               std::string("pair_style mca plane ") + (plane_stress ? "stress" : "strain"),
-              "pair_coeff * * " + file + " m",
-              "timestep 2e-8",
-              "fix 1 all nve/sphere disc",
-              "fix 2 all damping/cundall 0.7 0.7",
-              "compute s all mca/atom sxx vol tscale",
-              "variable sv atom c_s[1]*c_s[2]",
-              "compute force all reduce sum v_sv",
-              "compute cells all reduce sum c_s[2]",
-              "compute scales all reduce min c_s[3]",
-              "thermo_style custom step c_force c_cells c_scales",
-              "thermo 1000",
-              "run 0 post no"});
+              "pair_coeff * * " + file + " m", "fix 1 all nve/sphere disc"});
+      L.cmds(STRETCH_OUTPUT);
+      L.cmds({"thermo_style custom step c_force c_cells c_scales", "thermo 1000", "run 0 post no"});
       auto *var = L.lmp()->input->variable;
       EXPECT_NEAR(var->compute_equal("c_scales"), (1 - nu2) / (1 - 0.5 * nu2), 1e-12);
-      const double lx0 = var->compute_equal("lx");
-      L.cmds({"fix 3 all deform 1 x erate 0.05 remap x", "run 5000 post no", "unfix 3",
-              "run 5000 post no"});
-      const double eps = var->compute_equal("lx") / lx0 - 1;
+      const double eps = stretch_along_x(L);
       const double E_eff = var->compute_equal("c_force") / var->compute_equal("c_cells") / eps;
       if (rank() == 0)
         std::printf("strip %s, %d rows: sxx/(modulus eps) = %.4f\n",
