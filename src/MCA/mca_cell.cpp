@@ -79,7 +79,7 @@ ElementCell MCA::laguerre_cell(double Ri, const std::vector<CellPartner> &partne
     for (int k = 0; k < 3; k++) s[k] += d[k] / r;
   }
   const double slen = std::sqrt(dot3(s, s));
-  double u[3] = {0.0, 0.0, 0.0};    // outward normal of a surface element
+  double *u = result.normal;
   // a surface element is one whose partners leave its cell open (in 2d the prism's ends -5, -6
   // are not openings): in an irregular packing the bond directions of an interior element need
   // not cancel
@@ -89,6 +89,8 @@ ElementCell MCA::laguerre_cell(double Ri, const std::vector<CellPartner> &partne
   result.surface = slen > 1e-6 && std::any_of(ids.begin(), ids.end(), [&](int id) {
                      return is_box_wall(id, nwalls);
                    });
+  if (result.surface)
+    for (int k = 0; k < 3; k++) u[k] = -s[k] / slen;
   int open_side[3] = {0, 0, 0};
   const int nopen = dimension == 3 ? open_axis_sides(partners, open_side) : 0;
   if (result.surface && nopen >= 2) {
@@ -113,7 +115,6 @@ ElementCell MCA::laguerre_cell(double Ri, const std::vector<CellPartner> &partne
       }
     }
   } else if (result.surface) {
-    for (int k = 0; k < 3; k++) u[k] = -s[k] / slen;
     for (const CellPartner &p : partners) {
       // partners in the surface plane (du zero up to round-off) are not mirrored: their image
       // would take their face

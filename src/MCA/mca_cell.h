@@ -38,6 +38,7 @@ struct ElementCell {
   bool closed_at_radius = false;    // a side without any partner, closed at one radius
   double fabric_residual = 0.0;     // max |(1/V) sum q S n n - I| (interior cells only, else 0)
   double fabric[6] = {0, 0, 0, 0, 0, 0};    // (1/V) sum q S n n of the faces (Voigt), as scaled
+  double normal[3] = {0, 0, 0};    // a surface cell's outward normal: minus the mean bond direction
   std::vector<CellFace> faces;
 };
 

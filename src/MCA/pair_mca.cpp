@@ -1130,7 +1130,7 @@ void PairMCA::compute_cells()
     }
     cell_is_new[i] = 1;
     volume[i] = cell.volume;
-    avec->trace_scale[i] = cell_trace_scale(cell, type[i], neighbour_beyond(partners, others));
+    avec->trace_scale[i] = cell_trace_scale(cell, type[i], others);
     rmass[i] = type_rho[type[i]] * volume[i];
     face_begin[i] = (int) cell_faces.size();
     face_count[i] = (int) cell.faces.size();
@@ -1172,10 +1172,14 @@ void PairMCA::compute_cells()
 // planar_surface_trace_scale() of the in-plane fabric in 2d), where the body ends: no element
 // (bonded or not) beyond its open side, which is then free of traction. Inside a packing bonded
 // with a small tolerance an element may lack a half space of bonds as well, but its unbonded
-// neighbours still load it there: factor 1.
-double PairMCA::cell_trace_scale(const ElementCell &cell, int itype, bool neighbour_outside) const
+// neighbours still load it there: factor 1. others: unit vectors to the listed neighbours that
+// are no partners; beyond the open side if within 60 degrees of the cell's outward normal.
+double PairMCA::cell_trace_scale(const ElementCell &cell, int itype,
+                                 const std::vector<double> &others) const
 {
-  if (!cell.surface || neighbour_outside) return 1.0;
+  if (!cell.surface) return 1.0;
+  for (size_t o = 0; o < others.size(); o += 3)
+    if (dot3(&others[o], cell.normal) > 0.5) return 1.0;
   if (domain->dimension == 2) {
     const double *F = cell.fabric;
     const double nu = library.materials[type_material[itype]].nu();
@@ -1188,23 +1192,6 @@ double PairMCA::cell_trace_scale(const ElementCell &cell, int itype, bool neighb
   principal_stresses(cell.fabric, eigenvalues, direction);
   const double ascending[3] = {eigenvalues[2], eigenvalues[1], eigenvalues[0]};
   return surface_trace_scale(ascending, library.materials[type_material[itype]].nu());
-}
-
-// Whether one of the unit vectors others lies on the open side of an element with these partners
-// (within 60 degrees of its outward mean normal).
-bool PairMCA::neighbour_beyond(const std::vector<CellPartner> &partners,
-                               const std::vector<double> &others)
-{
-  double s[3] = {0.0, 0.0, 0.0};
-  for (const CellPartner &p : partners) {
-    const double r = std::sqrt(dot3(p.d, p.d));
-    for (int k = 0; k < 3; k++) s[k] -= p.d[k] / r;
-  }
-  const double slen = std::sqrt(dot3(s, s));
-  if (slen <= 0.0) return !others.empty();
-  for (size_t o = 0; o < others.size(); o += 3)
-    if (dot3(&others[o], s) > 0.5 * slen) return true;
-  return false;
 }
 
 /* ----------------------------------------------------------------------

@@ -227,9 +227,8 @@ class PairMCA : public Pair {
   void start_contacts();
   bool create_bonds();
   void compute_cells();
-  double cell_trace_scale(const MCA::ElementCell &cell, int itype, bool neighbour_outside) const;
-  static bool neighbour_beyond(const std::vector<MCA::CellPartner> &partners,
-                               const std::vector<double> &others);
+  double cell_trace_scale(const MCA::ElementCell &cell, int itype,
+                          const std::vector<double> &others) const;
   void sum_bond_events();
   void reverse_ghost_forces();
   void check_finite_forces();
