@@ -146,6 +146,18 @@ TEST(AtomVecMCA, RestartRoundTripIsBitExact)
   if (rank() == 0) std::remove(file.c_str());
 }
 
+TEST(AtomVecMCA, RestartOfAnEarlierFieldLayoutIsAnError)
+{
+  // unittest/data/before_trace_scale.restart: 8 bonded sc elements written by the plugin of
+  // commit 28cab66, whose elements had no mca_trace_scale; LAMMPS alone reads it shifted by one
+  // field without an error. error->one on the ranks that own atoms: checked serially
+  if (nranks() > 1) return;
+  Lammps L;
+  EXPECT_LAMMPS_ERROR(L, "read_restart " MCA_SOURCE_DIR "/unittest/data/before_trace_scale.restart",
+                      "Restart file holds 121 values for atom [0-9]+, which do not split into "
+                      "the 28 of atom_style mca");
+}
+
 TEST(AtomVecMCA, FieldsMigrateWithAtomsAndReachGhosts)
 {
   Lammps L;

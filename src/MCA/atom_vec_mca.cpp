@@ -60,6 +60,30 @@ AtomVecMCA::AtomVecMCA(LAMMPS *lmp) :
 }
 
 /* ----------------------------------------------------------------------
+   LAMMPS reads an atom's restart values in the order of the style's fields without checking
+   their number, so a file of a version with other fields would be read shifted, silently. The
+   atom's count must split into this version's fields plus the fixes' blocks, each of which
+   starts with its own length.
+------------------------------------------------------------------------- */
+
+int AtomVecMCA::unpack_restart(double *buf)
+{
+  int fields = 11;    // count, x, tag, type, mask, image, v
+  for (int nn = 0; nn < nrestart; nn++) fields += mrestart.cols[nn] ? mrestart.cols[nn] : 1;
+  const int total = static_cast<int>(buf[0]);
+  int m = fields;
+  while (m < total && buf[m] >= 1.0) m += static_cast<int>(buf[m]);
+  if (m != total)
+    error->one(FLERR,
+               "Restart file holds {} values for atom {}, which do not split into the {} of "
+               "atom_style mca and its fixes' data: it was written by a version of the MCA "
+               "package with other per-atom fields: continue it with that version, or write a "
+               "data file with it (write_data) and read that (doc/atom_style_mca.md)",
+               total, (tagint) ubuf(buf[4]).i, fields);
+  return AtomVec::unpack_restart(buf);
+}
+
+/* ----------------------------------------------------------------------
    LAMMPS 4Feb2025 has no hook for plugins to add per-atom fields, so the style appends its own
    entries to Atom::peratom and removes them again when it is destroyed (a later atom_style
    command or "clear"), so that no entry points at freed memory.

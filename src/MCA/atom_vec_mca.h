@@ -34,6 +34,7 @@ class AtomVecMCA : public AtomVec {
   void pack_data_pre(int) override;
   void pack_data_post(int) override;
   void write_data(FILE *, int, double **) override;
+  int unpack_restart(double *) override;
 
   // Per-atom MCA fields; their names (prefix "mca_") are registered in Atom::peratom so that
   // AtomVec's generic comm, exchange, restart and data code handles them.
