@@ -87,11 +87,25 @@ if [ -z "${ANALYSE_ONLY:-}" ]; then
       mv "examples/plate_hole/plate_a${a}_fem.dump" "$runs/plate_mca_a$a.dump"
       mv "examples/plate_hole/plate_a${a}_fem.txt" "$runs/plate_mca_a$a.txt"
     done
+    # the same plate on packings that follow the circular hole (gmsh, in.plate_hole_conforming)
+    for a in 3 6 12; do
+      [ -f "$runs/plate_conforming_a$a.time" ] && continue
+      lmp_run "plate_conforming_a$a" examples/plate_hole -in in.plate_hole_conforming -var a "$a" \
+        -var tag _fem
+      for ext in dump txt data; do
+        mv "examples/plate_hole/plate_c${a}_fem.$ext" "$runs/plate_conforming_a$a.$ext"
+      done
+    done
     # 4. notched bar: the example run in its own folder (its outputs stay there), then the FEM
     # of the body its elements make
     mkdir -p "$runs/notched_mca"
     cp examples/notched_bar/notched.mca "$runs/notched_mca/"
     lmp_run notched_mca "$runs/notched_mca" -in "$root/examples/notched_bar/in.notched_bar"
+    mkdir -p "$runs/notched_conforming_mca"
+    cp examples/notched_bar/notched.mca "$runs/notched_conforming_mca/"
+    lmp_run notched_conforming_mca "$runs/notched_conforming_mca" \
+      -in "$root/examples/notched_bar/in.notched_bar" -var packing conforming \
+      -var scripts "$root/scripts" -var geo "$root/examples/notched_bar/notched_conforming.geo"
     echo "[fem] notched bar" >&2
     $py "$fem/notched.py" all "$runs"
   fi

@@ -631,6 +631,56 @@ TEST(ElasticSurfaces2d, StripInUniaxialTensionHasItsModulus)
   }
 }
 
+TEST(ElasticSurfaces2d, ConformingPackingFillsItsBodyAndCarriesUniaxialStress)
+{
+  // unittest/data/conforming_plate.data: an 18 x 18 mm plate with a hole of radius 3 mm filled
+  // by scripts/conforming_packing.py (examples/plate_hole/plate_conforming.geo, -setnumber a 3e-3
+  // d 1e-3 X 9e-3 Yt 9e-3 Yb 9e-3). Its surface layer lies half a layer inside the outline, so the
+  // cells fill the body; under an affine uniaxial stress along x (free edges along x) the two
+  // regular layers along the straight edges, away from the corners, carry it, and the
+  // irregular interior on average
+  const double nu = 0.3, S = 1e7;
+  const auto file = material_file(E_TEST, nu);
+  Lammps L;
+  L.cmds({"dimension 2",
+          "units si",
+          "atom_style mca",
+          "atom_modify map array",
+          "boundary f f p",
+          "comm_modify vel yes",
+          "read_data " MCA_SOURCE_DIR "/unittest/data/conforming_plate.data",
+          "neighbor 6e-4 bin",
+          "pair_style mca plane stress thickness 1e-3 tolerance 0.45",
+          "pair_coeff * * " + file + " m",
+          "fix 1 all nve/sphere disc",
+          "timestep 1e-9",
+          "compute s all mca/atom sxx vol",
+          "compute vsum all reduce sum c_s[2]",
+          "region edges block -5.5e-3 5.5e-3 -7.5e-3 7.5e-3 INF INF side out units box",
+          "region band block -5.5e-3 5.5e-3 INF INF INF INF units box",
+          "region edgeband intersect 2 edges band",
+          "group edge region edgeband",
+          "region hole cylinder z 0 0 4.6e-3 INF INF side out units box",
+          "region core block -7.5e-3 7.5e-3 -7.5e-3 7.5e-3 INF INF units box",
+          "region inner intersect 2 core hole",
+          "group inner region inner",
+          "compute sedge edge reduce ave c_s[1]",
+          "compute sinner inner reduce ave c_s[1]",
+          "thermo_style custom step c_vsum c_sedge c_sinner",
+          "run 0 post no"});
+  auto equal = [&](const std::string &e) {
+    return L.lmp()->input->variable->compute_equal(e);
+  };
+  const double body = (18e-3 * 18e-3 - M_PI * 9e-6) * 1e-3;
+  EXPECT_NEAR(equal("c_vsum") / body, 1.0, 0.015);
+  L.cmds({"variable ux atom " + num(S / E_TEST) + "*x",
+          "variable uy atom " + num(-nu * S / E_TEST) + "*y",
+          "displace_atoms all move v_ux v_uy 0.0 units box", "run 0 post no"});
+  EXPECT_GE(equal("count(edge)"), 20.0);
+  EXPECT_NEAR(equal("c_sedge") / S, 1.0, 0.005);
+  EXPECT_NEAR(equal("c_sinner") / S, 1.0, 0.002);
+}
+
 TEST(PairMCABonds, UnlikeElementsConserveMomentumAndAngularMomentum)
 {
   // a free fcc block of two materials (G, K ten times apart) with diameters scattered by +-10%:

@@ -60,7 +60,7 @@ PairMCA::PairMCA(LAMMPS *lmp) :
     natoms_checked(-1), nmax(0), atom_work(nullptr), stress_sum(nullptr), stress_sums_wanted(false),
     face_round_first(0), commflag(COMM_DMEAN), bond_events(nullptr), fix_store_local(nullptr),
     store_local_created(false), store_local_every(0), return_scale(nullptr), return_mean(nullptr),
-    return_alpha(nullptr), yield_violation(nullptr)
+    return_alpha(nullptr), yield_violation(nullptr), logged_ghost_cutoff(0.0)
 {
   if (lmp->citeme) lmp->citeme->add(cite_mca);
   single_enable = 0;
@@ -503,10 +503,13 @@ bool PairMCA::set_ghost_cutoff()
   const double needed = longest + neighbor->skin;
   if (longest <= pair_cut || needed <= comm->cutghostuser) return false;
   comm->cutghostuser = needed;
-  // a bond stretched by a few percent is no news
-  if (longest > 1.05 * pair_cut && comm->me == 0)
-    utils::logmesg(lmp, "pair mca: communication cutoff {:.6g} (longest pair {:.6g} plus skin)\n",
-                   needed, longest);
+  // a bond stretched by a few percent is no news, nor is a cutoff that creeps up run by run
+  if (longest > 1.05 * pair_cut && needed > 1.05 * logged_ghost_cutoff) {
+    if (comm->me == 0)
+      utils::logmesg(lmp, "pair mca: communication cutoff {:.6g} (longest pair {:.6g} plus skin)\n",
+                     needed, longest);
+    logged_ghost_cutoff = needed;
+  }
   return true;
 }
 

@@ -169,6 +169,7 @@ class PairMCA : public Pair {
   void check_sizes();
   void check_timestep();
   bool set_ghost_cutoff();
+  double logged_ghost_cutoff;    // the last communication cutoff the log reported
 
   // The one pair iterator of the passes: visit(i, j, h) for every record h (mca_pair.h) of the
   // owned elements i in [first, last) with its partner j (owned or ghost), in record order.

@@ -2,14 +2,18 @@
 """FEM reference of the notched bar (examples/notched_bar/in.notched_bar): 2d plane strain,
 elastic-plastic (von Mises, linear hardening), CalculiX (ccx) on a gmsh mesh.
 
-The body is the union of the hexagonal cells of the bar's free elements, i.e. those neither in
-the frozen left grip nor in the right grip that the load moves: its notches are the staircase
-the lattice cuts, not the nominal semicircles. The grips are rigid in MCA, and every element is
-displaced by U x / L at each load step (displace_atoms): the body's edges shared with a grip's
-cells get ux = U x / L, uy = 0. U grows to 0.12 mm in 30 equal increments (as in.notched_bar);
-the load is the x reaction on the left edges per unit thickness.
-  notched.py all RUNS   meshes (gmsh), runs ccx, writes RUNS/notched_h*/load.txt; the element
-                        positions come from RUNS/notched_mca/bar_01.dump (its first load step)
+Two bodies. The lattice bar: the union of the hexagonal cells of the bar's free elements, i.e.
+those neither in the frozen left grip nor in the right grip that the load moves: its notches
+are the staircase the lattice cuts, not the nominal semicircles. The conforming bar
+(in.notched_bar -var packing conforming, notched_conforming.geo): the lattice bar's outline with
+round notches of radius 3 d centred on its edges, between the faces of its grips (half a layer
+before the lines of the first free columns). The grips are rigid in MCA, and every element is
+displaced by U x / L at each load step (displace_atoms): the body's edges shared with a grip
+get ux = U x / L, uy = 0. U grows to 0.12 mm in 30 equal increments (as in.notched_bar); the
+load is the x reaction on the left edges per unit thickness.
+  notched.py all RUNS   meshes (gmsh), runs ccx, writes RUNS/notched_h*/load.txt (lattice bar;
+                        its element positions come from RUNS/notched_mca/bar_01.dump, its first
+                        load step) and RUNS/notched_conforming_h*/load.txt
 Lengths in m."""
 import math
 import os
@@ -79,8 +83,26 @@ def body(dump):
     return loop, kinds, L, len(xs), int((kind == 0).sum())
 
 
-def write_geo(path, loop, kinds, h):
-    pts = [key_point(k) for k in loop]
+def conforming_body():
+    """The conforming bar's free part, counter-clockwise points with each edge's kind (as
+    body()), and L (the largest x of the element centres): the notches as polygons of 2 degree
+    chords (their sag, 5e-4 d, is far below the meshes' size)."""
+    h = S3 / 4 * D
+    x0, x1, y0, y1 = -0.5 * D, 60.5 * D, -h, 19 * S3 / 2 * D + h
+    left, right = x0 + S3 * D, x1 - S3 * D
+    R, xn = 3 * D, 30 * D
+    arc = [math.radians(180 - 2 * k) for k in range(91)]
+    pts = [(left, y0)] + [(xn + R * math.cos(t), y0 + R * math.sin(t)) for t in arc]
+    pts += [(right, y0), (right, y1)]
+    pts += [(xn + R * math.cos(t), y1 - R * math.sin(t)) for t in reversed(arc)]
+    pts += [(left, y1)]
+    kinds = [0] * len(pts)
+    kinds[92] = 2                 # (right, y0) -> (right, y1)
+    kinds[-1] = 1                 # (left, y1) -> (left, y0)
+    return pts, kinds, x1 - h
+
+
+def write_geo(path, pts, kinds, h):
     n = len(pts)
     with open(path, "w") as f:
         for i, (x, y) in enumerate(pts):
@@ -163,14 +185,14 @@ def read_load(dat):
     return out
 
 
-def run_all(runs):
-    loop, kinds, L, natoms, nfree = body(os.path.join(runs, "notched_mca", "bar_01.dump"))
+def solve(runs, name, pts, kinds, L, info):
+    """Meshes of the body at MESH_SIZES, each solved by ccx into RUNS/NAME_hH/load.txt."""
     for h in MESH_SIZES:
-        d = os.path.join(runs, f"notched_h{h:g}")
+        d = os.path.join(runs, f"{name}_h{h:g}")
         if os.path.exists(os.path.join(d, "load.txt")):
             continue
         os.makedirs(d, exist_ok=True)
-        write_geo(os.path.join(d, "bar.geo"), loop, kinds, h)
+        write_geo(os.path.join(d, "bar.geo"), pts, kinds, h)
         subprocess.run(["gmsh", "-2", "bar.geo", "-o", "bar.msh"], cwd=d, check=True,
                        stdout=subprocess.DEVNULL)
         nodes, elems, curve_nodes = read_msh(os.path.join(d, "bar.msh"))
@@ -182,13 +204,20 @@ def run_all(runs):
         if len(load) != STEPS:
             raise SystemExit(f"notched.py: ccx gave {len(load)} of {STEPS} increments in {d}")
         with open(os.path.join(d, "load.txt"), "w") as f:
-            f.write(f"# elements {len(elems)} nodes {len(nodes)} DOF {2 * len(nodes)} "
-                    f"(MCA: {natoms} elements, {nfree} free)\n")
+            f.write(f"# elements {len(elems)} nodes {len(nodes)} DOF {2 * len(nodes)} ({info})\n")
             for u, p in load:
                 f.write(f"{u!r} {p!r}\n")
         for junk in ("bar.frd", "bar.msh", "spooles.out", "bar.12d"):
             if os.path.exists(os.path.join(d, junk)):
                 os.remove(os.path.join(d, junk))
+
+
+def run_all(runs):
+    loop, kinds, L, natoms, nfree = body(os.path.join(runs, "notched_mca", "bar_01.dump"))
+    solve(runs, "notched", [key_point(k) for k in loop], kinds, L,
+          f"MCA: {natoms} elements, {nfree} free")
+    pts, kinds, L = conforming_body()
+    solve(runs, "notched_conforming", pts, kinds, L, "the conforming bar")
 
 
 if __name__ == "__main__":

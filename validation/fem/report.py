@@ -157,7 +157,7 @@ def plate_fem_meshes(path):
     return out
 
 
-cost_cantilever, cost_plate = {}, {}
+cost_cantilever, cost_plate, cost_conforming = {}, {}, {}
 mca = mca_runs() if glob.glob(f"{runs}/mca_m*.log") else {}
 if mca:
     E = float(open(f"{runs}/mca_E.txt").read())
@@ -206,6 +206,14 @@ above, which bench/in.bar uses for its stress.
 pl = os.path.join(runs, "plate.md")
 if os.path.exists(pl):
     L.append(open(pl).read())
+if os.path.exists(f"{runs}/plate_kt.txt"):
+    # the reference of examples/plate_hole/plot.py for the conforming packings, kept in the repository
+    with open(os.path.join(os.path.dirname(os.path.abspath(__file__)), "plate_reference.txt"), "w") as f:
+        f.write("# a (hole radius in d), Kt of the plate with the nominal hole (CPS8R, Richardson), nu = 0.3;\n"
+                "# written by scripts/validate-fem.sh (validation/fem/report.py)\n")
+        for line in open(f"{runs}/plate_kt.txt"):
+            if line.split():
+                f.write(" ".join(line.split()[:2]) + "\n")
 if os.path.exists(f"{runs}/plate_kt.txt") and glob.glob(f"{runs}/plate_mca_a*.dump"):
     sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "../../examples/plate_hole"))
     from plot import analyse      # examples/plate_hole/plot.py: Kt as the example defines it
@@ -233,28 +241,79 @@ if os.path.exists(f"{runs}/plate_kt.txt") and glob.glob(f"{runs}/plate_mca_a*.du
                  f"{100 * (r['kt_ref'] / kf - 1):+.1f}% | "
                  f"{100 * (r['kt_ref'] / analyse_heywood(2 * a * r['d'] / r['width']) - 1):+.2f}% |")
     L.append("")
+    conforming = [a for a in sorted(kt_fem) if os.path.exists(f"{runs}/plate_conforming_a{a}.dump")]
+    if conforming:
+        L.append("### MCA on packings that follow the hole, against FEM\n")
+        L.append("MCA: `cd examples/plate_hole && mpirun -np 2 ../../build/lmp -in "
+                 "in.plate_hole_conforming -var a A -var tag _fem`: the same body with the nominal "
+                 "circular hole, filled by `scripts/conforming_packing.py` (gmsh's frontal-Delaunay "
+                 "triangles of side d: the surface layer on the body's outline inset by sqrt3/4 d, "
+                 "a regular second layer under it, the nodes further in relaxed; "
+                 "doc/howto_packing.md). Kt as plot.py defines "
+                 "it for these packings: the hole-edge value of a least-squares fit c0 + c1 t + c2 t^2 "
+                 "+ c3 (x/d)^2 (t = (r - a)/d) to sxx / S of the elements within 1.6 d of the axis and "
+                 "3.6 d of the hole. FEM: the Richardson value of the same body above.\n")
+        L.append("| a | elements | CPU (s) | MCA Kt | FEM Kt | MCA / FEM - 1 | first element: r / a | its sxx / S | "
+                 "Kirsch at r, scaled to the FEM's Kt |")
+        L.append("|---|---|---|---|---|---|---|---|---|")
+        for a in conforming:
+            r = analyse(f"{runs}/plate_conforming_a{a}.dump")
+            kf = kt_fem[a]
+            cpu = cpu_of(f"{runs}/plate_conforming_a{a}.time")
+            cost_conforming[a] = (cpu, r["kt"] / kf - 1, r["elements"])
+            L.append(f"| {a} | {r['elements']} | {cpu:.1f} | {r['kt']:.4f} | {kf:.4f} | "
+                     f"{100 * (r['kt'] / kf - 1):+.1f}% | {r['first_y'] / r['a_eff']:.3f} | "
+                     f"{r['first']:.4f} | {r['first_ref']:.4f} |")
+        L.append("")
 
 
-def notched_fem():
-    """Per mesh of notched.py (coarsest first): largest element size h (d), info line, CPU,
-    and the load curve [(U, load)]."""
+def notched_fem(name):
+    """Per mesh of notched.py's body NAME (coarsest first): largest element size h (d), info
+    line, CPU, and the load curve [(U, load)]."""
     out = []
-    for d in glob.glob(f"{runs}/notched_h*"):
+    for d in glob.glob(f"{runs}/{name}_h*"):
         if not os.path.exists(f"{d}/load.txt"):
             continue
         info = open(f"{d}/load.txt").readline().split()
         curve = np.loadtxt(f"{d}/load.txt", comments="#")
         out.append(dict(h=float(d.rsplit("_h", 1)[1]), el=int(info[2]), nodes=int(info[4]),
-                        dof=int(info[6]), mca_el=int(info[8]), cpu=cpu_of(f"{d}/time.txt"),
-                        u=curve[:, 0], p=curve[:, 1]))
+                        dof=int(info[6]), mca_el=int(info[8]) if info[8].isdigit() else None,
+                        cpu=cpu_of(f"{d}/time.txt"), u=curve[:, 0], p=curve[:, 1]))
     return sorted(out, key=lambda r: -r["h"])
 
 
-cost_notched = None
-nf = notched_fem()
+def notched_against_fem(nf, mca_load, mca_text):
+    """The mesh table of a notched-bar body and MCA's load curve against its finest mesh;
+    returns the errors along the curve and the index of the largest."""
+    ref = nf[-1]
+    L.append("| h (d) | elements | nodes | DOF | CPU (s) | elastic slope (N/m per m) | load at U = 0.12 mm (N/m) | slope against finest | final load against finest |")
+    L.append("|---|---|---|---|---|---|---|---|---|")
+    for r in nf:
+        k, kref = r["p"][0] / r["u"][0], ref["p"][0] / ref["u"][0]
+        L.append(f"| {r['h']:g} | {r['el']} | {r['nodes']} | {r['dof']} | {r['cpu']:.1f} | {k:.5e} | "
+                 f"{r['p'][-1]:.5e} | {100 * (k / kref - 1):+.3f}% | {100 * (r['p'][-1] / ref['p'][-1] - 1):+.3f}% |")
+    L.append("")
+    m = np.loadtxt(mca_load, comments="#")
+    if len(m) != len(ref["u"]) or np.max(np.abs(m[:, 0] - ref["u"])) > 1e-12:
+        raise SystemExit(f"report.py: the MCA and FEM load steps of {mca_load} differ")
+    err = m[:, 1] / ref["p"] - 1
+    worst = int(np.argmax(np.abs(err)))
+    L.append(mca_text + " FEM: the finest mesh above.\n")
+    L.append("| U (mm) | MCA load (N/m) | FEM load (N/m) | MCA / FEM - 1 |")
+    L.append("|---|---|---|---|")
+    for i in (0, 1, 2, 4, 9, 14, 19, 24, 29):
+        L.append(f"| {1e3 * m[i, 0]:.3f} | {m[i, 1]:.5e} | {ref['p'][i]:.5e} | {100 * err[i]:+.2f}% |")
+    L.append("")
+    L.append(f"Elastic slope (the first step): MCA {100 * err[0]:+.2f}% against the FEM; along the "
+             f"whole curve the largest difference is {100 * err[worst]:+.2f}% (at U = "
+             f"{1e3 * m[worst, 0]:.3f} mm).\n")
+    return err, worst
+
+
+cost_notched = cost_notched_conforming = None
+nf = notched_fem("notched")
 mca_load = f"{runs}/notched_mca/load.txt"
 if len(nf) >= 3 and os.path.exists(mca_load):
-    ref = nf[-1]
     L.append("## 4. Notched bar (examples/notched_bar), 2d plane strain, elastic-plastic\n")
     L.append("Body: the union of the hexagonal cells of the bar's free elements (`validation/fem/notched.py`; "
              "the element positions from the MCA run's first load step): 60 d long between the grips, "
@@ -267,31 +326,28 @@ if len(nf) >= 3 and os.path.exists(mca_load):
              "recombined into quadrilaterals, second order: CPE8R, CPE6 where a triangle is left), "
              "refined by halving the largest element size h. Load: the x reaction on the left grip "
              "per unit thickness.\n")
-    L.append("| h (d) | elements | nodes | DOF | CPU (s) | elastic slope (N/m per m) | load at U = 0.12 mm (N/m) | slope against finest | final load against finest |")
-    L.append("|---|---|---|---|---|---|---|---|---|")
-    for r in nf:
-        k, kref = r["p"][0] / r["u"][0], ref["p"][0] / ref["u"][0]
-        L.append(f"| {r['h']:g} | {r['el']} | {r['nodes']} | {r['dof']} | {r['cpu']:.1f} | {k:.5e} | "
-                 f"{r['p'][-1]:.5e} | {100 * (k / kref - 1):+.3f}% | {100 * (r['p'][-1] / ref['p'][-1] - 1):+.3f}% |")
-    L.append("")
-    m = np.loadtxt(mca_load, comments="#")
-    if len(m) != len(ref["u"]) or np.max(np.abs(m[:, 0] - ref["u"])) > 1e-12:
-        raise SystemExit("report.py: the MCA and FEM load steps of the notched bar differ")
-    err = m[:, 1] / ref["p"] - 1
-    worst = int(np.argmax(np.abs(err)))
-    L.append("### MCA against FEM\n")
-    L.append("MCA: `examples/notched_bar/in.notched_bar` (run in validation/fem/runs/notched_mca; "
-             "load: the force on the frozen left grip, `f_hold[1]`, after each load step's "
-             "relaxation). FEM: the finest mesh above.\n")
-    L.append("| U (mm) | MCA load (N/m) | FEM load (N/m) | MCA / FEM - 1 |")
-    L.append("|---|---|---|---|")
-    for i in (0, 1, 2, 4, 9, 14, 19, 24, 29):
-        L.append(f"| {1e3 * m[i, 0]:.3f} | {m[i, 1]:.5e} | {ref['p'][i]:.5e} | {100 * err[i]:+.2f}% |")
-    L.append("")
-    L.append(f"Elastic slope (the first step): MCA {100 * err[0]:+.2f}% against the FEM; along the "
-             f"whole curve the largest difference is {100 * err[worst]:+.2f}% (at U = "
-             f"{1e3 * m[worst, 0]:.3f} mm).\n")
-    cost_notched = (cpu_of(f"{runs}/notched_mca.time"), float(err[worst]), nf, ref)
+    err, worst = notched_against_fem(
+        nf, mca_load, "### MCA against FEM\n\nMCA: `examples/notched_bar/in.notched_bar` (run in "
+        "validation/fem/runs/notched_mca; load: the force on the frozen left grip, `f_hold[1]`, after "
+        "each load step's relaxation).")
+    cost_notched = (cpu_of(f"{runs}/notched_mca.time"), float(err[worst]), nf, nf[-1])
+    ncf = notched_fem("notched_conforming")
+    conforming_load = f"{runs}/notched_conforming_mca/load_conforming.txt"
+    if len(ncf) >= 3 and os.path.exists(conforming_load):
+        L.append("### The bar with round notches, on a packing that follows them\n")
+        L.append("Body: the lattice bar's outline (x from -d/2 to 60.5 d, y from -sqrt3/4 d to "
+                 "19 sqrt3/2 d + sqrt3/4 d) with two semicircular notches of radius 3 d centred on its "
+                 "edges at x = 30 d, between the faces of its grips (`notched.py`'s conforming_body: "
+                 "x from sqrt3 d - d/2 to 60.5 d - sqrt3 d, half a layer before the first free "
+                 "columns); the rest as above.\n")
+        err_c, worst_c = notched_against_fem(
+            ncf, conforming_load, "MCA: `examples/notched_bar/in.notched_bar -var packing conforming` "
+            "(run in validation/fem/runs/notched_conforming_mca): the body filled by "
+            "`scripts/conforming_packing.py` from `notched_conforming.geo`, the grips the two element "
+            "columns at each end.")
+        dumps = sorted(glob.glob(f"{runs}/notched_conforming_mca/barc_*.dump"))
+        cost_notched_conforming = (cpu_of(f"{runs}/notched_conforming_mca.time"),
+                                   float(err_c[worst_c]), int(open(dumps[0]).readlines()[3]))
 if cost_cantilever or cost_plate:
     import matplotlib
     matplotlib.use("Agg")
@@ -304,7 +360,8 @@ if cost_cantilever or cost_plate:
              "own body (MCA's resolution is its body: a thicker beam, a larger hole in elements). "
              "CalculiX's coarse meshes are what a user would pick instead. For the plate, MCA's error "
              "also holds the staircase hole the lattice cuts, which the FEM of the circular hole does "
-             "not have (section 3). For the notched bar, the largest load error along the curve, MCA at "
+             "not have (section 3), except on the conforming packings, whose hole is round. For "
+             "the notched bar, the largest load error along the curve, MCA at "
              "the one resolution of the example. The DEM styles' "
              "cantilevers, with their CPU times, are in doc/validation.md (section 3, against "
              "Timoshenko).\n")
@@ -344,10 +401,21 @@ if cost_cantilever or cost_plate:
             b = min(below) if below else None
             L.append(f"| plate with a hole, a = {a} d (Kt) | {n} | {cpu:.1f} | {100 * err:+.1f}% | "
                      + (f"N = {b[1]} | {b[0]:.2f} | {100 * (b[2] / kref - 1):+.2f}% |" if b else "none | | |"))
+    for a in sorted(cost_conforming):
+        cpu, err, n = cost_conforming[a]
+        below = [(c, N, k) for N, c, k in meshes.get(a, []) if abs(k / kt_fem[a] - 1) < abs(err)]
+        b = min(below) if below else None
+        L.append(f"| plate with a hole, a = {a} d, conforming packing (Kt) | {n} | {cpu:.1f} | "
+                 f"{100 * err:+.1f}% | "
+                 + (f"N = {b[1]} | {b[0]:.2f} | {100 * (b[2] / kt_fem[a] - 1):+.2f}% |" if b else "none | | |"))
     pa = sorted(cost_plate)
     if pa:
         ax.loglog([cost_plate[a][0] for a in pa], [100 * abs(cost_plate[a][1]) for a in pa], "ks-",
                   ms=7, label="MCA, a = " + ", ".join(f"{a} d" for a in pa))
+    pc = sorted(cost_conforming)
+    if pc:
+        ax.loglog([cost_conforming[a][0] for a in pc], [100 * abs(cost_conforming[a][1]) for a in pc],
+                  "k^--", ms=7, label="MCA, conforming packing, a = " + ", ".join(f"{a} d" for a in pc))
     ax.set_title("plate with a hole: Kt")
     ax.set_xlabel("CPU time (s)")
     ax.legend(fontsize=8)
@@ -361,6 +429,9 @@ if cost_cantilever or cost_plate:
                   label="CalculiX CPE8R, against its finest mesh")
         ax.loglog([cpu], [100 * abs(err)], "ks", ms=7,
                   label=f"MCA, the example ({ref['mca_el']} elements)")
+        if cost_notched_conforming:
+            ax.loglog([cost_notched_conforming[0]], [100 * abs(cost_notched_conforming[1])], "k^",
+                      ms=7, label="MCA, round notches on a conforming packing (its own FEM)")
         ax.set_title("notched bar: largest load error along the curve")
         ax.set_xlabel("CPU time (s)")
         ax.legend(fontsize=8)
@@ -370,6 +441,10 @@ if cost_cantilever or cost_plate:
         L.append(f"| notched bar (load along the curve) | {ref['mca_el']} | {cpu:.1f} | "
                  f"{100 * err:+.2f}% | " + (f"h = {b[1]['h']:g} d ({b[1]['el']} elements) | {b[0]:.2f} | "
                                               f"{100 * b[2]:.3f}% |" if b else "none | | |"))
+        if cost_notched_conforming:
+            L.append(f"| notched bar, round notches, conforming packing (load along the curve) | "
+                     f"{cost_notched_conforming[2]} | {cost_notched_conforming[0]:.1f} | "
+                     f"{100 * cost_notched_conforming[1]:+.2f}% | | | |")
     fig.tight_layout()
     fig.savefig(os.path.join(os.path.dirname(os.path.abspath(out)), "validation_fem_cost.png"), dpi=90)
     L.append("")
@@ -386,7 +461,7 @@ def times(pattern):
 
 fc, fw = times(f"{runs}/*_n*/time.txt")
 pc, pw = times(f"{runs}/plate_a*_N*/time.txt")
-nc, nw = times(f"{runs}/notched_h*/time.txt")
+nc, nw = times(f"{runs}/notched*_h*/time.txt")
 mc, mw = times(f"{runs}/*.time")
 L.append("## Runtime\n")
 L.append(f"`bash scripts/validate-fem.sh` on this machine (2 cores, shared with other jobs), the sums over "
@@ -398,8 +473,8 @@ L.append("""## Not done yet
 
 - The plate with the staircase hole the lattice cuts (the union of the remaining elements'
   hexagonal cells): the FEM here has the nominal circular hole only.
-- The notched bar at other resolutions (each its own staircase body), and with its nominal
-  R = 3 d notches on a packing that follows them.
+- The notched bar at other resolutions (each its own staircase body, or its own conforming
+  packing).
 - The cantilever's finest mesh (n = 16) for m = 1, 2 and 4 (`NMAX=16`; each costs what m = 3's
   n = 16 above does, and several GB of memory): their references are extrapolated from n = 2, 4, 8.
 """)
