@@ -19,7 +19,7 @@ fem=$root/validation/fem
 export OMP_NUM_THREADS=1
 
 need=()
-for p in calculix-ccx gmsh; do
+for p in calculix-ccx gmsh python3-scipy; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || need+=("$p")
 done
 if [ ${#need[@]} -gt 0 ]; then

@@ -77,7 +77,7 @@ def mesh(a, N, stretch=1.0, q=2.0):
     return np.array(xy), elems, (R, X, Yt, Yb)
 
 
-def write(a, N, path, stretch=1.0):
+def write(a, N, path, stretch=1.0, field=False):
     xy, elems, (R, X, Yt, Yb) = mesh(a, N, stretch)
     L = ["*HEADING", f"plate with a hole a={a} N={N}", "*NODE"]
     L += [f"{i + 1}, {p[0]:.12g}, {p[1]:.12g}" for i, p in enumerate(xy)]
@@ -105,6 +105,8 @@ def write(a, N, path, stretch=1.0):
                     f[v] = f.get(v, 0.0) + w * le
     L.append("*CLOAD")   # ccx reads at most 20 characters per field
     L += [f"{v}, 1, {w:.12e}" for v, w in sorted(f.items())]
+    if field:    # the stress at every integration point, for averages over MCA cells
+        L += ["*EL PRINT, ELSET=EALL", "S, COORD, EVOL"]
     L += ["*NODE FILE", "S", "*END STEP"]
     with open(f"{path}/plate.inp", "w") as fh:
         fh.write("\n".join(L) + "\n")
@@ -123,6 +125,26 @@ def frd_stress(path, node):
             elif inside and line.startswith(" -1") and int(line[3:13]) == node:
                 return float(line[13:25])
     raise RuntimeError(f"node {node} not in {path}")
+
+
+def ip_field(dat):
+    """Integration points of the *EL PRINT of plate.dat: x, y, sxx and the volume each stands
+    for (ccx expands CPS8R into 20-node bricks of 8 points: an eighth of the element's)."""
+    blocks, name = {}, None
+    for line in open(dat):
+        words = line.split()
+        if not words:
+            continue
+        if words[0] in ("stresses", "global", "volume"):
+            name = words[0]
+            blocks[name] = []
+        elif name:
+            blocks[name].append([float(w) for w in words])
+    stress, coord = np.array(blocks["stresses"]), np.array(blocks["global"])
+    volume = {int(r[0]): r[1] for r in blocks["volume"]}
+    per_element = np.bincount(stress[:, 0].astype(int))
+    weight = np.array([volume[int(e)] / per_element[int(e)] for e in stress[:, 0]])
+    return coord[:, 2], coord[:, 3], stress[:, 2], weight
 
 
 def heywood(d_over_w):
@@ -158,7 +180,7 @@ def run_all(runs):
         for N in (4, 8, 16, 32):
             d = f"{runs}/plate_{tag}_N{N}"
             os.makedirs(d, exist_ok=True)
-            ne, nn, top = write(a, N, d, st)
+            ne, nn, top = write(a, N, d, st, field=(N == 32 and st == 1.0))
             print(f"[fem] plate {tag} N={N}", file=sys.stderr)
             subprocess.run(["/usr/bin/time", "-o", "time.txt", "-f", "%U %S %e", "ccx", "-i", "plate"],
                            cwd=d, stdout=open(f"{d}/ccx.log", "w"), stderr=subprocess.STDOUT, check=True)

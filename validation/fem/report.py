@@ -203,6 +203,39 @@ in uniaxial stress, exactly, so the axial stress over the strain is E (2e11 Pa f
 whatever the section. The bar's section (m + 1/2) a square is the same union of closed cells as
 above, which bench/in.bar uses for its stress.
 """)
+def first_ring_against_cell_averages(radii):
+    """The elements of the first ring near the top of the hole against the FEM's average of sxx
+    over each one's cell (the integration points nearer its centre than any other's: its
+    Voronoi cell in the body, close to the Laguerre cell MCA uses)."""
+    from scipy.spatial import cKDTree
+    sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+    from plate import ip_field
+    L.append("The first ring of elements (centres at r = a + sqrt3/4 d) within 20 degrees of the "
+             "top of the hole, against the FEM (finest mesh, N = 32) averaged over each element's "
+             "cell: its integration points nearer the element's centre than any other's (the "
+             "Voronoi cell of the centres, within the body; the half model covers x >= 0, so the "
+             "elements at x >= 0, the one on the axis with its half cell).\n")
+    L.append("| a | elements in the ring segment | MCA sxx / S, mean | FEM cell average, mean | "
+             "largest element error | mean error |")
+    L.append("|---|---|---|---|---|---|")
+    for a in radii:
+        dat = f"{runs}/plate_a{a}_N32/plate.dat"
+        if not os.path.exists(dat):
+            continue
+        r = analyse(f"{runs}/plate_conforming_a{a}.dump")
+        x, y = r["x"] / r["d"], r["y"] / r["d"]
+        xf, yf, sf, wf = ip_field(dat)
+        owner = cKDTree(np.c_[x, y]).query(np.c_[xf, yf])[1]
+        weight = np.bincount(owner, weights=wf, minlength=len(x))
+        average = np.bincount(owner, weights=sf * wf, minlength=len(x)) / np.maximum(weight, 1e-300)
+        ring = (np.hypot(x, y) < a + 0.6) & (y > 0) & (x > -0.1) & (np.arctan2(x, y) < np.radians(20))
+        err = r["sxx"][ring] / average[ring] - 1
+        worst = err[np.argmax(np.abs(err))]
+        L.append(f"| {a} | {ring.sum()} | {r['sxx'][ring].mean():.4f} | {average[ring].mean():.4f} | "
+                 f"{100 * worst:+.1f}% | {100 * err.mean():+.1f}% |")
+    L.append("")
+
+
 pl = os.path.join(runs, "plate.md")
 if os.path.exists(pl):
     L.append(open(pl).read())
@@ -265,6 +298,7 @@ if os.path.exists(f"{runs}/plate_kt.txt") and glob.glob(f"{runs}/plate_mca_a*.du
                      f"{100 * (r['kt'] / kf - 1):+.1f}% | {r['first_y'] / r['a_eff']:.3f} | "
                      f"{r['first']:.4f} | {r['first_ref']:.4f} |")
         L.append("")
+        first_ring_against_cell_averages(conforming)
 
 
 def notched_fem(name):
