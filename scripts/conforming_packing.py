@@ -114,15 +114,20 @@ def second_layer(p, triangles, keep, size):
     return apex
 
 
-def relax(points, nfixed, inside, size):
+def relax(points, nfixed, boundary, inside, size):
     """Repulsive springs along the Delaunay edges move the points after the first nfixed; a move
-    that would leave the body (inside(points) false) is not made."""
-    from scipy.spatial import Delaunay
+    that would leave the body (inside(points) false) is not made. Only points near the boundary
+    points can leave it within the 5 steps between triangulations (a step moves a point by a
+    small part of SIZE), so only those are tested."""
+    from scipy.spatial import Delaunay, cKDTree
     rest = 1.2 * size
     free = np.arange(len(points)) >= nfixed
+    boundary_tree = cKDTree(boundary)
+    ok = free.copy()
     for step in range(RELAX_STEPS):
         if step % 5 == 0:
             edges = mesh_edges(Delaunay(points).simplices)
+            near = free & (boundary_tree.query(points)[0] < 3.0 * size)
         dv = points[edges[:, 0]] - points[edges[:, 1]]
         length = np.linalg.norm(dv, axis=1)
         push = (np.maximum(rest - length, 0.0) / length)[:, None] * dv
@@ -130,7 +135,8 @@ def relax(points, nfixed, inside, size):
         np.add.at(force, edges[:, 0], push)
         np.add.at(force, edges[:, 1], -push)
         moved = points + 0.2 * force
-        ok = free & inside(moved)
+        ok[:] = free
+        ok[near] = inside(moved[near])
         points[ok] = moved[ok]
     return points
 
@@ -155,7 +161,7 @@ def regular_surface_layers(xyz, triangles, curve_nodes, size):
     rest = np.setdiff1d(np.unique(triangles), np.concatenate([boundary, inner_curves]))
     rest = rest[cKDTree(p[boundary]).query(p[rest])[0] > 1.3 * size]
     fixed = np.concatenate([p[boundary], p[inner_curves], apex])
-    points = relax(np.concatenate([fixed, p[rest]]), len(fixed), inside, size)
+    points = relax(np.concatenate([fixed, p[rest]]), len(fixed), p[boundary], inside, size)
     simplices = Delaunay(points).simplices
     centroids = points[simplices].mean(axis=1)
     return np.c_[points, np.zeros(len(points))], simplices[inside(centroids)]
