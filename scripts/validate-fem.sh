@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # FEM references of the validation bodies (CalculiX), and MCA's results against them; writes
 # doc/validation_fem.md (validation/fem/report.py). Runs and FEM decks in validation/fem/runs/.
-#   bash scripts/validate-fem.sh              (about 25 minutes on 2 shared cores)
+#   bash scripts/validate-fem.sh              (about 40 minutes on 2 shared cores)
 #   SKIP_MCA=1 bash scripts/validate-fem.sh   (FEM only: no LAMMPS build or MCA runs; the
 #                                              notched bar's FEM body needs its MCA run)
 #   NMAX=16 bash scripts/validate-fem.sh      (finest cantilever mesh for every m; default 16 for
@@ -87,8 +87,9 @@ if [ -z "${ANALYSE_ONLY:-}" ]; then
       mv "examples/plate_hole/plate_a${a}_fem.dump" "$runs/plate_mca_a$a.dump"
       mv "examples/plate_hole/plate_a${a}_fem.txt" "$runs/plate_mca_a$a.txt"
     done
-    # the same plate on packings that follow the circular hole (gmsh, in.plate_hole_conforming)
-    for a in 3 6 12; do
+    # the same plate on packings that follow the circular hole (gmsh, in.plate_hole_conforming;
+    # a = 24: 169 000 elements, about 15 minutes)
+    for a in 3 6 12 24; do
       [ -f "$runs/plate_conforming_a$a.time" ] && continue
       lmp_run "plate_conforming_a$a" examples/plate_hole -in in.plate_hole_conforming -var a "$a" \
         -var tag _fem

@@ -168,7 +168,7 @@ def run_all(runs):
            "square plate's loaded ends, 8 hole radii from the hole, raise Kt above it (the last "
            "table: the same plate twice as long).\n"]
     kts = []
-    for a, st in ((3, 1.0), (6, 1.0), (12, 1.0), (3, 2.0)):
+    for a, st in ((3, 1.0), (6, 1.0), (12, 1.0), (24, 1.0), (3, 2.0)):
         R, X, Yt, Yb, W = geometry(a, st)
         tag = f"a{a}" if st == 1.0 else f"a{a}_long"
         what = "" if st == 1.0 else f", {st:g} times as long (how much the loaded ends matter)"
