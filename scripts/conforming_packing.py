@@ -43,7 +43,10 @@ def mesh(geo, size, setnumbers):
         # -3 meshes the volumes if there are any, else the surfaces
         cmd = ["gmsh", geo, "-3", "-format", "msh22", "-o", msh, "-clmin", repr(0.999 * size),
                "-clmax", repr(size), "-v", "2"] + setnumbers
-        done = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+        try:
+            done = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+        except FileNotFoundError:
+            sys.exit("conforming_packing: gmsh is not installed (Debian: apt-get install gmsh)")
         if done.returncode != 0 or not os.path.exists(msh):
             sys.exit(f"conforming_packing: gmsh failed on {geo}:\n{done.stdout}")
         return read_msh(msh)
@@ -209,6 +212,12 @@ def main(argv):
         sys.exit(f"conforming_packing: no file {geo}")
     if not size > 0:
         sys.exit(f"conforming_packing: the element size must be positive, not {argv[2]}")
+    try:
+        import matplotlib.tri  # noqa: F401
+        import scipy.spatial  # noqa: F401
+    except ImportError as missing:
+        sys.exit(f"conforming_packing: {missing} (Debian: apt-get install python3-scipy "
+                 "python3-matplotlib)")
     xyz, cells, curve_nodes = mesh(geo, size, setnumbers)
     dimension = 3 if cells.shape[1] == 4 else 2
     if dimension == 2:
