@@ -97,7 +97,7 @@ def conforming_body():
     pts += [(xn + R * math.cos(t), y1 - R * math.sin(t)) for t in reversed(arc)]
     pts += [(left, y1)]
     kinds = [0] * len(pts)
-    kinds[92] = 2                 # (right, y0) -> (right, y1)
+    kinds[len(arc) + 1] = 2       # (right, y0) -> (right, y1)
     kinds[-1] = 1                 # (left, y1) -> (left, y0)
     return pts, kinds, x1 - h
 
