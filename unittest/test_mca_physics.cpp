@@ -496,10 +496,16 @@ TEST(Plasticity, RadialReturnLandsOnTheHardenedYieldSurface)
 TEST(Plasticity, PairCorrectionScalesTheDeviatorAboutTheMean)
 {
   double sigma = 300, tau[3] = {10, -20, 0};
-  correct_pair_stress(0.5, 1.0, 100, sigma, tau);
+  // both elements return by 0.5 about a mean of 100: the pair returns as they do
+  correct_pair_stress({0.5, 1.0, 100}, {0.5, 1.0, 100}, sigma, tau);
   EXPECT_DOUBLE_EQ(sigma, 200);
   EXPECT_DOUBLE_EQ(tau[0], 5);
   EXPECT_DOUBLE_EQ(tau[1], -10);
+  // an elastic partner: the mean of the returned and the unchanged pair stress
+  sigma = 300;
+  correct_pair_stress({0.5, 1.0, 100}, {1.0, 1.0, -50}, sigma, tau);
+  EXPECT_DOUBLE_EQ(sigma, 250);
+  EXPECT_DOUBLE_EQ(tau[0], 3.75);
 }
 
 TEST(Plasticity, PlaneStressReturnKeepsSzzZeroOnTheYieldSurface)

@@ -327,3 +327,54 @@ TEST(Plasticity, TabulatedHardeningFromAFile)
   EXPECT_NEAR(flow[1] / flow[0], 1.0, 1e-9);
   if (rank() == 0) std::remove(table.c_str());
 }
+
+TEST(Plasticity, IrregularPackingFlowsOnItsYieldSurfaceWithTheHomogeneousPlasticStrain)
+{
+  // polydisperse, displaced fcc: the trial stresses of the elements scatter, and the pair
+  // consistency (10) has to return the yielding elements onto their own yield surfaces, not
+  // inside them. The paper's rule (each pair returned with the smaller M of its two elements)
+  // leaves the stress intensity 0.58% below yield on average here and the plastic strain 29%
+  // short of the homogeneous flow's; the mean of the two elements' returns 0.30% and 0.5%.
+  Lammps L;
+  L.cmds({"units si",
+          "atom_style mca",
+          "atom_modify map array",
+          "boundary p p p",
+          "lattice fcc " + num(std::sqrt(2.0) * ELEMENT_D),
+          "region box prism 0 4 0 4 0 4 0 0 0",
+          "create_box 1 box",
+          "create_atoms 1 box",
+          "displace_atoms all random 1e-4 1e-4 1e-4 4711 units box",
+          "variable dia atom " + num(ELEMENT_D) + "*(0.85+0.3*random(0,1,815))",
+          "set group all diameter v_dia",
+          "comm_modify vel yes",
+          "neighbor 4e-4 bin",
+          "pair_style mca tolerance 0.3",
+          "pair_coeff * * " + plastic_file("") + " m",
+          "timestep 1.5e-8",
+          "fix nve all nve/sphere",
+          "fix damp all damping/cundall 0.7 0.7",
+          "compute s all mca/atom sint epl",
+          "variable sint_over_sy atom c_s[1]/" + num(S0),
+          "compute sint all reduce ave v_sint_over_sy",
+          "compute sint_min all reduce min v_sint_over_sy",
+          "compute epl all reduce ave c_s[2]",
+          "thermo_style custom step c_sint c_sint_min c_epl",
+          "thermo 1000",
+          "run 0 post no",
+          "fix shear all deform 1 xy erate 20 remap x",
+          "run 20000 post no"});
+  const double sint = value(L, "c_sint"), sint_min = value(L, "c_sint_min");
+  const double epl = value(L, "c_epl");
+  // past the shear strain of yield, S0 / (sqrt3 G), the shear flows: epl = the excess / sqrt3
+  const double gamma = 20.0 * 20000 * 1.5e-8, gamma_y = 2 * (1 + NU) * S0 / (std::sqrt(3.0) * E);
+  const double expected_epl = (gamma - gamma_y) / std::sqrt(3.0);
+  if (rank() == 0)
+    std::printf("irregular packing in shear: stress intensity / yield mean %.5f, min %.5f; "
+                "mean epl %.5f (homogeneous flow %.5f)\n",
+                sint, sint_min, epl, expected_epl);
+  EXPECT_GT(sint, 0.996);
+  EXPECT_LE(sint, 1.0 + 1e-6);
+  EXPECT_GT(sint_min, 0.8);
+  EXPECT_NEAR(epl / expected_epl, 1.0, 0.03);
+}

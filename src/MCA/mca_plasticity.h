@@ -90,14 +90,20 @@ inline PlaneStressReturn plane_stress_return(double sxx, double syy, double sxy,
   return {beta, alpha, 2.0 / 3.0 * dl * sint};
 }
 
-// Corrected pair stresses (9)/(10): the deviatoric part scaled by the smaller scale of the two
-// elements (k), about the mean stress of k, which is itself scaled by alpha_k (1, except in 2d
-// plane stress), so that both sides stay equal.
-inline void correct_pair_stress(double scale_k, double alpha_k, double mean_k, double &sigma,
+// What an element's radial return (9) does to its stress: the deviator scaled by M, the mean
+// by alpha (1, except in 2d plane stress).
+struct ElementReturn {
+  double scale, alpha, mean;
+};
+
+// Corrected pair stresses (10): the mean of the pair stress returned with each element's
+// return, about that element's mean stress, so that both sides stay equal.
+inline void correct_pair_stress(const ElementReturn &ri, const ElementReturn &rj, double &sigma,
                                 double *tau)
 {
-  sigma = (sigma - mean_k) * scale_k + alpha_k * mean_k;
-  for (int c = 0; c < 3; c++) tau[c] *= scale_k;
+  const double scale = 0.5 * (ri.scale + rj.scale);
+  sigma = scale * sigma + 0.5 * ((ri.alpha - ri.scale) * ri.mean + (rj.alpha - rj.scale) * rj.mean);
+  for (int c = 0; c < 3; c++) tau[c] *= scale;
 }
 
 }    // namespace MCA

@@ -1642,10 +1642,10 @@ void PairMCA::plastic_return(int first, int last)
   }
 }
 
-// (10): each bond and contact takes the smaller M of its elements, about that element's mean
-// stress; then the forces (unless the fracture pass applies them), and the averaged stress after
-// the correction, whose distance from the yield surface measures how far the Wilkins conditions
-// hold. The owned sums of the trial pass are kept and only the corrected pairs add their change,
+// (10): each bond and contact takes the mean of its elements' returns, each about its
+// element's mean stress; then the forces (unless the fracture pass applies them), and the
+// averaged stress after the correction, whose distance from the yield surface measures how far
+// the Wilkins conditions hold. The owned sums of the trial pass are kept and only the corrected pairs add their change,
 // so pairs of two elastic elements cost nothing here unless the forces are applied.
 void PairMCA::apply_corrected_forces(bool forces)
 {
@@ -1656,15 +1656,16 @@ void PairMCA::apply_corrected_forces(bool forces)
   run_pass(
       [=](int first, int last, const PassSink &sink) {
         for_each_interacting(first, last, [=](int i, int j, double *h) {
-          const int k = return_scale[i] <= return_scale[j] ? i : j;
-          const bool corrected = return_scale[k] < 1.0;
+          const bool corrected = return_scale[i] < 1.0 || return_scale[j] < 1.0;
           if (!corrected && !forces) return;
           PairGeometry g(x[i], x[j]);
           finish_geometry(g, h, radius[i], radius[j], lengths_known);
           if (corrected) {
             double *tau = &h[H_TAU];
             const double sigma_trial = h[H_SIGMA], tau_trial[3] = {tau[0], tau[1], tau[2]};
-            correct_pair_stress(return_scale[k], return_alpha[k], return_mean[k], h[H_SIGMA], tau);
+            correct_pair_stress({return_scale[i], return_alpha[i], return_mean[i]},
+                                {return_scale[j], return_alpha[j], return_mean[j]}, h[H_SIGMA],
+                                tau);
             if (h[H_STATE] == CONTACT) h[H_SIGMA] = std::min(h[H_SIGMA], 0.0);    // no tension
             const double dtau[3] = {tau[0] - tau_trial[0], tau[1] - tau_trial[1],
                                     tau[2] - tau_trial[2]};
