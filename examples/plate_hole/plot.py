@@ -40,14 +40,20 @@ def fem_kt(a):
     return {int(r[0]): r[1] for r in np.loadtxt(path, ndmin=2)}[int(a)]
 
 
-def analyse_conforming(g, x, y, sxx):
-    d = g["d"]
-    a = g["a"] * d
+def conforming_kt(x, y, sxx, a, d):
+    """Kt from element values sxx/S at centres (x, y) around a round hole of radius a: the
+    hole-edge value of the least-squares fit; returns it and the number of elements fitted."""
     r = np.hypot(x, y)
     fit = (y > 0) & (r < a + 3.6 * d) & (np.abs(x) < 1.6 * d)
     t = (r[fit] - a) / d
     A = np.column_stack([np.ones_like(t), t, t * t, (x[fit] / d) ** 2])
-    kt = np.linalg.lstsq(A, sxx[fit], rcond=None)[0][0]
+    return np.linalg.lstsq(A, sxx[fit], rcond=None)[0][0], int(fit.sum())
+
+
+def analyse_conforming(g, x, y, sxx):
+    d = g["d"]
+    a = g["a"] * d
+    kt, fitted = conforming_kt(x, y, sxx, a, d)
     axis = (y > 0) & (np.abs(x) < 0.5 * d) & (y < 4 * a)
     order = np.argsort(y[axis])
     prof_y, prof_s = y[axis][order], sxx[axis][order]
@@ -55,7 +61,7 @@ def analyse_conforming(g, x, y, sxx):
     return dict(a=g["a"], d=d, a_eff=a, elements=int(g["elements"]), kt_ref=kt_ref, kt=kt,
                 first=prof_s[0], first_ref=kirsch_axis(prof_y[0] / a) * kt_ref / 3,
                 first_y=prof_y[0], prof_y=prof_y, prof_s=prof_s, x=x, y=y, sxx=sxx,
-                conforming=True, fitted=int(fit.sum()))
+                conforming=True, fitted=fitted)
 
 
 def analyse(dump):

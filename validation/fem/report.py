@@ -203,32 +203,43 @@ in uniaxial stress, exactly, so the axial stress over the strain is E (2e11 Pa f
 whatever the section. The bar's section (m + 1/2) a square is the same union of closed cells as
 above, which bench/in.bar uses for its stress.
 """)
-def first_ring_against_cell_averages(radii):
-    """The elements of the first ring near the top of the hole against the FEM's average of sxx
-    over each one's cell (the integration points nearer its centre than any other's: its
-    Voronoi cell in the body, close to the Laguerre cell MCA uses)."""
+def fem_cell_averages(a, x, y):
+    """The FEM's sxx / S (finest mesh, N = 32) of the plate with a hole of radius a d, averaged
+    over each element's cell: the integration points nearer the element's centre (x, y, in d)
+    than any other's (the Voronoi cell of the centres, within the body; close to the Laguerre
+    cell MCA uses). The half model x >= 0 is mirrored: the body and its load are symmetric in x.
+    None where the FEM has no field."""
     from scipy.spatial import cKDTree
     sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
     from plate import ip_field
+    dat = f"{runs}/plate_a{a}_N32/plate.dat"
+    if not os.path.exists(dat):
+        return None
+    xf, yf, sf, wf = ip_field(dat)
+    xf, yf, sf, wf = np.r_[xf, -xf], np.r_[yf, yf], np.r_[sf, sf], np.r_[wf, wf]
+    owner = cKDTree(np.c_[x, y]).query(np.c_[xf, yf])[1]
+    weight = np.bincount(owner, weights=wf, minlength=len(x))
+    return np.bincount(owner, weights=sf * wf, minlength=len(x)) / np.maximum(weight, 1e-300)
+
+
+def first_ring_against_cell_averages(radii):
+    """The elements of the first ring near the top of the hole against the FEM's average of sxx
+    over each one's cell."""
     L.append("The first ring of elements (centres at r = a + sqrt3/4 d) within 20 degrees of the "
              "top of the hole, against the FEM (finest mesh, N = 32) averaged over each element's "
              "cell: its integration points nearer the element's centre than any other's (the "
-             "Voronoi cell of the centres, within the body; the half model covers x >= 0, so the "
-             "elements at x >= 0, the one on the axis with its half cell).\n")
+             "Voronoi cell of the centres, within the body; the half model x >= 0 mirrored).\n")
     L.append("| a | elements in the ring segment | MCA sxx / S, mean | FEM cell average, mean | "
              "largest element error | mean error |")
     L.append("|---|---|---|---|---|---|")
     for a in radii:
-        dat = f"{runs}/plate_a{a}_N32/plate.dat"
-        if not os.path.exists(dat):
-            continue
         r = analyse(f"{runs}/plate_conforming_a{a}.dump")
         x, y = r["x"] / r["d"], r["y"] / r["d"]
-        xf, yf, sf, wf = ip_field(dat)
-        owner = cKDTree(np.c_[x, y]).query(np.c_[xf, yf])[1]
-        weight = np.bincount(owner, weights=wf, minlength=len(x))
-        average = np.bincount(owner, weights=sf * wf, minlength=len(x)) / np.maximum(weight, 1e-300)
-        ring = (np.hypot(x, y) < a + 0.6) & (y > 0) & (x > -0.1) & (np.arctan2(x, y) < np.radians(20))
+        average = fem_cell_averages(a, x, y)
+        if average is None:
+            continue
+        ring = (np.hypot(x, y) < a + 0.6) & (y > 0) & (np.arctan2(x, y) < np.radians(20)) & \
+            (np.arctan2(x, y) > -np.radians(20))
         err = r["sxx"][ring] / average[ring] - 1
         worst = err[np.argmax(np.abs(err))]
         L.append(f"| {a} | {ring.sum()} | {r['sxx'][ring].mean():.4f} | {average[ring].mean():.4f} | "
@@ -251,6 +262,7 @@ if os.path.exists(f"{runs}/plate_kt.txt") and glob.glob(f"{runs}/plate_mca_a*.du
     sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "../../examples/plate_hole"))
     from plot import analyse      # examples/plate_hole/plot.py: Kt as the example defines it
     from plot import heywood as analyse_heywood
+    from plot import conforming_kt
     kt_fem = {int(p[0]): float(p[1]) for p in (l.split() for l in open(f"{runs}/plate_kt.txt")) if p}
     L.append("### MCA against FEM\n")
     L.append("MCA: `cd examples/plate_hole && mpirun -np 2 ../../build/lmp -in in.plate_hole -var a A "
@@ -285,17 +297,28 @@ if os.path.exists(f"{runs}/plate_kt.txt") and glob.glob(f"{runs}/plate_mca_a*.du
                  "doc/howto_packing.md). Kt as plot.py defines "
                  "it for these packings: the hole-edge value of a least-squares fit c0 + c1 t + c2 t^2 "
                  "+ c3 (x/d)^2 (t = (r - a)/d) to sxx / S of the elements within 1.6 d of the axis and "
-                 "3.6 d of the hole. FEM: the Richardson value of the same body above.\n")
-        L.append("| a | elements | CPU (s) | MCA Kt | FEM Kt | MCA / FEM - 1 | first element: r / a | its sxx / S | "
+                 "3.6 d of the hole. FEM: the Richardson value of the same body above; and, element-"
+                 "averaged as MCA is, the same fit to the FEM field averaged over the MCA elements' "
+                 "cells (`fem_cell_averages` below): what the fit itself misses, from element averages "
+                 "at centres 0.43 d and more inside the hole edge, and MCA's error against the FEM "
+                 "with that taken out.\n")
+        L.append("| a | elements | CPU (s) | MCA Kt | FEM Kt | MCA / FEM - 1 | the fit to the FEM's cell "
+                 "averages | its / FEM - 1 | MCA / it - 1 | first element: r / a | its sxx / S | "
                  "Kirsch at r, scaled to the FEM's Kt |")
-        L.append("|---|---|---|---|---|---|---|---|---|")
+        L.append("|---|---|---|---|---|---|---|---|---|---|---|---|")
         for a in conforming:
             r = analyse(f"{runs}/plate_conforming_a{a}.dump")
             kf = kt_fem[a]
             cpu = cpu_of(f"{runs}/plate_conforming_a{a}.time")
             cost_conforming[a] = (cpu, r["kt"] / kf - 1, r["elements"])
+            average = fem_cell_averages(a, r["x"] / r["d"], r["y"] / r["d"])
+            averaged = "| - | - | - "
+            if average is not None:
+                kt_avg = conforming_kt(r["x"], r["y"], average, r["a_eff"], r["d"])[0]
+                averaged = (f"| {kt_avg:.4f} | {100 * (kt_avg / kf - 1):+.1f}% | "
+                            f"{100 * (r['kt'] / kt_avg - 1):+.1f}% ")
             L.append(f"| {a} | {r['elements']} | {cpu:.1f} | {r['kt']:.4f} | {kf:.4f} | "
-                     f"{100 * (r['kt'] / kf - 1):+.1f}% | {r['first_y'] / r['a_eff']:.3f} | "
+                     f"{100 * (r['kt'] / kf - 1):+.1f}% {averaged}| {r['first_y'] / r['a_eff']:.3f} | "
                      f"{r['first']:.4f} | {r['first_ref']:.4f} |")
         L.append("")
         first_ring_against_cell_averages(conforming)
