@@ -681,6 +681,58 @@ TEST(ElasticSurfaces2d, ConformingPackingFillsItsBodyAndCarriesUniaxialStress)
   EXPECT_NEAR(equal("c_sinner") / S, 1.0, 0.002);
 }
 
+TEST(ElasticSurfaces, ConformingTetrahedralPackingFillsItsBodyAndCarriesUniaxialStress)
+{
+  // unittest/data/conforming_cube.data: an 8 mm cube filled by scripts/conforming_packing.py
+  // from unittest/data/conforming_cube.geo (gmsh's tetrahedra of side 1 mm as they are, no
+  // regular second layer in 3d). The surface layer lies half a layer inside the faces, so the
+  // cells fill the cube; under an affine uniaxial stress along x, the interior and the layers
+  // along the four faces parallel to x carry it within the scatter of the irregular cells
+  const double nu = 0.3, S = 2e7;
+  const auto file = material_file(E_TEST, nu);
+  Lammps L;
+  L.cmds({"units si",
+          "atom_style mca",
+          "atom_modify map array",
+          "boundary f f f",
+          "comm_modify vel yes",
+          "read_data " MCA_SOURCE_DIR "/unittest/data/conforming_cube.data",
+          "neighbor 1e-3 bin",
+          "pair_style mca tolerance 0.6",
+          "pair_coeff * * " + file + " m",
+          "fix 1 all nve/sphere",
+          "timestep 1e-9",
+          "compute s all mca/atom sxx vol",
+          "compute vsum all reduce sum c_s[2]",
+          "region core block 2e-3 6e-3 2e-3 6e-3 2e-3 6e-3 units box",
+          "group core region core",
+          "region outer block 1.2e-3 6.8e-3 1.2e-3 6.8e-3 1.2e-3 6.8e-3 side out units box",
+          "region band block 2.5e-3 5.5e-3 INF INF INF INF units box",
+          "region faces intersect 2 outer band",
+          "group faces region faces",
+          "compute score core reduce ave c_s[1]",
+          "compute sfaces faces reduce ave c_s[1]",
+          "thermo_style custom step c_vsum c_score c_sfaces",
+          "run 0 post no"});
+  auto equal = [&](const std::string &e) {
+    return L.lmp()->input->variable->compute_equal(e);
+  };
+  const double volume = equal("c_vsum") / std::pow(8e-3, 3);
+  L.cmds({"variable ux atom " + num(S / E_TEST) + "*x",
+          "variable uy atom " + num(-nu * S / E_TEST) + "*y",
+          "variable uz atom " + num(-nu * S / E_TEST) + "*z",
+          "displace_atoms all move v_ux v_uy v_uz units box", "run 0 post no"});
+  const double core = equal("c_score") / S, faces = equal("c_sfaces") / S;
+  if (rank() == 0)
+    std::printf("tetrahedral packing of a cube: cell volumes / cube %.4f; sxx / S interior %.4f "
+                "(%g elements), surface layers %.4f (%g elements)\n",
+                volume, core, equal("count(core)"), faces, equal("count(faces)"));
+  EXPECT_NEAR(volume, 1.0, 0.015);
+  EXPECT_GE(equal("count(faces)"), 100.0);
+  EXPECT_NEAR(core, 1.0, 0.012);
+  EXPECT_NEAR(faces, 1.0, 0.02);
+}
+
 TEST(PairMCABonds, UnlikeElementsConserveMomentumAndAngularMomentum)
 {
   // a free fcc block of two materials (G, K ten times apart) with diameters scattered by +-10%:
