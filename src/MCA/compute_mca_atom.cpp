@@ -86,15 +86,19 @@ void ComputeMCAAtom::compute_peratom()
     array_atom = array;
   }
   bool need_bonds = false, need_stress = false, need_resid = false, need_principal = false;
+  bool need_violations = false;
   for (int q : quantities) {
     need_principal |= (q >= S1 && q <= N1Z);
     need_bonds |= (q == NBOND || q == DAMAGE);
     need_resid |= (q == RESID);
     need_stress |= (q <= N1Z || q == ENERGY);
+    need_violations |= (q == YVIOL);
   }
   if (need_bonds) pair->bonds_per_atom(bonds);
   if (need_stress) pair->update_averaged_stress();
   if (need_resid) pair->fabric_residual(resid);
+  // collective, before the loop over the owned atoms
+  const double *violations = need_violations ? pair->yield_violations() : nullptr;
 
   const int nlocal = atom->nlocal;
   const int *mask = atom->mask, *type = atom->type;
@@ -161,7 +165,7 @@ void ComputeMCAAtom::compute_peratom()
             v = resid[i];
             break;
           case YVIOL:
-            v = pair->yield_violations() ? pair->yield_violations()[i] : 0.0;
+            v = violations ? violations[i] : 0.0;
             break;
         }
       }

@@ -57,10 +57,11 @@ PairMCA::PairMCA(LAMMPS *lmp) :
     type_pmod(nullptr), type_Kmean(nullptr), type_lambda_zz(nullptr), type_bondable(nullptr),
     any_fracture(0), any_contact(0), any_plastic(0), any_forming(0), type_stride(0),
     maxrad(nullptr), store(nullptr), list_full(nullptr), avec(nullptr), stress_step(-1),
-    natoms_checked(-1), nmax(0), atom_work(nullptr), stress_sum(nullptr), stress_sums_wanted(false),
-    face_round_first(0), commflag(COMM_DMEAN), bond_events(nullptr), fix_store_local(nullptr),
-    store_local_created(false), store_local_every(0), return_scale(nullptr), return_mean(nullptr),
-    return_alpha(nullptr), yield_violation(nullptr), logged_ghost_cutoff(0.0)
+    violation_step(-1), natoms_checked(-1), nmax(0), atom_work(nullptr), stress_sum(nullptr),
+    stress_sums_wanted(false), face_round_first(0), commflag(COMM_DMEAN), bond_events(nullptr),
+    fix_store_local(nullptr), store_local_created(false), store_local_every(0),
+    return_scale(nullptr), return_mean(nullptr), return_alpha(nullptr), yield_violation(nullptr),
+    logged_ghost_cutoff(0.0)
 {
   if (lmp->citeme) lmp->citeme->add(cite_mca);
   single_enable = 0;
@@ -1643,16 +1644,18 @@ void PairMCA::plastic_return(int first, int last)
 }
 
 // (10): each bond and contact takes the mean of its elements' returns, each about its
-// element's mean stress; then the forces (unless the fracture pass applies them), and the
-// averaged stress after the correction, whose distance from the yield surface measures how far
-// the Wilkins conditions hold. The owned sums of the trial pass are kept and only the corrected pairs add their change,
-// so pairs of two elastic elements cost nothing here unless the forces are applied.
+// element's mean stress; then the forces (unless the fracture pass applies them). The averaged
+// stress after the correction is summed only where the step needs it (the fracture criteria,
+// the lagged coupling); the owned sums of the trial pass are kept and only the corrected pairs
+// add their change, so pairs of two elastic elements cost nothing here unless the forces are
+// applied. Output evaluates it from the pair stresses when asked (update_averaged_stress()).
 void PairMCA::apply_corrected_forces(bool forces)
 {
   double **x = atom->x;
   double *radius = atom->radius;
   const bool lengths_known = this->lengths_known();
-  zero_stress_sums(atom->nlocal);
+  const bool sums = !forces || coupling == LAGGED;
+  if (sums) zero_stress_sums(atom->nlocal);
   run_pass(
       [=](int first, int last, const PassSink &sink) {
         for_each_interacting(first, last, [=](int i, int j, double *h) {
@@ -1667,16 +1670,27 @@ void PairMCA::apply_corrected_forces(bool forces)
                                 {return_scale[j], return_alpha[j], return_mean[j]}, h[H_SIGMA],
                                 tau);
             if (h[H_STATE] == CONTACT) h[H_SIGMA] = std::min(h[H_SIGMA], 0.0);    // no tension
-            const double dtau[3] = {tau[0] - tau_trial[0], tau[1] - tau_trial[1],
-                                    tau[2] - tau_trial[2]};
-            add_pair_stress(sink.acc, i, j, g, h[H_AREA], h[H_SIGMA] - sigma_trial, dtau);
+            if (sums) {
+              const double dtau[3] = {tau[0] - tau_trial[0], tau[1] - tau_trial[1],
+                                      tau[2] - tau_trial[2]};
+              add_pair_stress(sink.acc, i, j, g, h[H_AREA], h[H_SIGMA] - sigma_trial, dtau);
+            }
           }
           if (forces) apply_pair_force(sink, i, j, g, h);
         });
       },
-      SUMS_STRESS);
+      sums ? SUMS_STRESS : 0);
+  if (!sums) return;
   reverse_stress_sums();
   finish_averaged_stress();
+  find_yield_violations();
+  if (coupling == LAGGED && forces) set_lagged_mean_increments();
+}
+
+// the distance of the averaged stress of the elements that yielded in the last step from their
+// yield surfaces, relative to the yield stress
+void PairMCA::find_yield_violations()
+{
   for_atoms(0, atom->nlocal, [this](int first, int last) {
     double **stress = avec->stress;
     for (int i = first; i < last; i++) {
@@ -1687,7 +1701,17 @@ void PairMCA::apply_corrected_forces(bool forces)
       yield_violation[i] = (stress_intensity(stress[i]) - sy) / sy;
     }
   });
-  if (coupling == LAGGED && forces) set_lagged_mean_increments();
+  violation_step = update->ntimestep;
+}
+
+const double *PairMCA::yield_violations()
+{
+  if (!yield_violation) return nullptr;
+  if (violation_step != update->ntimestep) {
+    update_averaged_stress();
+    find_yield_violations();
+  }
+  return yield_violation;
 }
 
 /* ----------------------------------------------------------------------

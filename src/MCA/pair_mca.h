@@ -68,8 +68,9 @@ class PairMCA : public Pair {
   // cutoff (a stretched bond, the contact a stretched bond broke into) widens it
   void grow_ghost_cutoff();
   // per owned element: (stress intensity - yield stress)/yield stress after the last return
-  // (0 for elements that did not yield in the last step)
-  const double *yield_violations() const { return yield_violation; }
+  // (0 for elements that did not yield in the last step); nullptr without plasticity
+  // (collective: a step that did not sum the corrected stresses evaluates them)
+  const double *yield_violations();
 
  protected:
   // settings
@@ -108,6 +109,7 @@ class PairMCA : public Pair {
 
   class AtomVecMCA *avec;
   bigint stress_step;       // time step of the last averaged-stress evaluation
+  bigint violation_step;    // time step the yield violations are of
   bigint natoms_checked;    // number of atoms when the partners were last checked for removal
 
   // the pairs of the contact list (list, half, both sides of a sub-domain boundary) that need
@@ -159,6 +161,7 @@ class PairMCA : public Pair {
   // scale of that mean (1 except in 2d plane stress), and the relative distance of the corrected
   // averaged stress from the yield surface
   double *return_scale, *return_mean, *return_alpha, *yield_violation;
+  void find_yield_violations();
   std::vector<double> previous_mean;
 
   void set_defaults();
