@@ -60,8 +60,7 @@ PairMCA::PairMCA(LAMMPS *lmp) :
     violation_step(-1), natoms_checked(-1), nmax(0), atom_work(nullptr), stress_sum(nullptr),
     stress_sums_wanted(false), face_round_first(0), commflag(COMM_DMEAN), bond_events(nullptr),
     fix_store_local(nullptr), store_local_created(false), store_local_every(0),
-    return_scale(nullptr), return_mean(nullptr), return_alpha(nullptr), yield_violation(nullptr),
-    logged_ghost_cutoff(0.0)
+    element_return(nullptr), yield_violation(nullptr), logged_ghost_cutoff(0.0)
 {
   if (lmp->citeme) lmp->citeme->add(cite_mca);
   single_enable = 0;
@@ -616,9 +615,7 @@ void PairMCA::destroy_work_arrays()
 {
   memory->destroy(atom_work);
   memory->destroy(stress_sum);
-  memory->destroy(return_scale);
-  memory->destroy(return_mean);
-  memory->destroy(return_alpha);
+  memory->destroy(element_return);
   memory->destroy(yield_violation);
   memory->destroy(bond_events);
 }
@@ -629,15 +626,13 @@ void PairMCA::grow_work_arrays()
   // them (an elastic run forms the averaged stress only for output, sum_bond_tensors())
   const bool plastic = any_plastic, events = any_fracture || any_forming;
   stress_sums_wanted = stress_sums_wanted || plastic || any_fracture || coupling == LAGGED;
-  if (atom->nmax <= nmax && plastic == (return_scale != nullptr) &&
+  if (atom->nmax <= nmax && plastic == (element_return != nullptr) &&
       events == (bond_events != nullptr) && stress_sums_wanted == (stress_sum != nullptr))
     return;
   nmax = atom->nmax;
   destroy_work_arrays();
   if (plastic) {
-    memory->create(return_scale, nmax, "pair:return_scale");
-    memory->create(return_mean, nmax, "pair:return_mean");
-    memory->create(return_alpha, nmax, "pair:return_alpha");
+    memory->create(element_return, nmax, "pair:element_return");
     memory->create(yield_violation, nmax, "pair:yield_violation");
     for (int i = 0; i < nmax; i++) yield_violation[i] = 0.0;
   }
@@ -1617,8 +1612,8 @@ void PairMCA::plastic_return(int first, int last)
   double *epl = avec->epl;
   for (int i = first; i < last; i++) {
     const int t = atom->type[i];
-    return_scale[i] = return_alpha[i] = 1.0;
-    return_mean[i] = mean_stress(stress[i]);
+    ElementReturn &ret = element_return[i];
+    ret = {1.0, 1.0, mean_stress(stress[i])};
     if (type_material[t] < 0 || avec->volume[i] <= 0.0) continue;
     const Material &m = library.materials[type_material[t]];
     if (!m.plastic()) continue;
@@ -1627,19 +1622,16 @@ void PairMCA::plastic_return(int first, int last)
       const double *s = stress[i];
       const PlaneStressReturn ps =
           plane_stress_return(s[0], s[1], s[3], type_G[t], m.E(), m.nu(), epl[i], m.plasticity);
-      return_scale[i] = ps.beta;
-      return_alpha[i] = ps.alpha;
-      return_mean[i] = 0.5 * (s[0] + s[1]);
+      ret = {ps.beta, ps.alpha, 0.5 * (s[0] + s[1])};
       epl[i] += ps.depl;
       continue;
     }
     const RadialReturn rr =
         radial_return(stress_intensity(stress[i]), type_G[t], epl[i], m.plasticity);
-    return_scale[i] = rr.scale;
+    ret.scale = rr.scale;
     epl[i] += rr.depl;
     // 2d plane strain: the out-of-plane stress returns with the in-plane pairs (9)
-    if (domain->dimension == 2)
-      avec->szz[i] = (avec->szz[i] - return_mean[i]) * rr.scale + return_mean[i];
+    if (domain->dimension == 2) avec->szz[i] = (avec->szz[i] - ret.mean) * rr.scale + ret.mean;
   }
 }
 
@@ -1659,16 +1651,15 @@ void PairMCA::apply_corrected_forces(bool forces)
   run_pass(
       [=](int first, int last, const PassSink &sink) {
         for_each_interacting(first, last, [=](int i, int j, double *h) {
-          const bool corrected = return_scale[i] < 1.0 || return_scale[j] < 1.0;
+          const ElementReturn &ri = element_return[i], &rj = element_return[j];
+          const bool corrected = ri.scale < 1.0 || rj.scale < 1.0;
           if (!corrected && !forces) return;
           PairGeometry g(x[i], x[j]);
           finish_geometry(g, h, radius[i], radius[j], lengths_known);
           if (corrected) {
             double *tau = &h[H_TAU];
             const double sigma_trial = h[H_SIGMA], tau_trial[3] = {tau[0], tau[1], tau[2]};
-            correct_pair_stress({return_scale[i], return_alpha[i], return_mean[i]},
-                                {return_scale[j], return_alpha[j], return_mean[j]}, h[H_SIGMA],
-                                tau);
+            correct_pair_stress(ri, rj, h[H_SIGMA], tau);
             if (h[H_STATE] == CONTACT) h[H_SIGMA] = std::min(h[H_SIGMA], 0.0);    // no tension
             if (sums) {
               const double dtau[3] = {tau[0] - tau_trial[0], tau[1] - tau_trial[1],
@@ -1695,7 +1686,7 @@ void PairMCA::find_yield_violations()
     double **stress = avec->stress;
     for (int i = first; i < last; i++) {
       yield_violation[i] = 0.0;
-      if (return_scale[i] >= 1.0) continue;
+      if (element_return[i].scale >= 1.0) continue;
       const Material &m = library.materials[type_material[atom->type[i]]];
       const double sy = m.plasticity.yield_stress(avec->epl[i]);
       yield_violation[i] = (stress_intensity(stress[i]) - sy) / sy;
@@ -1856,9 +1847,9 @@ int PairMCA::pack_forward_comm(int n, int *list_, double *buf, int, int *)
         for (int k = 0; k < 6; k++) buf[m++] = avec->stress[j][k];
         break;
       case COMM_RETURN:
-        buf[m++] = return_scale[j];
-        buf[m++] = return_alpha[j];
-        buf[m++] = return_mean[j];
+        buf[m++] = element_return[j].scale;
+        buf[m++] = element_return[j].alpha;
+        buf[m++] = element_return[j].mean;
         break;
       case COMM_GEOMETRY:
         buf[m++] = avec->volume[j];
@@ -1891,9 +1882,9 @@ void PairMCA::unpack_forward_comm(int n, int first, double *buf)
         for (int k = 0; k < 6; k++) avec->stress[i][k] = buf[m++];
         break;
       case COMM_RETURN:
-        return_scale[i] = buf[m++];
-        return_alpha[i] = buf[m++];
-        return_mean[i] = buf[m++];
+        element_return[i].scale = buf[m++];
+        element_return[i].alpha = buf[m++];
+        element_return[i].mean = buf[m++];
         break;
       case COMM_GEOMETRY:
         avec->volume[i] = buf[m++];
@@ -1978,7 +1969,8 @@ void PairMCA::unpack_reverse_comm(int n, int *list_, double *buf)
 double PairMCA::memory_usage()
 {
   // per-atom work arrays, and the contact list's flags
-  const int plastic = return_scale ? 4 : 0, events = bond_events ? 2 : 0, sums = stress_sum ? 6 : 0;
+  const int plastic = element_return ? 4 : 0, events = bond_events ? 2 : 0,
+            sums = stress_sum ? 6 : 0;
   return (double) nmax * sizeof(double) * (1 + sums + plastic + events) +
       (double) pair_settled.capacity() + (double) pair_settled_first.capacity() * sizeof(int);
 }

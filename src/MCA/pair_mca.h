@@ -15,6 +15,7 @@ PairStyle(mca,PairMCA);
 #include "mca_cell.h"
 #include "mca_material.h"
 #include "mca_pair.h"
+#include "mca_plasticity.h"
 #include "pair.h"
 
 #include <functional>
@@ -157,10 +158,12 @@ class PairMCA : public Pair {
   std::vector<int> store_local_values;
   enum { SL_ID1, SL_ID2, SL_TIME, SL_X, SL_Y, SL_Z, SL_CRITERION, SL_MODE, SL_SIGMA, SL_TAU };
 
-  // plasticity (9)-(10), per atom (owned + ghost): M_i, the mean stress it scales about and the
-  // scale of that mean (1 except in 2d plane stress), and the relative distance of the corrected
-  // averaged stress from the yield surface
-  double *return_scale, *return_mean, *return_alpha, *yield_violation;
+  // plasticity (9)-(10), per atom (owned + ghost): the element's return (M_i, the scale of its
+  // mean, 1 except in 2d plane stress, and the mean it scales about; one record, which the pairs
+  // of the correction pass read for both their elements), and the relative distance of the
+  // corrected averaged stress from the yield surface
+  MCA::ElementReturn *element_return;
+  double *yield_violation;
   void find_yield_violations();
   std::vector<double> previous_mean;
 
