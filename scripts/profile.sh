@@ -102,7 +102,11 @@ What the first profile of this kind showed, and what changed (the speeds are in 
 - The bond criteria computed the tangential stress magnitude for the failure mode of every bond;
   the mode is now asked only of the bonds that break.
 - The plastic correction (eq. 10) rebuilt the averaged stress from all pairs; it now adds the
-  change of the corrected pairs to the trial sums.
+  change of the corrected pairs to the trial sums, and only where the step reads the corrected
+  averaged stress (the fracture criteria, the lagged coupling): an elastic-plastic scene without
+  them sums nothing in that pass, and output evaluates the averaged stress when asked, as in
+  elastic scenes (about 10% of the elastic-plastic step). The elements' returns (M, the scale of
+  the mean, the mean) are one record per atom, one cache line of the partner instead of three.
 - `-fno-math-errno`: the square roots need no error branch.
 - The pair records moved from `FixNeighHistory` (14 doubles per pair of the neighbor list, in
   pages reached through per-atom pointers) to fix MCA/PAIRS: one array of the records in atom
