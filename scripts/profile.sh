@@ -56,7 +56,8 @@ rm -rf "$data"
   echo "## The elastic loop from cache-sized to memory-sized packings"
   echo
   echo "Element-steps per second of the loop time (1 rank, \`bench/in.bench\`, 1.6 M element-steps"
-  echo "or more each), pair_style mca elastic and gran/hooke/history in the same script run:"
+  echo "or more each), pair_style mca elastic and gran/hooke/history in the same script run, the"
+  echo "fastest of 3 interleaved runs each:"
   echo
   echo "| elements | mca elastic | gran/hooke/history | ratio |"
   echo "|---|---|---|---|"
@@ -67,7 +68,11 @@ rm -rf "$data"
          -var n "$n" -var steps "$steps" -log none -echo none 2>&1) |
         awk -v e=$((4 * n * n * n)) -v s="$steps" '/^Loop time/ {printf "%.3g", e * s / $4}'
     }
-    m=$(rate mca); g=$(rate gran)
+    m=0; g=0
+    for repeat in 1 2 3; do
+      m=$(awk -v a="$m" -v b="$(rate mca)" 'BEGIN {print (b > a ? b : a)}')
+      g=$(awk -v a="$g" -v b="$(rate gran)" 'BEGIN {print (b > a ? b : a)}')
+    done
     [ "$n" = 20 ] && rate32k=$m
     awk -v e=$((4 * n * n * n)) -v m="$m" -v g="$g" 'BEGIN {printf "| %d | %.3g | %.3g | %.2f |\n", e, m, g, m / g}'
   done
