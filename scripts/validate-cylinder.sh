@@ -38,6 +38,19 @@ done
   echo "geometry: it does not fall steadily with resolution. The error of p(c) falls from a = 10 d to"
   echo "20 d; a = 40 d (some 17 000 elements, about 8 times the run time of a = 20 d) was not run."
   echo
+  echo "Why the first yield misses (second table): the bore the lattice cuts is a staircase, and"
+  echo "the pressure is applied by \`fix addforce\` in equal shares to the elements within 0.75 d of"
+  echo "it. The loaded row carries only 0.67-0.78 of the exact stress intensity on average: the"
+  echo "applied force is not part of its averaged stress (eq. 4 sums the bonds, and the loaded face"
+  echo "has none), so the radial compression -p is missing from it. The staircase concentrates the"
+  echo "load on the second row (1.04-1.08 of the exact value on average, up to 1.27) and perturbs"
+  echo "the stresses in a six-fold pattern two to three rows deep (0.7 to 1.2 of the exact value at"
+  echo "a = 20 d); at a = 10 and 20 d the most stressed element of the second row sets the first"
+  echo "yield (at 5 d one of the loaded row, which is why that error is positive). A packing that"
+  echo "follows the bore (scripts/conforming_packing.py) would remove the staircase, but its bore"
+  echo "row would still lack the applied traction in its averaged stress and the second row would"
+  echo "yield first, late: both are needed."
+  echo
   /usr/bin/python3 analyse.py
   echo
   echo "![pressure against plastic front](../examples/thick_cylinder/cylinder.png)"

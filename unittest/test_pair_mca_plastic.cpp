@@ -184,7 +184,7 @@ TEST(Plasticity, WilkinsConditionsForUnlikeNeighbours)
       std::printf("G, K contrast %g: largest |yield violation| %.3e at plastic strain %.4f\n",
                   contrast, viol, epl);
     EXPECT_GT(epl, 0.0005);    // the mixture did flow
-    EXPECT_LT(viol, 1.0);
+    EXPECT_LT(viol, 1e-3);
   }
 }
 
