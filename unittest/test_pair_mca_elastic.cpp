@@ -631,6 +631,34 @@ TEST(ElasticSurfaces2d, StripInUniaxialTensionHasItsModulus)
   }
 }
 
+namespace {
+
+// A packing of scripts/conforming_packing.py (unittest/data/NAME.data, volume 0: pair_style mca
+// makes its cells and bonds at the first run), free boundaries, one elastic material.
+void read_conforming_packing(Lammps &L, const std::string &name, double nu, bool planar,
+                             const std::string &skin, const std::string &pair_options)
+{
+  if (planar) L.cmd("dimension 2");
+  L.cmds({"units si", "atom_style mca", "atom_modify map array",
+          planar ? "boundary f f p" : "boundary f f f", "comm_modify vel yes",
+          "read_data " MCA_SOURCE_DIR "/unittest/data/" + name + ".data",
+          "neighbor " + skin + " bin", "pair_style mca " + pair_options,
+          "pair_coeff * * " + material_file(E_TEST, nu) + " m",
+          planar ? "fix 1 all nve/sphere disc" : "fix 1 all nve/sphere", "timestep 1e-9"});
+}
+
+// the displacements of a uniaxial stress S along x (Hooke's law with E_TEST and nu), from the
+// origin
+void displace_for_uniaxial_stress(Lammps &L, double S, double nu, bool planar)
+{
+  L.cmds({"variable ux atom " + num(S / E_TEST) + "*x",
+          "variable uy atom " + num(-nu * S / E_TEST) + "*y",
+          "variable uz atom " + (planar ? std::string("0.0") : num(-nu * S / E_TEST) + "*z"),
+          "displace_atoms all move v_ux v_uy v_uz units box", "run 0 post no"});
+}
+
+}    // namespace
+
 TEST(ElasticSurfaces2d, ConformingPackingFillsItsBodyAndCarriesUniaxialStress)
 {
   // unittest/data/conforming_plate.data: an 18 x 18 mm plate with a hole of radius 3 mm filled
@@ -640,42 +668,24 @@ TEST(ElasticSurfaces2d, ConformingPackingFillsItsBodyAndCarriesUniaxialStress)
   // regular layers along the straight edges, away from the corners, carry it, and the
   // irregular interior on average
   const double nu = 0.3, S = 1e7;
-  const auto file = material_file(E_TEST, nu);
   Lammps L;
-  L.cmds({"dimension 2",
-          "units si",
-          "atom_style mca",
-          "atom_modify map array",
-          "boundary f f p",
-          "comm_modify vel yes",
-          "read_data " MCA_SOURCE_DIR "/unittest/data/conforming_plate.data",
-          "neighbor 6e-4 bin",
-          "pair_style mca plane stress thickness 1e-3 tolerance 0.45",
-          "pair_coeff * * " + file + " m",
-          "fix 1 all nve/sphere disc",
-          "timestep 1e-9",
-          "compute s all mca/atom sxx vol",
-          "compute vsum all reduce sum c_s[2]",
+  read_conforming_packing(L, "conforming_plate", nu, true, "6e-4",
+                          "plane stress thickness 1e-3 tolerance 0.45");
+  L.cmds({"compute s all mca/atom sxx vol", "compute vsum all reduce sum c_s[2]",
           "region edges block -5.5e-3 5.5e-3 -7.5e-3 7.5e-3 INF INF side out units box",
           "region band block -5.5e-3 5.5e-3 INF INF INF INF units box",
-          "region edgeband intersect 2 edges band",
-          "group edge region edgeband",
+          "region edgeband intersect 2 edges band", "group edge region edgeband",
           "region hole cylinder z 0 0 4.6e-3 INF INF side out units box",
           "region core block -7.5e-3 7.5e-3 -7.5e-3 7.5e-3 INF INF units box",
-          "region inner intersect 2 core hole",
-          "group inner region inner",
-          "compute sedge edge reduce ave c_s[1]",
-          "compute sinner inner reduce ave c_s[1]",
-          "thermo_style custom step c_vsum c_sedge c_sinner",
-          "run 0 post no"});
+          "region inner intersect 2 core hole", "group inner region inner",
+          "compute sedge edge reduce ave c_s[1]", "compute sinner inner reduce ave c_s[1]",
+          "thermo_style custom step c_vsum c_sedge c_sinner", "run 0 post no"});
   auto equal = [&](const std::string &e) {
     return L.lmp()->input->variable->compute_equal(e);
   };
   const double body = (18e-3 * 18e-3 - M_PI * 9e-6) * 1e-3;
   EXPECT_NEAR(equal("c_vsum") / body, 1.0, 0.015);
-  L.cmds({"variable ux atom " + num(S / E_TEST) + "*x",
-          "variable uy atom " + num(-nu * S / E_TEST) + "*y",
-          "displace_atoms all move v_ux v_uy 0.0 units box", "run 0 post no"});
+  displace_for_uniaxial_stress(L, S, nu, true);
   EXPECT_GE(equal("count(edge)"), 20.0);
   EXPECT_NEAR(equal("c_sedge") / S, 1.0, 0.005);
   EXPECT_NEAR(equal("c_sinner") / S, 1.0, 0.002);
@@ -689,39 +699,20 @@ TEST(ElasticSurfaces, ConformingTetrahedralPackingFillsItsBodyAndCarriesUniaxial
   // cells fill the cube; under an affine uniaxial stress along x, the interior and the layers
   // along the four faces parallel to x carry it within the scatter of the irregular cells
   const double nu = 0.3, S = 2e7;
-  const auto file = material_file(E_TEST, nu);
   Lammps L;
-  L.cmds({"units si",
-          "atom_style mca",
-          "atom_modify map array",
-          "boundary f f f",
-          "comm_modify vel yes",
-          "read_data " MCA_SOURCE_DIR "/unittest/data/conforming_cube.data",
-          "neighbor 1e-3 bin",
-          "pair_style mca tolerance 0.6",
-          "pair_coeff * * " + file + " m",
-          "fix 1 all nve/sphere",
-          "timestep 1e-9",
-          "compute s all mca/atom sxx vol",
-          "compute vsum all reduce sum c_s[2]",
-          "region core block 2e-3 6e-3 2e-3 6e-3 2e-3 6e-3 units box",
-          "group core region core",
+  read_conforming_packing(L, "conforming_cube", nu, false, "1e-3", "tolerance 0.6");
+  L.cmds({"compute s all mca/atom sxx vol", "compute vsum all reduce sum c_s[2]",
+          "region core block 2e-3 6e-3 2e-3 6e-3 2e-3 6e-3 units box", "group core region core",
           "region outer block 1.2e-3 6.8e-3 1.2e-3 6.8e-3 1.2e-3 6.8e-3 side out units box",
           "region band block 2.5e-3 5.5e-3 INF INF INF INF units box",
-          "region faces intersect 2 outer band",
-          "group faces region faces",
-          "compute score core reduce ave c_s[1]",
-          "compute sfaces faces reduce ave c_s[1]",
-          "thermo_style custom step c_vsum c_score c_sfaces",
-          "run 0 post no"});
+          "region faces intersect 2 outer band", "group faces region faces",
+          "compute score core reduce ave c_s[1]", "compute sfaces faces reduce ave c_s[1]",
+          "thermo_style custom step c_vsum c_score c_sfaces", "run 0 post no"});
   auto equal = [&](const std::string &e) {
     return L.lmp()->input->variable->compute_equal(e);
   };
   const double volume = equal("c_vsum") / std::pow(8e-3, 3);
-  L.cmds({"variable ux atom " + num(S / E_TEST) + "*x",
-          "variable uy atom " + num(-nu * S / E_TEST) + "*y",
-          "variable uz atom " + num(-nu * S / E_TEST) + "*z",
-          "displace_atoms all move v_ux v_uy v_uz units box", "run 0 post no"});
+  displace_for_uniaxial_stress(L, S, nu, false);
   const double core = equal("c_score") / S, faces = equal("c_sfaces") / S;
   if (rank() == 0)
     std::printf("tetrahedral packing of a cube: cell volumes / cube %.4f; sxx / S interior %.4f "

@@ -30,31 +30,29 @@ std::string plastic_file(const std::string &hardening, const std::string &extra 
   return file;
 }
 
+// a periodic box of cells^3 fcc cells filled with elements of type 1 (of ntypes), orthogonal or
+// triclinic with zero tilt (which fix deform can shear)
+void periodic_fcc(Lammps &L, int cells, int ntypes, bool orthogonal)
+{
+  const std::string n = std::to_string(cells);
+  L.cmds({"units si", "atom_style mca", "atom_modify map array", "boundary p p p",
+          "lattice fcc " + num(std::sqrt(2.0) * ELEMENT_D),
+          orthogonal ? "region box block 0 " + n + " 0 " + n + " 0 " + n
+                     : "region box prism 0 " + n + " 0 " + n + " 0 " + n + " 0 0 0",
+          "create_box " + std::to_string(ntypes) + " box", "create_atoms 1 box"});
+}
+
 // periodic fcc block of one plastic material, statically loaded (Cundall damping)
 void plastic_block(Lammps &L, const std::string &file, bool orthogonal = true)
 {
-  L.cmds({"units si",
-          "atom_style mca",
-          "atom_modify map array",
-          "boundary p p p",
-          "lattice fcc " + num(std::sqrt(2.0) * ELEMENT_D),
-          orthogonal ? "region box block 0 3 0 3 0 3" : "region box prism 0 3 0 3 0 3 0 0 0",
-          "create_box 1 box",
-          "create_atoms 1 box",
-          "set type 1 diameter " + num(ELEMENT_D),
-          "comm_modify vel yes",
-          "neighbor 1e-5 bin",
-          "pair_style mca",
-          "pair_coeff * * " + file + " m",
-          "timestep 2e-8",
-          "fix nve all nve/sphere",
-          "fix damp all damping/cundall 0.7 0.7",
+  periodic_fcc(L, 3, 1, orthogonal);
+  L.cmds({"set type 1 diameter " + num(ELEMENT_D), "comm_modify vel yes", "neighbor 1e-5 bin",
+          "pair_style mca", "pair_coeff * * " + file + " m", "timestep 2e-8",
+          "fix nve all nve/sphere", "fix damp all damping/cundall 0.7 0.7",
           "compute s all mca/atom sxx syy szz sxy epl yviol",
           "compute m all reduce ave c_s[1] c_s[2] c_s[3] c_s[4] c_s[5]",
-          "compute v all reduce max c_s[6]",
-          "thermo_style custom step c_m[1] c_m[4] c_m[5]",
-          "thermo 1000",
-          "run 0 post no"});
+          "compute v all reduce max c_s[6]", "thermo_style custom step c_m[1] c_m[4] c_m[5]",
+          "thermo 1000", "run 0 post no"});
 }
 
 double value(Lammps &L, const std::string &v)
@@ -153,32 +151,14 @@ TEST(Plasticity, WilkinsConditionsForUnlikeNeighbours)
                       "material soft\n density 7800\n E %g\n nu 0.3\n yield %g\n",
                       E, E / contrast, 4e8 / contrast));
     Lammps L;
-    L.cmds({"units si",
-            "atom_style mca",
-            "atom_modify map array",
-            "boundary p p p",
-            "lattice fcc " + num(std::sqrt(2.0) * ELEMENT_D),
-            "region box prism 0 3 0 3 0 3 0 0 0",
-            "create_box 2 box",
-            "create_atoms 1 box",
-            "set type 1 type/fraction 2 0.5 4711",
-            "set group all diameter " + num(ELEMENT_D),
-            "comm_modify vel yes",
-            "neighbor 1e-4 bin",
-            "pair_style mca",
-            "pair_coeff * * " + file + " hard soft",
-            "timestep 2e-8",
-            "fix nve all nve/sphere",
-            "fix damp all damping/cundall 0.7 0.7",
-            "compute s all mca/atom yviol epl",
-            "variable a atom abs(c_s[1])",
-            "compute v all reduce max v_a",
-            "compute e all reduce max c_s[2]",
-            "thermo_style custom step c_v c_e",
-            "thermo 1000",
-            "run 0 post no",
-            "fix shear all deform 1 xy erate 10 remap x",
-            "run 20000 post no"});
+    periodic_fcc(L, 3, 2, false);
+    L.cmds({"set type 1 type/fraction 2 0.5 4711", "set group all diameter " + num(ELEMENT_D),
+            "comm_modify vel yes", "neighbor 1e-4 bin", "pair_style mca",
+            "pair_coeff * * " + file + " hard soft", "timestep 2e-8", "fix nve all nve/sphere",
+            "fix damp all damping/cundall 0.7 0.7", "compute s all mca/atom yviol epl",
+            "variable a atom abs(c_s[1])", "compute v all reduce max v_a",
+            "compute e all reduce max c_s[2]", "thermo_style custom step c_v c_e", "thermo 1000",
+            "run 0 post no", "fix shear all deform 1 xy erate 10 remap x", "run 20000 post no"});
     const double viol = value(L, "c_v"), epl = value(L, "c_e");
     if (rank() == 0)
       std::printf("G, K contrast %g: largest |yield violation| %.3e at plastic strain %.4f\n",
@@ -336,15 +316,8 @@ TEST(Plasticity, IrregularPackingFlowsOnItsYieldSurfaceWithTheHomogeneousPlastic
   // leaves the stress intensity 0.58% below yield on average here and the plastic strain 29%
   // short of the homogeneous flow's; the mean of the two elements' returns 0.30% and 0.5%.
   Lammps L;
-  L.cmds({"units si",
-          "atom_style mca",
-          "atom_modify map array",
-          "boundary p p p",
-          "lattice fcc " + num(std::sqrt(2.0) * ELEMENT_D),
-          "region box prism 0 4 0 4 0 4 0 0 0",
-          "create_box 1 box",
-          "create_atoms 1 box",
-          "displace_atoms all random 1e-4 1e-4 1e-4 4711 units box",
+  periodic_fcc(L, 4, 1, false);
+  L.cmds({"displace_atoms all random 1e-4 1e-4 1e-4 4711 units box",
           "variable dia atom " + num(ELEMENT_D) + "*(0.85+0.3*random(0,1,815))",
           "set group all diameter v_dia",
           "comm_modify vel yes",
