@@ -332,7 +332,12 @@ TEST(Plasticity, IrregularPackingFlowsOnItsYieldSurfaceWithTheHomogeneousPlastic
           "compute sint all reduce ave v_sint_over_sy",
           "compute sint_min all reduce min v_sint_over_sy",
           "compute epl all reduce ave c_s[2]",
-          "thermo_style custom step c_sint c_sint_min c_epl",
+          "compute r all mca/atom sint yviol",
+          "variable off atom (c_r[2]!=0)*abs(c_r[1]/" + num(S0) + "-1-c_r[2])",
+          "compute off all reduce max v_off",
+          "variable yielded atom c_r[2]!=0",
+          "compute returned all reduce sum v_yielded",
+          "thermo_style custom step c_sint c_sint_min c_epl c_off",
           "thermo 1000",
           "run 0 post no",
           "fix shear all deform 1 xy erate 20 remap x",
@@ -350,4 +355,17 @@ TEST(Plasticity, IrregularPackingFlowsOnItsYieldSurfaceWithTheHomogeneousPlastic
   EXPECT_LE(sint, 1.0 + 1e-6);
   EXPECT_GT(sint_min, 0.8);
   EXPECT_NEAR(epl / expected_epl, 1.0, 0.03);
+
+  // yviol is of the last evaluation of the forces, also when it is asked again at the same step
+  // (here after a displacement and run 0): (sint - yield) / yield of the elements that returned
+  const double before = value(L, "c_off");
+  L.cmds({"unfix shear", "displace_atoms all random 1e-7 1e-7 1e-7 99 units box", "run 0 post no"});
+  const double after = value(L, "c_off"), returned = value(L, "c_returned");
+  if (rank() == 0)
+    std::printf("yviol against sint: %.2e, after a displacement at the same step %.2e (%g "
+                "elements returned)\n",
+                before, after, returned);
+  EXPECT_GT(returned, 10.0);
+  EXPECT_LT(before, 1e-9);
+  EXPECT_LT(after, 1e-9);
 }

@@ -1671,7 +1671,10 @@ void PairMCA::apply_corrected_forces(bool forces)
         });
       },
       sums ? SUMS_STRESS : 0);
-  if (!sums) return;
+  if (!sums) {
+    violation_step = -1;    // of this step's returns, evaluated when asked
+    return;
+  }
   reverse_stress_sums();
   finish_averaged_stress();
   find_yield_violations();
