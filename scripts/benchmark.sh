@@ -22,7 +22,7 @@ run_once() {    # style ranks [threads] -> "loop_time|pair/bond/comm/neigh split
   local omp=() bind=(); [ -n "${3:-}" ] && { omp=(-sf omp -pk omp "$3"); bind=(--bind-to none); }
   (cd bench && mpirun "${bind[@]}" -np "$2" "$MCA_BUILD_DIR/lmp" -in in.bench -var style "$1" -var n "$N" \
      -var steps "$STEPS" -log none -echo none "${omp[@]}" >"$log" 2>&1) || { cat "$log" >&2; exit 1; }
-  echo "$(awk '/^Loop time/ {print $4}' "$log")|$(awk '/^(Pair|Bond|Neigh|Comm) +\|/ {printf "%s %.1f%% ", $1, $NF}' "$log")"
+  echo "$(awk '/^Loop time/ {print $4}' "$log")|$(awk '/^(Pair|Bond|Neigh|Comm|Modify) +\|/ {printf "%s %.1f%% ", $1, $NF}' "$log")"
   rm -f "$log"
 }
 
@@ -115,13 +115,15 @@ done
 # OpenMP threads against MPI ranks: 1 rank x 1 thread, 1 rank x 2 threads, 2 ranks x 1 thread
 REPEATS_OMP=${REPEATS_OMP:-9}
 OMP_STYLES="mca mcaplastic mcafracture gran"
-declare -A TO
+declare -A TO TP
 for rep in $(seq "$REPEATS_OMP"); do
   for style in $OMP_STYLES; do
     for config in 1x1 1x2 2x1; do
       r=$(run_once "$style" "${config%x*}" "${config#*x}"); t=${r%%|*}
       if [ -z "${TO[$style$config]:-}" ] || awk "BEGIN {exit !($t < ${TO[$style$config]})}"; then
         TO[$style$config]=$t
+        # the pair style's own seconds in that run (its share of the loop time)
+        TP[$style$config]=$(echo "${r#*|}" | awk -v t="$t" '{for (i = 1; i < NF; i++) if ($i == "Pair") {sub("%", "", $(i + 1)); print t * $(i + 1) / 100}}')
       fi
       echo "[mca-bench] omp run $rep: $style, $config (ranks x threads): $t s" >&2
     done
@@ -132,13 +134,16 @@ done
   echo "OpenMP threads (\`-sf omp -pk omp N\`: pair_style mca/omp, gran/hooke/history/omp, fix"
   echo "nve/sphere/omp) against MPI ranks, $natoms elements, fastest of $REPEATS_OMP interleaved runs"
   echo "(\`mpirun --bind-to none\`: Open MPI binds each rank to one core by default, which would put"
-  echo "a rank's threads on that one core):"
+  echo "a rank's threads on that one core). The middle columns split the loop time into the pair"
+  echo "style's own (LAMMPS' Pair time) and everything else: the integrator, the communication and"
+  echo "the clearing of the per-thread force arrays by fix OMP:"
   echo
-  echo "| style | 1 rank x 1 thread (s) | 1 rank x 2 threads (s) | speed-up 1 -> 2 threads | 2 ranks x 1 thread (s) | speed-up 1 -> 2 ranks |"
-  echo "|---|---|---|---|---|---|"
+  echo "| style | 1 rank x 1 thread (s) | 1 rank x 2 threads (s) | speed-up 1 -> 2 threads | of that, the pair style's own time: 1 -> 2 threads (s), speed-up | the rest (integrator, comm, LAMMPS' per-thread arrays): 1 -> 2 threads (s) | 2 ranks x 1 thread (s) | speed-up 1 -> 2 ranks |"
+  echo "|---|---|---|---|---|---|---|---|"
   for style in $OMP_STYLES; do
     awk -v a="${TO[${style}1x1]}" -v b="${TO[${style}1x2]}" -v c="${TO[${style}2x1]}" -v name="$(name $style)" \
-      'BEGIN {printf "| %s | %.3f | %.3f | %.2f | %.3f | %.2f |\n", name, a, b, a/b, c, a/c}'
+        -v pa="${TP[${style}1x1]}" -v pb="${TP[${style}1x2]}" \
+      'BEGIN {printf "| %s | %.3f | %.3f | %.2f | %.3f -> %.3f, %.2f | %.3f -> %.3f | %.3f | %.2f |\n", name, a, b, a/b, pa, pb, pa/pb, a-pa, b-pb, c, a/c}'
   done
   awk -v m="${TO[mca1x1]}/${TO[mca1x2]}" -v p="${TO[mcaplastic1x1]}/${TO[mcaplastic1x2]}" \
       -v f="${TO[mcafracture1x1]}/${TO[mcafracture1x2]}" -v g="${TO[gran1x1]}/${TO[gran1x2]}" \
