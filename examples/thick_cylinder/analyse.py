@@ -56,7 +56,7 @@ ROWS = [("loaded bore row, r - a < 0.75", lambda u, v: u < 0.75),
         ("outer rows, b - r < 1.6", lambda u, v: (v < 1.6) & (u >= 1.6))]
 for ra in resolutions:
     a, b = ra * d, 2 * ra * d
-    p_first, fronts = np.nan, []
+    p_first, fronts, elastic = np.nan, [], None
     for level in range(1, nlevels + 1):
         data = np.loadtxt(f"cyl_ra{ra}_{level:02d}.dump", skiprows=9)
         r = np.hypot(data[:, 1], data[:, 2])
@@ -66,7 +66,8 @@ for ra in resolutions:
             p_first = p * yield_stress / sint.max()
             ratio = sint / lame_intensity(r, p, a, b)
             worst = np.argmax(sint)
-            elastic = [ratio[pick((r - a) / d, (b - r) / d)] for _, pick in ROWS]
+            elastic = ([ratio[pick((r - a) / d, (b - r) / d)] for _, pick in ROWS],
+                       (r[worst] - a) / d, ratio[worst])
             continue
         # yielding in the ring is patchy (the hexagonal packing is not radially symmetric): the
         # front is the radius of the annulus whose area the yielded elements fill
@@ -80,7 +81,8 @@ for ra in resolutions:
         plt.plot(fronts[:, 0] / a, fronts[:, 1] / k, "o", ms=3, label=f"MCA, a = {ra} d")
     # a run without validate-cylinder.sh has no time; its element count is that of the dumps
     n, t = times.get(ra, (len(data), float("nan")))
-    elastic_rows.append((ra, elastic, (r[worst] - a) / d, ratio[worst]))
+    if elastic:    # a run that yields at its first level has no elastic level
+        elastic_rows.append((ra, *elastic))
     rows.append((ra, n, t, p_first / (k * (1 - a * a / (b * b))) - 1,
                  np.mean(errors) if errors else np.nan, np.max(np.abs(errors)) if errors else np.nan))
 plt.xlabel("plastic front radius c / a")

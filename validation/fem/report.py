@@ -222,9 +222,9 @@ def fem_cell_averages(a, x, y):
     return np.bincount(owner, weights=sf * wf, minlength=len(x)) / np.maximum(weight, 1e-300)
 
 
-def first_ring_against_cell_averages(radii):
+def first_ring_against_cell_averages(analysed):
     """The elements of the first ring near the top of the hole against the FEM's average of sxx
-    over each one's cell."""
+    over each one's cell; analysed: per hole radius, the MCA analysis and its FEM cell averages."""
     L.append("The first ring of elements (centres at r = a + sqrt3/4 d) within 20 degrees of the "
              "top of the hole, against the FEM (finest mesh, N = 32) averaged over each element's "
              "cell: its integration points nearer the element's centre than any other's (the "
@@ -232,14 +232,11 @@ def first_ring_against_cell_averages(radii):
     L.append("| a | elements in the ring segment | MCA sxx / S, mean | FEM cell average, mean | "
              "largest element error | mean error |")
     L.append("|---|---|---|---|---|---|")
-    for a in radii:
-        r = analyse(f"{runs}/plate_conforming_a{a}.dump")
-        x, y = r["x"] / r["d"], r["y"] / r["d"]
-        average = fem_cell_averages(a, x, y)
+    for a, (r, average) in analysed.items():
         if average is None:
             continue
-        ring = (np.hypot(x, y) < a + 0.6) & (y > 0) & (np.arctan2(x, y) < np.radians(20)) & \
-            (np.arctan2(x, y) > -np.radians(20))
+        x, y = r["x"] / r["d"], r["y"] / r["d"]
+        ring = (np.hypot(x, y) < a + 0.6) & (y > 0) & (np.abs(np.arctan2(x, y)) < np.radians(20))
         err = r["sxx"][ring] / average[ring] - 1
         worst = err[np.argmax(np.abs(err))]
         L.append(f"| {a} | {ring.sum()} | {r['sxx'][ring].mean():.4f} | {average[ring].mean():.4f} | "
@@ -299,19 +296,21 @@ if os.path.exists(f"{runs}/plate_kt.txt") and glob.glob(f"{runs}/plate_mca_a*.du
                  "+ c3 (x/d)^2 (t = (r - a)/d) to sxx / S of the elements within 1.6 d of the axis and "
                  "3.6 d of the hole. FEM: the Richardson value of the same body above; and, element-"
                  "averaged as MCA is, the same fit to the FEM field averaged over the MCA elements' "
-                 "cells (`fem_cell_averages` below): what the fit itself misses, from element averages "
+                 "cells (report.py's `fem_cell_averages`, as for the first ring below): what the fit itself misses, from element averages "
                  "at centres 0.43 d and more inside the hole edge, and MCA's error against the FEM "
                  "with that taken out.\n")
         L.append("| a | elements | CPU (s) | MCA Kt | FEM Kt | MCA / FEM - 1 | the fit to the FEM's cell "
                  "averages | its / FEM - 1 | MCA / it - 1 | first element: r / a | its sxx / S | "
                  "Kirsch at r, scaled to the FEM's Kt |")
         L.append("|---|---|---|---|---|---|---|---|---|---|---|---|")
+        analysed = {}
         for a in conforming:
             r = analyse(f"{runs}/plate_conforming_a{a}.dump")
             kf = kt_fem[a]
             cpu = cpu_of(f"{runs}/plate_conforming_a{a}.time")
             cost_conforming[a] = (cpu, r["kt"] / kf - 1, r["elements"])
             average = fem_cell_averages(a, r["x"] / r["d"], r["y"] / r["d"])
+            analysed[a] = (r, average)
             averaged = "| - | - | - "
             if average is not None:
                 kt_avg = conforming_kt(r["x"], r["y"], average, r["a_eff"], r["d"])[0]
@@ -321,7 +320,7 @@ if os.path.exists(f"{runs}/plate_kt.txt") and glob.glob(f"{runs}/plate_mca_a*.du
                      f"{100 * (r['kt'] / kf - 1):+.1f}% {averaged}| {r['first_y'] / r['a_eff']:.3f} | "
                      f"{r['first']:.4f} | {r['first_ref']:.4f} |")
         L.append("")
-        first_ring_against_cell_averages(conforming)
+        first_ring_against_cell_averages(analysed)
 
 
 def notched_fem(name):
