@@ -88,9 +88,9 @@ print('%.1f' % (2 * a.nbytes / best / 1e9))")
   echo
   echo "\`perf annotate\` of the elastic force pass: $annotation (a long instruction's wait shows"
   echo "on the instructions that use its result, so the last share is a lower bound)."
-  # record traffic of the elastic step per element: 6 records of 112 bytes read and written by
+  # record traffic of the elastic step per element: 6 records of 96 bytes read and written by
   # the force pass, and the cache lines (64 bytes) of their first values read by the strain pass
-  awk -v r="$rate32k" 'BEGIN {b = 6 * (2 * 112 + 64);
+  awk -v r="$rate32k" 'BEGIN {b = 6 * (2 * 96 + 64);
     printf "The elastic step moves some %.1f kB of pair records per element; at the 32000-element rate above that is %.1f GB/s.\n", b / 1000, b * r / 1e9}'
 
 } >>"$out"
@@ -123,12 +123,16 @@ What the first profile of this kind showed, and what changed (the speeds are in 
   of the contact distance, which a bond does not use), so the force pass and the passes of the
   plastic correction and the fracture criteria take no square root for bonds: the elastic step
   became about a fifth faster, with bitwise the same results.
+- A scene without contacts keeps 12 values per record (96 bytes), not 14: the friction state and
+  the bond-forming clock of a contact are never read by a bond. The elastic and the elastic-plastic
+  scene use 96 bytes less per element (doc/benchmarks.md); their speed did not change measurably
+  (interleaved runs, 32000 elements: the loop is not bound by the record traffic).
 The two passes of the elastic step and the four of the fracture step remain: each needs a sum
 over the neighbours' bonds that the pass before completes (doc/benchmarks.md).
 
 Where the elastic step's time goes now, and what bounds it. Per bond and step the strain-trace
-pass reads the area and last length of the record (16 bytes of its 112) and both positions, and
-takes a square root and a division; the force pass reads and writes the whole record (112 bytes),
+pass reads the area and last length of the record (16 bytes of its 96) and both positions, and
+takes a square root and a division; the force pass reads and writes the whole record (96 bytes),
 reads both positions and angular velocities, writes both forces and torques, and takes three
 divisions (1/r, the rotation of the stored shear stress, the 2x2 split; the length comes from
 the first pass). At 6

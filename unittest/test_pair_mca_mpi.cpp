@@ -205,6 +205,69 @@ TEST(PairMCAParallel, DataFileWithPairRecordsContinuesTheRun)
   if (rank() == 0) std::remove(file.c_str());
 }
 
+// A scene without contacts keeps the values its bonds read (H_BOND_SIZE per record, fix
+// MCA/PAIRS); when the next run can break bonds, the records widen to H_SIZE, in memory, from a
+// restart file and from a data file, and the run goes on as if they had been wide throughout
+// (contact yes keeps them so).
+TEST(PairMCAParallel, BondsOfAnElasticRunCarryOnIntoFracture)
+{
+  const auto restart = temp_path("narrow.restart"), data = temp_path("narrow.data");
+  const std::string fracture = "pair_coeff * * " + block_material() + " f";
+  const std::vector<std::string> output = {"compute b all mca/bonds",
+                                           "thermo_style custom step c_b[1] c_b[2] c_b[3]"};
+  auto broken = [](Lammps &L) {
+    return L.lmp()->input->variable->compute_equal("c_b[3]");
+  };
+  std::map<long, std::vector<double>> wide, widened;
+  double broken_wide = 0;
+  {
+    Lammps L;
+    perturbed_block(L, "on", "m", {}, "mca contact yes");
+    L.cmds(output);
+    L.cmd("run 100 post no");
+    L.cmds({fracture, "run 100 post no"});
+    wide = trajectory_state(L.lmp());
+    broken_wide = broken(L);
+  }
+  ASSERT_GT(broken_wide, 0.0);
+  {
+    Lammps L;
+    perturbed_block(L, "on", "m");
+    L.cmds(output);
+    L.cmd("run 100 post no");
+    L.cmds({"write_restart " + restart, "write_data " + data, fracture, "run 100 post no"});
+    widened = trajectory_state(L.lmp());
+    EXPECT_EQ(broken(L), broken_wide);
+  }
+  expect_same_trajectory(wide, widened, 1e-9, "records widened in memory vs wide throughout");
+  {
+    Lammps L;
+    L.cmds({"read_restart " + restart, "neighbor 1e-5 bin", "pair_style mca", fracture,
+            "fix nve all nve/sphere"});
+    L.cmds(output);
+    L.cmd("run 100 post no");
+    expect_same_trajectory(wide, trajectory_state(L.lmp()), 1e-9,
+                           "from the narrow records' restart file vs wide throughout");
+    EXPECT_EQ(broken(L), broken_wide);
+  }
+  {
+    Lammps L;
+    L.cmds({"units si", "atom_style mca",
+            "read_data " + data + " fix MCA_PAIRS \"mca pairs\" \"MCA Pairs\"",
+            "comm_modify vel yes", "neighbor 1e-5 bin", "pair_style mca", fracture,
+            "fix nve all nve/sphere", "timestep 2e-8"});
+    L.cmds(output);
+    L.cmd("run 100 post no");
+    expect_same_trajectory(wide, trajectory_state(L.lmp()), 1e-9,
+                           "from the narrow records' data file vs wide throughout");
+    EXPECT_EQ(broken(L), broken_wide);
+  }
+  if (rank() == 0) {
+    std::remove(restart.c_str());
+    std::remove(data.c_str());
+  }
+}
+
 // a data file written without its pair records (write_data nofix) gives elements that bond
 // afresh, and the log says so
 TEST(PairMCAParallel, DataFileWithoutPairRecordsBondsAfresh)

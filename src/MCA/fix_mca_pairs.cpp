@@ -51,8 +51,8 @@ FixMCAPairs *FixMCAPairs::instance(LAMMPS *lmp)
 
 FixMCAPairs::FixMCAPairs(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), first(nullptr), count(nullptr), bonds_expected(nullptr),
-    known_tag(nullptr), record_size(MCA::H_SIZE), rearranged(false), nmax_atoms(0),
-    nrecords_total(0), data_section_read(false), data_records_total(0), unbonded_from_data(0)
+    known_tag(nullptr), stride(MCA::H_SIZE), rearranged(false), nmax_atoms(0), nrecords_total(0),
+    data_section_read(false), data_records_total(0), unbonded_from_data(0)
 {
   if (narg != 3) error->all(FLERR, "Illegal fix MCA/PAIRS command: it takes no arguments");
   restart_peratom = 1;
@@ -112,10 +112,8 @@ void FixMCAPairs::set_arrays(int i)
   auto stored = data_records.find(i);
   if (stored != data_records.end()) {
     const std::vector<double> &values = stored->second;
-    for (size_t m = 0; m < values.size(); m += 1 + record_size) {
-      double *h = add_record(i, (tagint) ubuf(values[m]).i, -1);
-      std::copy(values.begin() + m + 1, values.begin() + m + 1 + record_size, h);
-    }
+    for (size_t m = 0; m < values.size(); m += 1 + MCA::H_SIZE)
+      add_file_record(i, (tagint) ubuf(values[m]).i, &values[m + 1]);
     data_records.erase(stored);
   }
   auto avec = dynamic_cast<AtomVecMCA *>(atom->style_match("mca"));
@@ -148,16 +146,36 @@ double *FixMCAPairs::add_record(int i, tagint partner, int partner_local)
     for (int k = 0; k < count[i]; k++) {
       partner_tag.push_back(partner_tag[from + k]);
       partner_index.push_back(partner_index[from + k]);
-      records.insert(records.end(), records.begin() + (size_t) (from + k) * record_size,
-                     records.begin() + (size_t) (from + k + 1) * record_size);
+      records.insert(records.end(), records.begin() + (size_t) (from + k) * stride,
+                     records.begin() + (size_t) (from + k + 1) * stride);
     }
   }
   partner_tag.push_back(partner);
   partner_index.push_back(partner_local);
-  records.resize(records.size() + record_size, 0.0);
+  records.resize(records.size() + stride, 0.0);
   count[i]++;
-  if (count[i] * (record_size + 1) + 4 > maxexchange) update_maxexchange();
+  if (count[i] * (stride + 1) + 4 > maxexchange) update_maxexchange();
   return record(first[i] + count[i] - 1);
+}
+
+void FixMCAPairs::add_file_record(int i, tagint partner, const double *values)
+{
+  if (values[MCA::H_STATE] != MCA::BONDED) set_record_size(MCA::H_SIZE);
+  std::copy(values, values + stride, add_record(i, partner, -1));
+}
+
+// the values a record keeps stay where they are; new ones are zero (a bond's are not read)
+void FixMCAPairs::set_record_size(int values)
+{
+  if (values == stride) return;
+  const size_t n = partner_tag.size();
+  std::vector<double> resized(n * values, 0.0);
+  const int kept = std::min(values, stride);
+  for (size_t k = 0; k < n; k++)
+    std::copy(&records[k * stride], &records[k * stride] + kept, &resized[k * values]);
+  records.swap(resized);
+  stride = values;
+  update_maxexchange();
 }
 
 void FixMCAPairs::remove_record(int i, int k)
@@ -167,7 +185,7 @@ void FixMCAPairs::remove_record(int i, int k)
   if (k != last) {
     partner_tag[k] = partner_tag[last];
     partner_index[k] = partner_index[last];
-    std::copy(record(last), record(last) + record_size, record(k));
+    std::copy(record(last), record(last) + stride, record(k));
   }
   count[i]--;
 }
@@ -189,7 +207,7 @@ void FixMCAPairs::compact()
   std::vector<int> index;
   int n = 0;
   for (int i = 0; i < nlocal; i++) n += count[i];
-  packed.reserve((size_t) n * record_size);
+  packed.reserve((size_t) n * stride);
   tags.reserve(n);
   index.reserve(n);
   for (int i = 0; i < nlocal; i++) {
@@ -198,7 +216,7 @@ void FixMCAPairs::compact()
     for (int k = from; k < from + count[i]; k++) {
       tags.push_back(partner_tag[k]);
       index.push_back(partner_index[k]);
-      packed.insert(packed.end(), record(k), record(k) + record_size);
+      packed.insert(packed.end(), record(k), record(k) + stride);
     }
   }
   records.swap(packed);
@@ -216,7 +234,7 @@ int FixMCAPairs::max_count() const
 void FixMCAPairs::update_maxexchange()
 {
   // room for a few more records than the most an element has now
-  maxexchange = 4 + (max_count() + 8) * (record_size + 1);
+  maxexchange = 4 + (max_count() + 8) * (stride + 1);
 }
 
 bigint FixMCAPairs::total_records()
@@ -228,24 +246,24 @@ bigint FixMCAPairs::total_records()
 }
 
 /* ----------------------------------------------------------------------
-   exchange and restart: count, expected bonds, then (partner ID, record) per record
+   exchange and restart: count, expected bonds, known ID, then (partner ID, record) per record;
+   exchanges send the values the records hold, restart files all H_SIZE
 ------------------------------------------------------------------------- */
 
-int FixMCAPairs::pack_exchange(int i, double *buf)
+int FixMCAPairs::pack_records(int i, double *buf, int values_per_record)
 {
-  rearranged = true;
   int m = 0;
   buf[m++] = count[i];
   buf[m++] = bonds_expected[i];
   buf[m++] = known_tag[i];
   for (int k = first[i]; k < first[i] + count[i]; k++) {
     buf[m++] = ubuf(partner_tag[k]).d;
-    for (int v = 0; v < record_size; v++) buf[m++] = record(k)[v];
+    for (int v = 0; v < values_per_record; v++) buf[m++] = v < stride ? record(k)[v] : 0.0;
   }
   return m;
 }
 
-int FixMCAPairs::unpack_exchange(int nlocal, double *buf)
+int FixMCAPairs::unpack_records(int nlocal, const double *buf, int values_per_record)
 {
   int m = 0;
   const int n = (int) buf[m++];
@@ -254,15 +272,29 @@ int FixMCAPairs::unpack_exchange(int nlocal, double *buf)
   known_tag[nlocal] = buf[m++];
   for (int k = 0; k < n; k++) {
     const tagint partner = (tagint) ubuf(buf[m++]).i;
-    double *h = add_record(nlocal, partner, -1);
-    for (int v = 0; v < record_size; v++) h[v] = buf[m++];
+    if (values_per_record == stride)
+      std::copy(buf + m, buf + m + stride, add_record(nlocal, partner, -1));
+    else
+      add_file_record(nlocal, partner, buf + m);
+    m += values_per_record;
   }
   return m;
 }
 
+int FixMCAPairs::pack_exchange(int i, double *buf)
+{
+  rearranged = true;
+  return pack_records(i, buf, stride);
+}
+
+int FixMCAPairs::unpack_exchange(int nlocal, double *buf)
+{
+  return unpack_records(nlocal, buf, stride);
+}
+
 int FixMCAPairs::pack_restart(int i, double *buf)
 {
-  const int n = pack_exchange(i, buf + 1);
+  const int n = pack_records(i, buf + 1, MCA::H_SIZE);
   buf[0] = n + 1;
   return n + 1;
 }
@@ -272,19 +304,19 @@ void FixMCAPairs::unpack_restart(int nlocal, int nth)
   double **extra = atom->extra;
   int m = 0;
   for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
-  unpack_exchange(nlocal, &extra[nlocal][m + 1]);
+  unpack_records(nlocal, &extra[nlocal][m + 1], MCA::H_SIZE);
 }
 
 int FixMCAPairs::size_restart(int i)
 {
-  return 4 + count[i] * (record_size + 1);
+  return 4 + count[i] * (MCA::H_SIZE + 1);
 }
 
 int FixMCAPairs::maxsize_restart()
 {
   int most = max_count();
   MPI_Allreduce(MPI_IN_PLACE, &most, 1, MPI_INT, MPI_MAX, world);
-  return 4 + most * (record_size + 1);
+  return 4 + most * (MCA::H_SIZE + 1);
 }
 
 /* ----------------------------------------------------------------------
@@ -313,9 +345,9 @@ void FixMCAPairs::hand_over()
   comm->reverse_comm_variable(this);
   for (int i = 0; i < atom->nlocal; i++) {
     const std::vector<double> &values = handed_over[i];
-    for (size_t m = 0; m < values.size(); m += 1 + record_size) {
+    for (size_t m = 0; m < values.size(); m += 1 + stride) {
       double *h = add_record(i, (tagint) ubuf(values[m]).i, -1);
-      std::copy(values.begin() + m + 1, values.begin() + m + 1 + record_size, h);
+      std::copy(values.begin() + m + 1, values.begin() + m + 1 + stride, h);
     }
   }
   std::vector<std::vector<double>>().swap(handed_over);
@@ -406,7 +438,7 @@ void FixMCAPairs::write_data_section_size(int, int &nx, int &ny)
                "pair records do not know yet: give 'run 0' before write_data");
   nx = 0;
   for (int i = 0; i < atom->nlocal; i++) nx += count[i];
-  ny = 2 + record_size;
+  ny = 2 + MCA::H_SIZE;
 }
 
 void FixMCAPairs::write_data_section_pack(int, double **buf)
@@ -416,7 +448,7 @@ void FixMCAPairs::write_data_section_pack(int, double **buf)
     for (int k = first[i]; k < first[i] + count[i]; k++, row++) {
       buf[row][0] = ubuf(atom->tag[i]).d;
       buf[row][1] = ubuf(partner_tag[k]).d;
-      for (int v = 0; v < record_size; v++) buf[row][2 + v] = record(k)[v];
+      for (int v = 0; v < MCA::H_SIZE; v++) buf[row][2 + v] = v < stride ? record(k)[v] : 0.0;
     }
 }
 
@@ -429,7 +461,7 @@ void FixMCAPairs::write_data_section(int, FILE *fp, int n, double **buf, int)
 {
   for (int row = 0; row < n; row++) {
     utils::print(fp, "{} {}", ubuf(buf[row][0]).i, ubuf(buf[row][1]).i);
-    for (int v = 0; v < record_size; v++) {
+    for (int v = 0; v < MCA::H_SIZE; v++) {
       utils::print(fp, " {}", buf[row][2 + v]);
       if (v == FIRST_LINE_VALUES - 1) utils::print(fp, "\n");
     }
@@ -472,16 +504,16 @@ void FixMCAPairs::read_data_section(char *, int n, char *buf, tagint id_offset)
       pair_text += buf;
       try {
         ValueTokenizer words(utils::trim_comment(pair_text));
-        if (words.count() != (size_t) (2 + record_size))
+        if (words.count() != (size_t) (2 + MCA::H_SIZE))
           error->all(FLERR, "Section {} of the data file: expected {} values per pair, got {}",
-                     SECTION, 2 + record_size, words.count());
+                     SECTION, 2 + MCA::H_SIZE, words.count());
         const tagint id1 = words.next_tagint() + id_offset;
         const tagint id2 = words.next_tagint() + id_offset;
         const int owner = atom->map(id1);
         if (owner >= 0 && owner < atom->nlocal) {
           std::vector<double> &stored = data_records[owner];
           stored.push_back(ubuf(id2).d);
-          for (int v = 0; v < record_size; v++) stored.push_back(words.next_double());
+          for (int v = 0; v < MCA::H_SIZE; v++) stored.push_back(words.next_double());
         }
       } catch (TokenizerException &e) {
         error->all(FLERR, "Section {} of the data file: {} in '{}'", SECTION, e.what(), pair_text);

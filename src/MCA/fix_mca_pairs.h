@@ -77,7 +77,11 @@ class FixMCAPairs : public Fix {
   std::vector<tagint> partner_tag;
   std::vector<int> partner_index;
 
-  double *record(int k) { return &records[(size_t) k * record_size]; }
+  double *record(int k) { return &records[(size_t) k * stride]; }
+  // values held per record: H_SIZE, or H_BOND_SIZE in scenes whose records are all bonds and
+  // stay so (pair_style mca decides in init); restart and data files always hold H_SIZE
+  int record_size() const { return stride; }
+  void set_record_size(int values);
   // a new record of owned element i (all zero); moves i's records to the end of the array
   double *add_record(int i, tagint partner, int partner_local);
   // removes record k of element i (the last one takes its place)
@@ -99,7 +103,7 @@ class FixMCAPairs : public Fix {
   bigint total_records();
 
  private:
-  int record_size;
+  int stride;
   bool rearranged;    // records moved, added or removed, or atoms moved, since compact()
   int nmax_atoms;
   bigint nrecords_total;    // over all ranks, at the last init()
@@ -110,6 +114,10 @@ class FixMCAPairs : public Fix {
   bigint unbonded_from_data;
   void update_maxexchange();
   int max_count() const;
+  // a record of H_SIZE values from a file; a contact widens a store of bonds to H_SIZE
+  void add_file_record(int i, tagint partner, const double *values);
+  int pack_records(int i, double *buf, int values_per_record);
+  int unpack_records(int nlocal, const double *buf, int values_per_record);
 };
 
 }    // namespace LAMMPS_NS

@@ -36,7 +36,9 @@ enum PairRecord {
   H_SIZE = 14,
   // a bond has no contact distance: in its place the strain-trace pass leaves the pair's length
   // of this step for the force pass
-  H_LENGTH_NOW = H_RZERO
+  H_LENGTH_NOW = H_RZERO,
+  // the values a bond reads: a scene without contacts keeps no more (fix MCA/PAIRS)
+  H_BOND_SIZE = H_LENGTH_NOW + 1
 };
 
 // a bond, an unbonded pair in contact, an unbonded pair apart

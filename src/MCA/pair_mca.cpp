@@ -60,7 +60,8 @@ PairMCA::PairMCA(LAMMPS *lmp) :
     violation_step(-1), natoms_checked(-1), nmax(0), atom_work(nullptr), stress_sum(nullptr),
     stress_sums_wanted(false), face_round_first(0), commflag(COMM_DMEAN), bond_events(nullptr),
     fix_store_local(nullptr), store_local_created(false), store_local_every(0),
-    element_return(nullptr), yield_violation(nullptr), logged_ghost_cutoff(0.0)
+    element_return(nullptr), yield_violation(nullptr), violations_wanted(false),
+    logged_ghost_cutoff(0.0)
 {
   if (lmp->citeme) lmp->citeme->add(cite_mca);
   single_enable = 0;
@@ -434,6 +435,7 @@ void PairMCA::init_style()
   if (atom->map_style == Atom::MAP_NONE)
     error->all(FLERR, "Pair style mca requires an atom map: use atom_modify map yes");
   store = FixMCAPairs::instance(lmp);
+  fit_record_size();
 
   // the records hold the bonds; a list every step only finds the unbonded pairs that touch,
   // and holds each pair with a ghost on both ranks, so that the rank owning the pair's record
@@ -625,16 +627,19 @@ void PairMCA::grow_work_arrays()
   // the plastic return, the bond events and the stress sums have arrays only in scenes that use
   // them (an elastic run forms the averaged stress only for output, sum_bond_tensors())
   const bool plastic = any_plastic, events = any_fracture || any_forming;
+  const bool violations = plastic && violations_wanted;
   stress_sums_wanted = stress_sums_wanted || plastic || any_fracture || coupling == LAGGED;
   if (atom->nmax <= nmax && plastic == (element_return != nullptr) &&
-      events == (bond_events != nullptr) && stress_sums_wanted == (stress_sum != nullptr))
+      violations == (yield_violation != nullptr) && events == (bond_events != nullptr) &&
+      stress_sums_wanted == (stress_sum != nullptr))
     return;
   nmax = atom->nmax;
   destroy_work_arrays();
-  if (plastic) {
-    memory->create(element_return, nmax, "pair:element_return");
+  if (plastic) memory->create(element_return, nmax, "pair:element_return");
+  if (violations) {
     memory->create(yield_violation, nmax, "pair:yield_violation");
     for (int i = 0; i < nmax; i++) yield_violation[i] = 0.0;
+    violation_step = -1;
   }
   if (events) memory->create(bond_events, nmax, 2, "pair:bond_events");
   memory->create(atom_work, nmax, "pair:atom_work");
@@ -651,9 +656,10 @@ MCA_LOOP void PairMCA::for_each_pair(int first_atom, int last_atom, Visit &&visi
   const int *first = store->first, *count = store->count;
   const int *partner = store->partner_index.data();
   double *records = store->records.data();
+  const size_t stride = store->record_size();
   for (int i = first_atom; i < last_atom; i++) {
     const int end = first[i] + count[i];
-    for (int k = first[i]; k < end; k++) visit(i, partner[k], &records[(size_t) H_SIZE * k]);
+    for (int k = first[i]; k < end; k++) visit(i, partner[k], &records[stride * k]);
   }
 }
 
@@ -783,7 +789,7 @@ void PairMCA::follow_renumbered_ids(std::vector<int> &lost_partner)
       // the pair seen from j: its vectors change sign
       std::vector<double> &to = store->handed_over[j];
       to.push_back(ubuf(tag[i]).d);
-      for (int v = 0; v < H_SIZE; v++) {
+      for (int v = 0; v < store->record_size(); v++) {
         const bool vector = (v >= H_DOLD && v < H_DOLD + 3) || (v >= H_TAU && v < H_TAU + 3);
         to.push_back(vector ? -h[v] : h[v]);
       }
@@ -922,6 +928,18 @@ void PairMCA::find_removed_partners(std::vector<int> &lost_partner)
                    "pair mca: {} bonds to removed elements; the cells of {} elements that "
                    "lost partners are closed anew\n",
                    sums[0], sums[1]);
+}
+
+// A scene without contacts whose records are all bonds keeps the values bonds read: less memory,
+// and less for every pass to move. Records of other kinds keep all their values.
+void PairMCA::fit_record_size()
+{
+  int unbonded = 0;
+  for (int i = 0; i < atom->nlocal && !unbonded; i++)
+    for (int k = store->first[i]; k < store->first[i] + store->count[i]; k++)
+      if (store->record(k)[H_STATE] != BONDED) unbonded = 1;
+  MPI_Allreduce(MPI_IN_PLACE, &unbonded, 1, MPI_INT, MPI_MAX, world);
+  store->set_record_size(any_contact || unbonded ? H_SIZE : H_BOND_SIZE);
 }
 
 // The contact list holds each pair with a ghost on both ranks: a pair is checked for a new
@@ -1677,7 +1695,10 @@ void PairMCA::apply_corrected_forces(bool forces)
   }
   reverse_stress_sums();
   finish_averaged_stress();
-  find_yield_violations();
+  if (yield_violation)
+    find_yield_violations();
+  else
+    violation_step = -1;
   if (coupling == LAGGED && forces) set_lagged_mean_increments();
 }
 
@@ -1700,7 +1721,10 @@ void PairMCA::find_yield_violations()
 
 const double *PairMCA::yield_violations()
 {
-  if (!yield_violation) return nullptr;
+  if (!element_return) return nullptr;
+  // the array exists once output asks for it
+  violations_wanted = true;
+  grow_work_arrays();
   if (violation_step != update->ntimestep) {
     update_averaged_stress();
     find_yield_violations();
@@ -1972,8 +1996,8 @@ void PairMCA::unpack_reverse_comm(int n, int *list_, double *buf)
 double PairMCA::memory_usage()
 {
   // per-atom work arrays, and the contact list's flags
-  const int plastic = element_return ? 4 : 0, events = bond_events ? 2 : 0,
-            sums = stress_sum ? 6 : 0;
+  const int plastic = (element_return ? 3 : 0) + (yield_violation ? 1 : 0),
+            events = bond_events ? 2 : 0, sums = stress_sum ? 6 : 0;
   return (double) nmax * sizeof(double) * (1 + sums + plastic + events) +
       (double) pair_settled.capacity() + (double) pair_settled_first.capacity() * sizeof(int);
 }

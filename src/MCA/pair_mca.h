@@ -164,6 +164,7 @@ class PairMCA : public Pair {
   // corrected averaged stress from the yield surface
   MCA::ElementReturn *element_return;
   double *yield_violation;
+  bool violations_wanted;    // output asked for them: the array exists from then on
   void find_yield_violations();
   std::vector<double> previous_mean;
 
@@ -230,6 +231,7 @@ class PairMCA : public Pair {
   double image_deviation(int i, int m, const double *d_old) const;
   void resolve_partners_into(std::vector<int> &lost_partner, bool check);
   void find_removed_partners(std::vector<int> &lost_partner);
+  void fit_record_size();
   void settle_listed_pairs();
   void start_contacts();
   bool create_bonds();
