@@ -20,6 +20,43 @@ def timoshenko(m):
     return L ** 3 / (3 * I) + L / (kappa * G * A)
 
 
+# the free-surface area factors pair_style mca gives the bonds of a (100) fcc face in its tangent
+# plane and the bonds along an edge (mca_physics.h: surface_area_factor, edge_area_factor)
+FACE_FACTOR, EDGE_FACTOR = 1.5, 2.0
+
+
+def spring_layer_model(m):
+    """Axial and bending stiffness, against the continuum of the same section, of the beam's fcc
+    lattice taken as springs along the bonds, each carrying the axial strain at its midpoint with
+    the area of its pair (the mean of its two faces, scaled as pair_style mca scales them at the
+    faces and edges). Lengths in half lattice constants; bending about y. Returns (EA, EI)."""
+    n = 2 * m
+    def edge_or_face(y, z):
+        return (y in (0, n)) + (z in (0, n))
+    def face_factor(y, z, dy, dz):
+        """the factor element (y, z) gives its face toward (y + dy, z + dz)"""
+        open_sides = edge_or_face(y, z)
+        if open_sides == 2:
+            return EDGE_FACTOR    # every bond with a component along the edge
+        if open_sides == 1:
+            in_tangent_plane = dy == 0 if y in (0, n) else dz == 0
+            return FACE_FACTOR if in_tangent_plane else 1.0
+        return 1.0
+    EA = EI = 0.0
+    # one period along x: the atoms of the planes x = 0 and 1, each with its 4 bonds toward +x
+    for x, y, z in ((x, y, z) for x in (0, 1) for y in range(n + 1) for z in range(n + 1)
+                    if (x + y + z) % 2 == 0):
+        for dy, dz in ((1, 0), (-1, 0), (0, 1), (0, -1)):
+            if not (0 <= y + dy <= n and 0 <= z + dz <= n):
+                continue
+            w = 0.5 * (face_factor(y, z, dy, dz) + face_factor(y + dy, z + dz, -dy, -dz))
+            lever = z + 0.5 * dz - m
+            EA += w
+            EI += w * lever * lever
+    h = n + 1    # the section: (2m + 1) half lattice constants square, 4 bonds per unit area
+    return EA / (4 * h * h), EI / (4 * h ** 4 / 12)
+
+
 def read_kv(path):
     t = open(path).read().split()
     return {t[i]: t[i + 1] for i in range(0, len(t) - 1, 2)}
@@ -167,21 +204,41 @@ if mca:
              "`cd validation && mpirun -np 2 ../build/lmp -in in.cantilever -var vdir $PWD -var method "
              "mca -var m M` (m = 1 with `-var periods 10`, as scripts/validate.sh does). FEM: the "
              "Richardson value above times P / (E a).\n")
-    L.append("| m | planes | elements | P (N) | MCA tip (m) | FEM tip (m) | MCA / FEM - 1 | Timoshenko (m) | MCA / Timoshenko - 1 | last 20% |")
-    L.append("|---|---|---|---|---|---|---|---|---|---|")
+    L.append("| m | planes | elements | P (N) | MCA tip (m) | FEM tip (m) | MCA / FEM - 1 | Timoshenko (m) | MCA / Timoshenko - 1 | last 20% | spring-layer model: EA, EI, 1/EI - 1 |")
+    L.append("|---|---|---|---|---|---|---|---|---|---|---|")
     for m in sorted(mca):
         r = mca[m]
         a = 2 * r["h"] / (2 * m + 1)
         wf = fem[m] * r["P"] / (E * a) if m in fem else float("nan")
         wt = timoshenko(m) * r["P"] / (E * a)
         cost_cantilever[m] = (cpu_of(f"{runs}/mca_m{m}.time"), r["w"] / wf - 1, r["natoms"])
+        ea, ei = spring_layer_model(m)
         L.append(f"| {m} | {2 * m + 1} | {r['natoms']} | {r['P']:.5g} | {r['w']:.5e} | {wf:.5e} | "
                  f"{100 * (r['w'] / wf - 1):+.2f}% | {wt:.5e} | {100 * (r['w'] / wt - 1):+.2f}% | "
-                 f"{100 * (r['w'] / r['w80'] - 1):+.2f}% |")
+                 f"{100 * (r['w'] / r['w80'] - 1):+.2f}% | {ea:.4f}, {ei:.4f}, {100 * (1 / ei - 1):+.2f}% |")
     L.append("")
     L.append("'last 20%': the change of the MCA tip deflection over the last fifth of the run. The error "
              "against the FEM of the same body is the error of the method; the error against Timoshenko "
              "mixes it with beam theory's own (the table above).\n")
+    L.append("Where the error comes from (the last column, `spring_layer_model()` of "
+             "validation/fem/report.py): the beam's lattice taken as springs along its bonds, each "
+             "carrying the axial strain at its midpoint with its pair's area, scaled at the faces "
+             f"({FACE_FACTOR:g}) and edges ({EDGE_FACTOR:g}) as pair_style mca scales them. Its axial "
+             "stiffness EA is that of the continuum section exactly (the free bar of section 2 carries "
+             "E within its stated error): the area factors restore the force of the bonds a surface "
+             "element lacks. Its bending stiffness EI is short, and 1/EI - 1 ("
+             + " / ".join(f"{100 * (1 / spring_layer_model(m)[1] - 1):+.1f}%" for m in sorted(mca))
+             + " at m = " + " / ".join(str(m) for m in sorted(mca)) + ") follows MCA's error ("
+             + " / ".join(f"{100 * cost_cantilever[m][1]:+.1f}%" for m in sorted(mca))
+             + "), falling as 1/planes^2 (the model at m = 8: "
+             f"{100 * (1 / spring_layer_model(8)[1] - 1):+.2f}%): the bonds of a surface element lie at its centre and on its inner side, "
+             "and the outer half of its cell, farthest from the neutral axis, has none; the factors "
+             "put the missing force back at the centre, not its moment. Face areas cannot give both: "
+             "larger tangent faces that give the moment overstiffen the bar in tension, and smaller "
+             "inner faces break the fabric identity (4) of the elements below. What would: the "
+             "scaled part of a surface bond acting at the outer half of the cell, i.e. a contact point "
+             "offset outward along the surface normal, whose stretch takes the relative rotation of "
+             "the two elements and whose force gives them the matching torques.\n")
 if os.path.exists(f"{runs}/example_final.dump") and 3 in fem:
     w, n = example_tip()
     a, E, P = math.sqrt(2.0) * 1e-3, 2.0e11, 40.0
