@@ -74,6 +74,9 @@ if [ -z "${ANALYSE_ONLY:-}" ]; then
       per=(); [ "$m" -eq 1 ] && per=(-var periods 10)    # as scripts/validate.sh
       lmp_run "mca_m$m" validation -in in.cantilever -var vdir "$root/validation" -var method mca \
         -var m "$m" "${per[@]}"
+      # the same beam with its surface bonds on their axes (what the offsets do)
+      lmp_run "mca_axial_m$m" validation -in in.cantilever -var vdir "$root/validation" \
+        -var method mca -var m "$m" "${per[@]}" -var mcaoptions "surface_offset no"
     done
     if [ ! -f "$runs/example.time" ]; then
       lmp_run example examples/cantilever -in in.cantilever

@@ -257,6 +257,55 @@ TEST(PairStep, TranslationAndRotationAddNoStressAStretchAddsTheSplit)
   }
 }
 
+// A surface bond acts at a contact point offset by e from its axis: turning the elements relative
+// to each other about the axis n x e stretches it by (w_j - w_i) x e . n dt, its force gives the
+// elements the torques +-e x F, and the work of those torques over the turn is the work stored.
+TEST(PairStep, OffsetContactPointStretchesWithTheRelativeRotationAndTakesItsTorque)
+{
+  const double G = 8e10, R = 1.0 / 2048, dt = 1e-7, w = 1e3;
+  const double offset_length = SURFACE_OFFSET * R;
+  double h[H_SIZE] = {};
+  h[H_STATE] = BONDED;
+  h[H_AREA] = 4 * R * R;
+  h[H_ROLD] = 2 * R;
+  h[H_DOLD] = 2 * R;
+  h[H_OFFSET + 2] = offset_length;                               // e along z, the bond along x
+  const double still[3] = {0, 0, 0}, turning[3] = {0, -w, 0};    // j turns about -y
+  const double xi[3] = {0, 0, 0}, xj[3] = {2 * R, 0, 0};
+  PairGeometry g(xi, xj);
+  g.finish(R, R);
+  PairStep step;
+  advance_pair(h, g, {G, 0.0, still}, {G, 0.0, turning}, dt, step, &h[H_OFFSET]);
+  add_bond_work(h, step);
+  // (0, -w, 0) x (0, 0, e) = (-w e, 0, 0): the contact point moves toward i, the bond shortens
+  const double dr = -w * offset_length * dt;
+  EXPECT_NEAR(step.dr, dr, 1e-12 * std::fabs(dr));
+  EXPECT_NEAR(h[H_SIGMA], step.stiffness * dr, 1e-9 * std::fabs(h[H_SIGMA]));
+  // the turn about y leaves the offset where it was (its own turn is second order)
+  EXPECT_NEAR(h[H_OFFSET + 2], offset_length, 1e-12 * offset_length);
+  // torques: +-e x F, the force acting at the offset point of the interaction surface
+  double f[2][3] = {}, t[2][3] = {};
+  double *fp[2] = {f[0], f[1]}, *tp[2] = {t[0], t[1]};
+  const Accumulators acc{fp, tp, nullptr, 2};
+  double F[3];
+  add_pair_force(acc, 0, 1, g, h[H_AREA], h[H_SIGMA], &h[H_TAU], F, &h[H_OFFSET]);
+  // with the tangential stress the turn gives (its torque q n x S tau about the centres)
+  double Ft[3], nxFt[3], exF[3];
+  for (int k = 0; k < 3; k++) Ft[k] = h[H_AREA] * h[H_TAU + k];
+  cross3(g.n, Ft, nxFt);
+  cross3(&h[H_OFFSET], F, exF);
+  ASSERT_GT(std::fabs(exF[1]), 0.0);
+  for (int k = 0; k < 3; k++) {
+    EXPECT_NEAR(t[0][k], g.qi * nxFt[k] + exF[k], 1e-12 * std::fabs(exF[1])) << k;
+    EXPECT_NEAR(t[1][k], g.qj * nxFt[k] - exF[k], 1e-12 * std::fabs(exF[1])) << k;
+  }
+  // the work of the torque on j over the turn (the stresses grew linearly from 0: half of the
+  // final torque) is the work the bond stored
+  const double torque_work = -0.5 * dot3(t[1], turning) * dt;
+  EXPECT_NEAR(h[H_WORK], torque_work, 1e-9 * std::fabs(h[H_WORK]));
+  EXPECT_GT(h[H_WORK], 0.0);
+}
+
 // each pair is computed once: its ghost side gets its share too (the owner sums it back)
 TEST(PairStep, AccumulatorsWriteBothSidesOfAPair)
 {

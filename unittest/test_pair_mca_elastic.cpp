@@ -334,6 +334,70 @@ TEST(ElasticEnergy, FreeVibrationConservesEnergy)
   EXPECT_LT(std::fabs(last - first) / e0, 1e-3) << "energy drift over 10^4 steps";
 }
 
+// A free block (its faces, edges and corners with the offset surface bonds) vibrating freely:
+// the offsets' torques match their kinematics, so the energy is conserved as in the bulk.
+TEST(ElasticEnergy, FreeBlockWithSurfaceBondsConservesEnergy)
+{
+  Lammps L;
+  L.cmds({"units si",
+          "atom_style mca",
+          "atom_modify map array",
+          "boundary f f f",
+          "lattice fcc " + num(std::sqrt(2.0) * ELEMENT_D),
+          "region box block -2 6 -2 6 -2 6",
+          "region body block 0 4 0 4 0 4",
+          "create_box 1 box",
+          "create_atoms 1 region body",
+          "set type 1 diameter " + num(ELEMENT_D),
+          "comm_modify vel yes",
+          "neighbor 1e-5 bin",
+          "pair_style mca",
+          "pair_coeff * * " + material_file(E_TEST, 0.3) + " m",
+          "fix nve all nve/sphere",
+          "timestep 2e-8",
+          "run 0 post no",
+          "displace_atoms all random 1e-7 1e-7 1e-7 4711 units box",
+          "set group all omega 2000 -1000 500",
+          "compute erot all erotate/sphere",
+          "variable etot equal pe+ke+c_erot",
+          "thermo_style custom step pe ke c_erot v_etot",
+          "thermo 100",
+          "run 0 post no"});
+  auto *var = L.lmp()->input->variable;
+  const double e0 = var->compute_equal("v_etot");
+  ASSERT_GT(e0, 0.0);
+  std::vector<double> e;
+  for (int block = 0; block < 50; block++) {
+    L.cmd("run 100 pre no post no");
+    e.push_back(var->compute_equal("v_etot"));
+  }
+  double worst = 0, first = 0, last = 0;
+  for (size_t k = 0; k < e.size(); k++) {
+    worst = std::max(worst, std::fabs(e[k] - e0) / e0);
+    if (k < 10) first += e[k] / 10;
+    if (k >= e.size() - 10) last += e[k] / 10;
+  }
+  EXPECT_LT(worst, 0.01) << "largest relative energy error over 5000 steps";
+  EXPECT_LT(std::fabs(last - first) / e0, 1e-3) << "energy drift over 5000 steps";
+}
+
+// The cantilever of validation/in.cantilever, 5 atomic planes thick (m = 2, 513 elements): its tip
+// compliance w E a / P against the CalculiX reference of the same body, 719.286940 (Richardson,
+// doc/validation_fem.md): within 3%, the target of a beam this thin (2.5% measured; 11.7% too
+// compliant before the surface bonds acted at their offsets).
+TEST(ElasticSurfaces, FivePlaneCantileverBendsAsItsFiniteElementBody)
+{
+  Lammps L;
+  L.cmds({"variable vdir index " MCA_SOURCE_DIR "/validation", "variable method index mca",
+          "variable m index 2", "include " MCA_SOURCE_DIR "/validation/in.cantilever"});
+  auto *var = L.lmp()->input->variable;
+  const double a = std::sqrt(2.0) * var->compute_equal("v_d");
+  const double compliance =
+      var->compute_equal("c_wtip") * var->compute_equal("v_E") * a / var->compute_equal("v_P");
+  if (rank() == 0) std::printf("cantilever m = 2: w E a / P = %.6f\n", compliance);
+  EXPECT_NEAR(compliance / 719.286940, 1.0, 0.03);
+}
+
 TEST(PairMCAInput, BadInputIsAClearError)
 {
   auto scene = [](Lammps &L) {

@@ -206,13 +206,15 @@ TEST(PairMCAParallel, DataFileWithPairRecordsContinuesTheRun)
 }
 
 // A scene without contacts keeps the values its bonds read (H_BOND_SIZE per record, fix
-// MCA/PAIRS); when the next run can break bonds, the records widen to H_SIZE, in memory, from a
-// restart file and from a data file, and the run goes on as if they had been wide throughout
-// (contact yes keeps them so).
+// MCA/PAIRS; the block's free faces would give its surface bonds offsets, which take all
+// values: surface_offset no); when the next run can break bonds, the records widen to H_SIZE, in
+// memory, from a restart file and from a data file, and the run goes on as if they had been wide
+// throughout (contact yes keeps them so).
 TEST(PairMCAParallel, BondsOfAnElasticRunCarryOnIntoFracture)
 {
   const auto restart = temp_path("narrow.restart"), data = temp_path("narrow.data");
   const std::string fracture = "pair_coeff * * " + block_material() + " f";
+  const std::string style = "pair_style mca surface_offset no";
   const std::vector<std::string> output = {"compute b all mca/bonds",
                                            "thermo_style custom step c_b[1] c_b[2] c_b[3]"};
   auto broken = [](Lammps &L) {
@@ -222,7 +224,7 @@ TEST(PairMCAParallel, BondsOfAnElasticRunCarryOnIntoFracture)
   double broken_wide = 0;
   {
     Lammps L;
-    perturbed_block(L, "on", "m", {}, "mca contact yes");
+    perturbed_block(L, "on", "m", {}, "mca contact yes surface_offset no");
     L.cmds(output);
     L.cmd("run 100 post no");
     L.cmds({fracture, "run 100 post no"});
@@ -232,7 +234,7 @@ TEST(PairMCAParallel, BondsOfAnElasticRunCarryOnIntoFracture)
   ASSERT_GT(broken_wide, 0.0);
   {
     Lammps L;
-    perturbed_block(L, "on", "m");
+    perturbed_block(L, "on", "m", {}, "mca surface_offset no");
     L.cmds(output);
     L.cmd("run 100 post no");
     L.cmds({"write_restart " + restart, "write_data " + data, fracture, "run 100 post no"});
@@ -242,7 +244,7 @@ TEST(PairMCAParallel, BondsOfAnElasticRunCarryOnIntoFracture)
   expect_same_trajectory(wide, widened, 1e-9, "records widened in memory vs wide throughout");
   {
     Lammps L;
-    L.cmds({"read_restart " + restart, "neighbor 1e-5 bin", "pair_style mca", fracture,
+    L.cmds({"read_restart " + restart, "neighbor 1e-5 bin", style, fracture,
             "fix nve all nve/sphere"});
     L.cmds(output);
     L.cmd("run 100 post no");
@@ -254,8 +256,8 @@ TEST(PairMCAParallel, BondsOfAnElasticRunCarryOnIntoFracture)
     Lammps L;
     L.cmds({"units si", "atom_style mca",
             "read_data " + data + " fix MCA_PAIRS \"mca pairs\" \"MCA Pairs\"",
-            "comm_modify vel yes", "neighbor 1e-5 bin", "pair_style mca", fracture,
-            "fix nve all nve/sphere", "timestep 2e-8"});
+            "comm_modify vel yes", "neighbor 1e-5 bin", style, fracture, "fix nve all nve/sphere",
+            "timestep 2e-8"});
     L.cmds(output);
     L.cmd("run 100 post no");
     expect_same_trajectory(wide, trajectory_state(L.lmp()), 1e-9,

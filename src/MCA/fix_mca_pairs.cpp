@@ -304,7 +304,14 @@ void FixMCAPairs::unpack_restart(int nlocal, int nth)
   double **extra = atom->extra;
   int m = 0;
   for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
-  unpack_records(nlocal, &extra[nlocal][m + 1], MCA::H_SIZE);
+  const double *block = &extra[nlocal][m];
+  // a version with records of another size wrote this file
+  if (static_cast<int>(block[0]) != 4 + static_cast<int>(block[1]) * (MCA::H_SIZE + 1))
+    error->one(FLERR,
+               "Fix MCA/PAIRS: the restart file holds pair records of another size than this "
+               "version's {} values: continue it with the version that wrote it",
+               (int) MCA::H_SIZE);
+  unpack_records(nlocal, block + 1, MCA::H_SIZE);
 }
 
 int FixMCAPairs::size_restart(int i)
@@ -394,7 +401,7 @@ double FixMCAPairs::memory_usage()
 
 /* ----------------------------------------------------------------------
    data files: header line "N mca pairs", section "MCA Pairs" with two lines per record:
-   ID1 ID2 and the first 7 record values, then the other 7 (mca_pair.h), each double in its
+   ID1 ID2 and the first 7 record values, then the other 8 (mca_pair.h), each double in its
    shortest exact form
 ------------------------------------------------------------------------- */
 

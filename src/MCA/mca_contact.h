@@ -98,7 +98,8 @@ inline ContactEvent update_contact(double *h, double r, double stiffness, double
   store_contact_energy(h, stiffness);
   if (forming.advance(h[H_CLOCK], h[H_SIGMA], slip_rate, dt)) {
     h[H_STATE] = BONDED;
-    h[H_CLOCK] = 0.0;
+    // a welded bond acts on its axis: no offset in the slots of the friction state and clock
+    for (int k = 0; k < 3; k++) h[H_OFFSET + k] = 0.0;
     return CONTACT_WELDED;
   }
   return CONTACT_HELD;

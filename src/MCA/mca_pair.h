@@ -20,7 +20,8 @@ namespace MCA {
 // The record of a pair, H_SIZE doubles: state, area, length and vector of the pair at the last
 // step, normal and tangential stress, stored work (bonds) or elastic energy (contacts); for
 // unbonded pairs the centre distance of zero normal stress, the Dieterich state and the time held
-// under bond-forming conditions. The strain-trace pass reads only the first three, which sit
+// under bond-forming conditions; for a bond at a free surface, in their place, the offset of its
+// contact point (surface_offset()). The strain-trace pass reads only the first three, which sit
 // together in memory.
 enum PairRecord {
   H_STATE = 0,
@@ -33,7 +34,8 @@ enum PairRecord {
   H_RZERO = 11,
   H_THETA = 12,
   H_CLOCK = 13,
-  H_SIZE = 14,
+  H_OFFSET = 12,
+  H_SIZE = 15,
   // a bond has no contact distance: in its place the strain-trace pass leaves the pair's length
   // of this step for the force pass
   H_LENGTH_NOW = H_RZERO,
@@ -87,16 +89,27 @@ MCA_HOT void finish_geometry(PairGeometry &g, const double *h, double Ri, double
 // the pair length as a spring of length q and p-wave modulus M in series with the other, q_i/r
 // of dr for like materials and little for a stiff side. The shares are taken in units of
 // 2 r q_i = r^2 + R_i^2 - R_j^2, which needs no 1/r. rsq, r: the pair length squared and the
-// pair length now.
+// pair length now; dr_offset: what the offset of a surface bond's contact point adds to the
+// change of the length (offset_motion()), as in its stresses.
 MCA_HOT void strain_trace_shares(const double *h, double rsq, double r, double Ri, double Rj,
-                                 double Mi, double Mj, double &share_i, double &share_j)
+                                 double Mi, double Mj, double &share_i, double &share_j,
+                                 double dr_offset = 0.0)
 {
-  const double dr = r - h[H_ROLD];
+  const double dr = r - h[H_ROLD] + dr_offset;
   const double qi2r = rsq + Ri * Ri - Rj * Rj;
   const double ci = qi2r * Mj, cj = (2.0 * rsq - qi2r) * Mi;
   const double w = h[H_AREA] * dr / (ci + cj);
   share_i = ci * w;
   share_j = cj * w;
+}
+
+// The motion over the time dt of a contact point offset by e from the pair axis, relative to the
+// pair's axis, when the elements turn at wi and wj: (wj - wi) x e dt.
+MCA_HOT void offset_motion(const double *e, const double *wi, const double *wj, double dt,
+                           double *moved)
+{
+  const double w[3] = {(wj[0] - wi[0]) * dt, (wj[1] - wi[1]) * dt, (wj[2] - wi[2]) * dt};
+  cross3(w, e, moved);
 }
 
 // An element's side of a pair: shear modulus, the mean-stress term a dsigma_mean of (6) over the
@@ -106,9 +119,10 @@ struct PairSide {
   const double *omega;
 };
 
-// What advance_pair() leaves for the work and the contact laws: the change of the pair length,
-// the normal stress before the step, the pair's stiffness (stress per distance, normal and
-// tangential alike), the tangential displacement and the mid-step tangential stress.
+// What advance_pair() leaves for the work and the contact laws: the normal displacement of the
+// interaction surface (the change of the pair length, and the offset's share), the normal stress
+// before the step, the pair's stiffness (stress per distance, normal and tangential alike), the
+// tangential displacement and the mid-step tangential stress.
 struct PairStep {
   double dr, sigma_old, stiffness, dut[3], tau_mid[3];
 };
@@ -118,9 +132,11 @@ struct PairStep {
 // tangential stresses; the stored tangential stress turns with the pair (a rigid rotation adds
 // no stress). The elements' rotation acts on the mid-step pair vector, which makes a rigid
 // rotation produce no displacement to second order in the step's angle. dt_turn: the time over
-// which the elements turned (0 in a setup call, which takes no step).
+// which the elements turned (0 in a setup call, which takes no step). offset: the offset e of
+// the bond's contact point from the pair axis (surface bonds, else nullptr): the relative
+// rotation of the elements moves it (offset_motion()), and e turns with the pair.
 MCA_HOT void advance_pair(double *h, const PairGeometry &g, const PairSide &si, const PairSide &sj,
-                          double dt_turn, PairStep &step)
+                          double dt_turn, PairStep &step, double *offset = nullptr)
 {
   const double *d = g.d, *n = g.n;
   double *dold = &h[H_DOLD];
@@ -132,17 +148,25 @@ MCA_HOT void advance_pair(double *h, const PairGeometry &g, const PairSide &si, 
   }
   cross3(rot, dmid, rxn);
   for (int k = 0; k < 3; k++) du[k] = d[k] - dold[k] - rxn[k];
+  step.dr = g.r - rold;
+  const double wsum[3] = {si.omega[0] + sj.omega[0], si.omega[1] + sj.omega[1],
+                          si.omega[2] + sj.omega[2]};
+  const double spin = 0.5 * dot3(wsum, n) * dt_turn;
+  if (offset) {
+    double moved[3];
+    offset_motion(offset, si.omega, sj.omega, dt_turn, moved);
+    for (int k = 0; k < 3; k++) du[k] += moved[k];
+    step.dr += dot3(moved, n);
+    rotate_with_pair(dold, rold, n, spin, offset);
+  }
   const double dun = dot3(du, n);
   for (int k = 0; k < 3; k++) step.dut[k] = du[k] - dun * n[k];
 
   double *tau = &h[H_TAU];
-  const double wsum[3] = {si.omega[0] + sj.omega[0], si.omega[1] + sj.omega[1],
-                          si.omega[2] + sj.omega[2]};
-  rotate_with_pair(dold, rold, n, 0.5 * dot3(wsum, n) * dt_turn, tau);
+  rotate_with_pair(dold, rold, n, spin, tau);
 
   step.sigma_old = h[H_SIGMA];
   for (int k = 0; k < 3; k++) step.tau_mid[k] = tau[k];
-  step.dr = g.r - rold;
   h[H_SIGMA] +=
       split_pair_increment(step.dr, si.G, g.qi, si.a_dmean, sj.G, g.qj, sj.a_dmean, step.stiffness);
   for (int k = 0; k < 3; k++) {
@@ -178,24 +202,38 @@ struct Accumulators {
   int nlocal;
 };
 
-// Force and torque of a pair on both elements (3); F: the force on i.
+// Force and torque of a pair on both elements (3), the force acting on the interaction surface,
+// at the contact point offset by offset (nullptr: on the pair axis); F: the force on i.
 MCA_HOT void add_pair_force(const Accumulators &acc, int i, int j, const PairGeometry &g, double S,
-                            double sigma, const double *tau, double *F)
+                            double sigma, const double *tau, double *F,
+                            const double *offset = nullptr)
 {
-  double Ft[3], t[3];
+  double Ft[3], t[3], te[3] = {0.0, 0.0, 0.0};
   for (int k = 0; k < 3; k++) {
     Ft[k] = S * tau[k];
     F[k] = S * sigma * g.n[k] + Ft[k];
   }
   cross3(g.n, Ft, t);
+  if (offset) cross3(offset, F, te);
   for (int k = 0; k < 3; k++) {
     acc.f[i][k] += F[k];
-    acc.torque[i][k] += g.qi * t[k];
+    acc.torque[i][k] += g.qi * t[k] + te[k];
   }
   for (int k = 0; k < 3; k++) {
     acc.f[j][k] -= F[k];
-    acc.torque[j][k] += g.qj * t[k];
+    acc.torque[j][k] += g.qj * t[k] - te[k];
   }
+}
+
+// The offset of the contact point of a bond between two elements at a free surface: the mean of
+// their offsets oi, oj (surface_offset()), without its component along the pair direction n;
+// zero unless both have one.
+inline void pair_offset(const double *oi, const double *oj, const double *n, double *e)
+{
+  const bool both = dot3(oi, oi) > 0.0 && dot3(oj, oj) > 0.0;
+  for (int k = 0; k < 3; k++) e[k] = both ? 0.5 * (oi[k] + oj[k]) : 0.0;
+  const double en = dot3(e, n);
+  for (int k = 0; k < 3; k++) e[k] -= en * n[k];
 }
 
 // A pair's contribution q S sym(n (x) T) to the stress sums (4) of both elements.

@@ -119,6 +119,17 @@ inline void pair_stress_tensor(double S, const double *n, double sigma, const do
 // (factor 1) and fcc (factor 3/2).
 constexpr double TANGENT_COS = 0.2;
 
+// The bonds of an element at a free surface lie at its centre and on its inner side: the outer
+// half of its cell has none. The area factors restore their force, but at the centre, so under
+// a strain gradient normal to the surface (bending) the surface layer carries too little moment:
+// a beam of a few planes is too compliant, by a term falling as 1/planes^2 (doc/
+// validation_fem.md, spring_layer_model() of validation/fem/report.py). A bond between two
+// surface elements therefore acts at a contact point offset outward (pair_offset(), mca_pair.h),
+// by SURFACE_OFFSET times the radius along the outward normal (along each open axis at the edges
+// of a block): for the (100) faces of fcc, whose bonds taken as springs at their midpoints show
+// the term, the offset 5/36 of the plane spacing sqrt2 R removes it.
+constexpr double SURFACE_OFFSET = 5.0 * 1.4142135623730951 / 36.0;
+
 // nfaces faces with weights qS/V and unit normals n (3 per face); u: outward surface normal;
 // dimension: 2 or 3.
 inline double surface_area_factor(int nfaces, const double *weight, const double *n,

@@ -69,10 +69,12 @@ PairMCA::PairMCA(LAMMPS *lmp) :
   manybody_flag = 1;
   one_coeff = 1;
   finitecutflag = 1;
-  // the largest forward message: volume, new flag, face count and a round of faces of a cell
-  comm_forward = 3 + 5 * FACES_PER_COMM;
+  // the largest forward message: volume, new flag, offset, face count and a round of faces of
+  // a cell
+  comm_forward = 6 + 5 * FACES_PER_COMM;
   comm_reverse = 6;
   set_defaults();
+  surface_offsets = false;
   store = FixMCAPairs::instance(lmp);
 }
 
@@ -102,6 +104,7 @@ void PairMCA::set_defaults()
   coupling = KINEMATIC;
   dt_factor = 0.4;
   free_surface_trace = true;
+  use_surface_offset = true;
   plane = PLANE_STRAIN;
   thickness = 1.0;
   contact_setting = CONTACT_AUTO;
@@ -209,6 +212,8 @@ void PairMCA::settings(int narg, char **arg)
         contact_setting = CONTACT_OFF;
       else
         error->all(FLERR, "Illegal pair_style mca contact {}: use auto, yes or no", value);
+    } else if (key == "surface_offset") {
+      use_surface_offset = utils::logical(FLERR, value, false, lmp);
     } else if (key == "surface_trace") {
       if (value == "free")
         free_surface_trace = true;
@@ -930,16 +935,24 @@ void PairMCA::find_removed_partners(std::vector<int> &lost_partner)
                    sums[0], sums[1]);
 }
 
-// A scene without contacts whose records are all bonds keeps the values bonds read: less memory,
-// and less for every pass to move. Records of other kinds keep all their values.
+// A scene without contacts whose records are all bonds without offsets keeps the values such
+// bonds read: less memory, and less for every pass to move. Records of other kinds keep all their
+// values.
 void PairMCA::fit_record_size()
 {
-  int unbonded = 0;
-  for (int i = 0; i < atom->nlocal && !unbonded; i++)
-    for (int k = store->first[i]; k < store->first[i] + store->count[i]; k++)
-      if (store->record(k)[H_STATE] != BONDED) unbonded = 1;
-  MPI_Allreduce(MPI_IN_PLACE, &unbonded, 1, MPI_INT, MPI_MAX, world);
-  store->set_record_size(any_contact || unbonded ? H_SIZE : H_BOND_SIZE);
+  int kinds[2] = {0, 0};    // unbonded records, bonds with an offset
+  const bool wide = store->record_size() == H_SIZE;
+  for (int i = 0; i < atom->nlocal; i++)
+    for (int k = store->first[i]; k < store->first[i] + store->count[i]; k++) {
+      const double *h = store->record(k);
+      if (h[H_STATE] != BONDED)
+        kinds[0] = 1;
+      else if (wide && dot3(&h[H_OFFSET], &h[H_OFFSET]) > 0.0)
+        kinds[1] = 1;
+    }
+  MPI_Allreduce(MPI_IN_PLACE, kinds, 2, MPI_INT, MPI_MAX, world);
+  surface_offsets = kinds[1];
+  store->set_record_size(any_contact || kinds[0] || kinds[1] ? H_SIZE : H_BOND_SIZE);
 }
 
 // The contact list holds each pair with a ghost on both ranks: a pair is checked for a new
@@ -1022,6 +1035,14 @@ bool PairMCA::create_bonds()
   MPI_Allreduce(MPI_IN_PLACE, &need, 1, MPI_INT, MPI_MAX, world);
   if (!need) return false;
   compute_cells();
+  // bonds at free surfaces get their offsets: every rank's records take all values
+  int offsets = 0;
+  for (size_t m = 0; m < cell_offset.size() && !offsets; m++) offsets = cell_offset[m] != 0.0;
+  MPI_Allreduce(MPI_IN_PLACE, &offsets, 1, MPI_INT, MPI_MAX, world);
+  if (offsets) {
+    store->set_record_size(H_SIZE);
+    surface_offsets = true;
+  }
 
   double **x = atom->x;
   double *radius = atom->radius;
@@ -1055,10 +1076,15 @@ bool PairMCA::create_bonds()
         }
         continue;
       }
+      const double n[3] = {g.d[0] / r, g.d[1] / r, g.d[2] / r};
       const int existing = find_record(i, j);
       if (existing >= 0) {
         double *h = store->record(existing);
-        if (h[H_STATE] == BONDED) h[H_AREA] = area;
+        if (h[H_STATE] != BONDED) continue;
+        h[H_AREA] = area;
+        // an element whose cell is not new has no offset to give
+        if (offsets && cell_is_new[i] && cell_is_new[j])
+          pair_offset(&cell_offset[3 * i], &cell_offset[3 * j], n, &h[H_OFFSET]);
         continue;
       }
       double *h = store->add_record(i, tag[j], j);
@@ -1066,6 +1092,7 @@ bool PairMCA::create_bonds()
       h[H_ROLD] = r;
       h[H_AREA] = area;
       h[H_STATE] = BONDED;
+      if (offsets) pair_offset(&cell_offset[3 * i], &cell_offset[3 * j], n, &h[H_OFFSET]);
     }
   }
   // the face tables serve the bonding only
@@ -1073,6 +1100,7 @@ bool PairMCA::create_bonds()
   std::vector<int>().swap(face_begin);
   std::vector<int>().swap(face_count);
   std::vector<CellFace>().swap(cell_faces);
+  std::vector<double>().swap(cell_offset);
   // the records, grown one by one, in atom order and without spare capacity
   store->compact();
   MPI_Allreduce(MPI_IN_PLACE, faceless, 2, MPI_LMP_BIGINT, MPI_SUM, world);
@@ -1111,6 +1139,7 @@ void PairMCA::compute_cells()
   bigint nsurface = 0, nopen = 0, nscaled = 0;
 
   cell_is_new.assign(nall, 0);
+  cell_offset.assign(3 * (size_t) nall, 0.0);
   face_begin.assign(nall, 0);
   face_count.assign(nall, 0);
   cell_faces.clear();
@@ -1148,6 +1177,8 @@ void PairMCA::compute_cells()
     cell_is_new[i] = 1;
     volume[i] = cell.volume;
     avec->trace_scale[i] = cell_trace_scale(cell, type[i], others);
+    if (use_surface_offset && at_free_surface(cell, others))
+      std::copy(cell.offset, cell.offset + 3, &cell_offset[3 * (size_t) i]);
     rmass[i] = type_rho[type[i]] * volume[i];
     face_begin[i] = (int) cell_faces.size();
     face_count[i] = (int) cell.faces.size();
@@ -1185,6 +1216,16 @@ void PairMCA::compute_cells()
                    nsurface, nscaled, max_residual);
 }
 
+// A surface cell is at a free surface unless listed neighbours that are no partners lie within 60
+// degrees of its outward normal (an unbonded interface, which still loads it there).
+bool PairMCA::at_free_surface(const ElementCell &cell, const std::vector<double> &others)
+{
+  if (!cell.surface) return false;
+  for (size_t o = 0; o < others.size(); o += 3)
+    if (dot3(&others[o], cell.normal) > 0.5) return false;
+  return true;
+}
+
 // The factor on the kinematic strain trace of an element with this cell (surface_trace_scale(),
 // planar_surface_trace_scale() of the in-plane fabric in 2d), where the body ends: no element
 // (bonded or not) beyond its open side, which is then free of traction. Inside a packing bonded
@@ -1194,9 +1235,7 @@ void PairMCA::compute_cells()
 double PairMCA::cell_trace_scale(const ElementCell &cell, int itype,
                                  const std::vector<double> &others) const
 {
-  if (!cell.surface) return 1.0;
-  for (size_t o = 0; o < others.size(); o += 3)
-    if (dot3(&others[o], cell.normal) > 0.5) return 1.0;
+  if (!at_free_surface(cell, others)) return 1.0;
   if (domain->dimension == 2) {
     const double *F = cell.fabric;
     const double nu = library.materials[type_material[itype]].nu();
@@ -1242,6 +1281,9 @@ void PairMCA::mean_stress_increments()
     const int *type = atom->type;
     const int nall = nlocal + atom->nghost;
     double *work = atom_work;
+    // the elements turn over a step, not in a setup call (eval())
+    double **omega = atom->omega;
+    const double dt_turn = update->setupflag ? 0.0 : update->dt;
     for_atoms(0, nall, [=](int first, int last) {
       std::fill(work + first, work + last, 0.0);
     });
@@ -1254,9 +1296,14 @@ void PairMCA::mean_stress_increments()
             const double r = std::sqrt(g.rsq);
             // a bond has no use for the contact distance: it keeps the length for the force pass
             if (h[H_STATE] == BONDED) h[H_LENGTH_NOW] = r;
-            double share_i, share_j;
+            double share_i, share_j, dr_offset = 0.0;
+            if (const double *e = offset_of(h)) {
+              double moved[3];
+              offset_motion(e, omega[i], omega[j], dt_turn, moved);
+              dr_offset = dot3(moved, g.d) / r;
+            }
             strain_trace_shares(h, g.rsq, r, radius[i], radius[j], type_pmod[type[i]],
-                                type_pmod[type[j]], share_i, share_j);
+                                type_pmod[type[j]], share_i, share_j, dr_offset);
             trace[i] += share_i;
             trace[j] += share_j;
           });
@@ -1402,7 +1449,8 @@ template <int STRESS, int TRIAL, int CONTACTS> void PairMCA::eval(int eflag)
             return;
           PairStep step;
           advance_pair(h, g, {type_G[itype], type_a[itype] * dmean[i], omega[i]},
-                       {type_G[jtype], type_a[jtype] * dmean[j], omega[j]}, dt_turn, step);
+                       {type_G[jtype], type_a[jtype] * dmean[j], omega[j]}, dt_turn, step,
+                       offset_of(h));
           if (CONTACTS && h[H_STATE] == CONTACT) {
             const int t = type_index(itype, jtype);
             const ContactEvent event = update_contact(h, g.r, step.stiffness, dt, moving,
@@ -1456,7 +1504,7 @@ inline void PairMCA::apply_pair_force(const PassSink &sink, int i, int j, const 
                                       const double *h) const
 {
   double F[3];
-  add_pair_force(sink.acc, i, j, g, h[H_AREA], h[H_SIGMA], &h[H_TAU], F);
+  add_pair_force(sink.acc, i, j, g, h[H_AREA], h[H_SIGMA], &h[H_TAU], F, offset_of(h));
   if (!vflag_either) return;
   // F acts on i, and d points from i to j
   const double v[6] = {-g.d[0] * F[0], -g.d[1] * F[1], -g.d[2] * F[2],
@@ -1881,6 +1929,7 @@ int PairMCA::pack_forward_comm(int n, int *list_, double *buf, int, int *)
       case COMM_GEOMETRY:
         buf[m++] = avec->volume[j];
         buf[m++] = cell_is_new[j];
+        for (int k = 0; k < 3; k++) buf[m++] = cell_offset[3 * (size_t) j + k];
         buf[m++] = face_count[j];
         for (int f = face_round_first;
              f < std::min(face_count[j], face_round_first + FACES_PER_COMM); f++) {
@@ -1916,6 +1965,7 @@ void PairMCA::unpack_forward_comm(int n, int first, double *buf)
       case COMM_GEOMETRY:
         avec->volume[i] = buf[m++];
         cell_is_new[i] = (char) buf[m++];
+        for (int k = 0; k < 3; k++) cell_offset[3 * (size_t) i + k] = buf[m++];
         face_count[i] = (int) buf[m++];
         if (face_round_first == 0) {
           face_begin[i] = (int) cell_faces.size();

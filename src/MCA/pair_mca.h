@@ -79,6 +79,8 @@ class PairMCA : public Pair {
   int coupling;               // mean-stress coupling: KINEMATIC (this step) or LAGGED (paper)
   double dt_factor;           // critical step = dt_factor * d_min / c_p,max
   bool free_surface_trace;    // the trace scale of surface cells applies (surface_trace free)
+  bool use_surface_offset;    // bonds of free-surface elements get their offset (surface_offset)
+  bool surface_offsets;       // some bond has an offset (the records hold H_SIZE values)
   int plane;                  // 2d: PLANE_STRAIN or PLANE_STRESS
   double thickness;           // 2d: thickness of the discs (cells are prisms of this height)
   int contact_setting;        // CONTACT_AUTO, CONTACT_ON or CONTACT_OFF (pair_style contact)
@@ -130,6 +132,7 @@ class PairMCA : public Pair {
   // and its bonded faces in cell_faces
   std::vector<char> cell_is_new;
   std::vector<int> face_begin, face_count;
+  std::vector<double> cell_offset;    // 3 per element: its offset if its cell is new (else 0)
   std::vector<MCA::CellFace> cell_faces;
   static constexpr int FACES_PER_COMM = 5;    // faces a forward communication carries
   int face_round_first;                       // the first face of the current round
@@ -232,6 +235,16 @@ class PairMCA : public Pair {
   void resolve_partners_into(std::vector<int> &lost_partner, bool check);
   void find_removed_partners(std::vector<int> &lost_partner);
   void fit_record_size();
+  static bool at_free_surface(const MCA::ElementCell &, const std::vector<double> &others);
+  // the offset of a bond's contact point, or nullptr (on the pair axis)
+  double *offset_of(double *h) const
+  {
+    return surface_offsets && h[MCA::H_STATE] == MCA::BONDED ? &h[MCA::H_OFFSET] : nullptr;
+  }
+  const double *offset_of(const double *h) const
+  {
+    return surface_offsets && h[MCA::H_STATE] == MCA::BONDED ? &h[MCA::H_OFFSET] : nullptr;
+  }
   void settle_listed_pairs();
   void start_contacts();
   bool create_bonds();

@@ -21,18 +21,25 @@ def timoshenko(m):
 
 
 # the free-surface area factors pair_style mca gives the bonds of a (100) fcc face in its tangent
-# plane and the bonds along an edge (mca_physics.h: surface_area_factor, edge_area_factor)
-FACE_FACTOR, EDGE_FACTOR = 1.5, 2.0
+# plane and the bonds along an edge (mca_physics.h: surface_area_factor, edge_area_factor), and
+# the offset of a surface element's contact points, in half lattice constants (SURFACE_OFFSET R,
+# R = a / (2 sqrt2)) per open side
+FACE_FACTOR, EDGE_FACTOR, OFFSET = 1.5, 2.0, 5.0 / 36.0
 
 
-def spring_layer_model(m):
+def spring_layer_model(m, offsets=False):
     """Axial and bending stiffness, against the continuum of the same section, of the beam's fcc
     lattice taken as springs along the bonds, each carrying the axial strain at its midpoint with
     the area of its pair (the mean of its two faces, scaled as pair_style mca scales them at the
-    faces and edges). Lengths in half lattice constants; bending about y. Returns (EA, EI)."""
+    faces and edges); with offsets, the bonds between surface elements carry it at their contact
+    points (mca_pair.h pair_offset()). Lengths in half lattice constants; bending about y.
+    Returns (EA, EI)."""
     n = 2 * m
     def edge_or_face(y, z):
         return (y in (0, n)) + (z in (0, n))
+    def offset(y, z):
+        """the element's offset: along each open side"""
+        return (OFFSET * ((y == n) - (y == 0)), OFFSET * ((z == n) - (z == 0)))
     def face_factor(y, z, dy, dz):
         """the factor element (y, z) gives its face toward (y + dy, z + dz)"""
         open_sides = edge_or_face(y, z)
@@ -51,6 +58,12 @@ def spring_layer_model(m):
                 continue
             w = 0.5 * (face_factor(y, z, dy, dz) + face_factor(y + dy, z + dz, -dy, -dz))
             lever = z + 0.5 * dz - m
+            oi, oj = offset(y, z), offset(y + dy, z + dz)
+            if offsets and any(oi) and any(oj):
+                # the mean of the two, without its component along the bond (1, dy, dz)/sqrt2
+                ey, ez = 0.5 * (oi[0] + oj[0]), 0.5 * (oi[1] + oj[1])
+                along = 0.5 * (ey * dy + ez * dz)
+                lever += ez - along * dz
             EA += w
             EI += w * lever * lever
     h = n + 1    # the section: (2m + 1) half lattice constants square, 4 bonds per unit area
@@ -86,10 +99,10 @@ def cantilever_fem():
     return res
 
 
-def mca_runs():
+def mca_runs(prefix="mca_m"):
     """CANTILEVER lines of validation/in.cantilever: method m natoms P tip h L tip80."""
     out = {}
-    for f in sorted(glob.glob(f"{runs}/mca_m*.log")):
+    for f in sorted(glob.glob(f"{runs}/{prefix}*.log")):
         for line in open(f):
             if line.startswith("CANTILEVER "):
                 p = line.split()
@@ -196,6 +209,7 @@ def plate_fem_meshes(path):
 
 cost_cantilever, cost_plate, cost_conforming = {}, {}, {}
 mca = mca_runs() if glob.glob(f"{runs}/mca_m*.log") else {}
+axial = mca_runs("mca_axial_m")
 if mca:
     E = float(open(f"{runs}/mca_E.txt").read())
     L.append("### MCA against FEM\n")
@@ -203,42 +217,53 @@ if mca:
              f"{E:g} Pa, nu = 0.3; load P giving 1.4 MPa bending stress at the clamp), run as "
              "`cd validation && mpirun -np 2 ../build/lmp -in in.cantilever -var vdir $PWD -var method "
              "mca -var m M` (m = 1 with `-var periods 10`, as scripts/validate.sh does). FEM: the "
-             "Richardson value above times P / (E a).\n")
-    L.append("| m | planes | elements | P (N) | MCA tip (m) | FEM tip (m) | MCA / FEM - 1 | Timoshenko (m) | MCA / Timoshenko - 1 | last 20% | spring-layer model: EA, EI, 1/EI - 1 |")
+             "Richardson value above times P / (E a). 'On their axes': the same run with "
+             "`-var mcaoptions \"surface_offset no\"`, the surface bonds acting on their axes as "
+             "before the offsets.\n")
+    L.append("| m | planes | elements | P (N) | MCA tip (m) | FEM tip (m) | MCA / FEM - 1 | Timoshenko (m) | MCA / Timoshenko - 1 | last 20% | surface bonds on their axes: MCA / FEM - 1 |")
     L.append("|---|---|---|---|---|---|---|---|---|---|---|")
+    error_axial = {}
     for m in sorted(mca):
         r = mca[m]
         a = 2 * r["h"] / (2 * m + 1)
         wf = fem[m] * r["P"] / (E * a) if m in fem else float("nan")
         wt = timoshenko(m) * r["P"] / (E * a)
         cost_cantilever[m] = (cpu_of(f"{runs}/mca_m{m}.time"), r["w"] / wf - 1, r["natoms"])
-        ea, ei = spring_layer_model(m)
+        error_axial[m] = axial[m]["w"] / wf - 1 if m in axial else float("nan")
         L.append(f"| {m} | {2 * m + 1} | {r['natoms']} | {r['P']:.5g} | {r['w']:.5e} | {wf:.5e} | "
                  f"{100 * (r['w'] / wf - 1):+.2f}% | {wt:.5e} | {100 * (r['w'] / wt - 1):+.2f}% | "
-                 f"{100 * (r['w'] / r['w80'] - 1):+.2f}% | {ea:.4f}, {ei:.4f}, {100 * (1 / ei - 1):+.2f}% |")
+                 f"{100 * (r['w'] / r['w80'] - 1):+.2f}% | {100 * error_axial[m]:+.2f}% |")
     L.append("")
     L.append("'last 20%': the change of the MCA tip deflection over the last fifth of the run. The error "
              "against the FEM of the same body is the error of the method; the error against Timoshenko "
              "mixes it with beam theory's own (the table above).\n")
-    L.append("Where the error comes from (the last column, `spring_layer_model()` of "
+    ms = sorted(mca)
+    def model_errors(offsets, digits=1):
+        return " / ".join(f"{100 * (1 / spring_layer_model(m, offsets)[1] - 1):+.{digits}f}%"
+                          for m in ms)
+    L.append("Why the surface bonds act at offset contact points (`spring_layer_model()` of "
              "validation/fem/report.py): the beam's lattice taken as springs along its bonds, each "
              "carrying the axial strain at its midpoint with its pair's area, scaled at the faces "
              f"({FACE_FACTOR:g}) and edges ({EDGE_FACTOR:g}) as pair_style mca scales them. Its axial "
              "stiffness EA is that of the continuum section exactly (the free bar of section 2 carries "
              "E within its stated error): the area factors restore the force of the bonds a surface "
-             "element lacks. Its bending stiffness EI is short, and 1/EI - 1 ("
-             + " / ".join(f"{100 * (1 / spring_layer_model(m)[1] - 1):+.1f}%" for m in sorted(mca))
-             + " at m = " + " / ".join(str(m) for m in sorted(mca)) + ") follows MCA's error ("
-             + " / ".join(f"{100 * cost_cantilever[m][1]:+.1f}%" for m in sorted(mca))
-             + "), falling as 1/planes^2 (the model at m = 8: "
-             f"{100 * (1 / spring_layer_model(8)[1] - 1):+.2f}%): the bonds of a surface element lie at its centre and on its inner side, "
-             "and the outer half of its cell, farthest from the neutral axis, has none; the factors "
-             "put the missing force back at the centre, not its moment. Face areas cannot give both: "
-             "larger tangent faces that give the moment overstiffen the bar in tension, and smaller "
-             "inner faces break the fabric identity (4) of the elements below. What would: the "
-             "scaled part of a surface bond acting at the outer half of the cell, i.e. a contact point "
-             "offset outward along the surface normal, whose stretch takes the relative rotation of "
-             "the two elements and whose force gives them the matching torques.\n")
+             "element lacks. Its bending stiffness is short: 1/EI - 1 = " + model_errors(False)
+             + " at m = " + " / ".join(str(m) for m in ms) + ", as MCA with the surface bonds on "
+             "their axes (" + " / ".join(f"{100 * error_axial[m]:+.1f}%" for m in ms)
+             + "), falling as 1/planes^2: the bonds of a surface element lie at its centre and on its "
+             "inner side, the outer half of its cell, farthest from the neutral axis, has none, and "
+             "the factors put the missing force back at the centre, not its moment. Face areas cannot "
+             "give both (larger tangent faces that give the moment overstiffen the bar in tension; "
+             "smaller inner faces break the fabric identity (4) of the elements below). A bond between "
+             "two surface elements therefore acts at a contact point offset outward by 5/36 of the "
+             "plane spacing per open side, the offset that removes the 1/planes^2 term from the "
+             "model (there: " + model_errors(True, 2) + "; at m = 8 "
+             f"{100 * (1 / spring_layer_model(8, True)[1] - 1):+.3f}% against "
+             f"{100 * (1 / spring_layer_model(8)[1] - 1):+.2f}% without): the contact point moves "
+             "with the relative rotation of the two elements, in the bond's stresses and in their "
+             "strain traces, and its force gives them the matching torques (doc/pair_style_mca.md, "
+             "keyword surface_offset). MCA: " + " / ".join(f"{100 * cost_cantilever[m][1]:+.2f}%" for m in ms)
+             + ".\n")
 if os.path.exists(f"{runs}/example_final.dump") and 3 in fem:
     w, n = example_tip()
     a, E, P = math.sqrt(2.0) * 1e-3, 2.0e11, 40.0
