@@ -160,7 +160,13 @@ double *FixMCAPairs::add_record(int i, tagint partner, int partner_local)
 
 void FixMCAPairs::add_file_record(int i, tagint partner, const double *values)
 {
-  if (values[MCA::H_STATE] != MCA::BONDED) set_record_size(MCA::H_SIZE);
+  const double *e = &values[MCA::H_OFFSET];
+  int needed = 0;
+  if (values[MCA::H_STATE] != MCA::BONDED)
+    needed = MCA::H_CONTACT_SIZE;
+  else if (e[0] != 0.0 || e[1] != 0.0 || e[2] != 0.0)
+    needed = MCA::H_SIZE;
+  if (needed > stride) set_record_size(needed);
   std::copy(values, values + stride, add_record(i, partner, -1));
 }
 

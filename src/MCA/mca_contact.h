@@ -25,7 +25,7 @@ namespace MCA {
 inline void start_contact(double *h, const double *d, double r, double r0, double area,
                           const FrictionLaw &friction)
 {
-  for (int k = 0; k < H_SIZE; k++) h[k] = 0.0;
+  for (int k = 0; k < H_CONTACT_SIZE; k++) h[k] = 0.0;
   for (int k = 0; k < 3; k++) h[H_DOLD + k] = d[k] * r0 / r;
   h[H_ROLD] = r0;
   h[H_AREA] = area;
@@ -98,8 +98,7 @@ inline ContactEvent update_contact(double *h, double r, double stiffness, double
   store_contact_energy(h, stiffness);
   if (forming.advance(h[H_CLOCK], h[H_SIGMA], slip_rate, dt)) {
     h[H_STATE] = BONDED;
-    // a welded bond acts on its axis: no offset in the slots of the friction state and clock
-    for (int k = 0; k < 3; k++) h[H_OFFSET + k] = 0.0;
+    h[H_CLOCK] = 0.0;
     return CONTACT_WELDED;
   }
   return CONTACT_HELD;

@@ -39,8 +39,10 @@ enum PairRecord {
   // a bond has no contact distance: in its place the strain-trace pass leaves the pair's length
   // of this step for the force pass
   H_LENGTH_NOW = H_RZERO,
-  // the values a bond reads: a scene without contacts keeps no more (fix MCA/PAIRS)
-  H_BOND_SIZE = H_LENGTH_NOW + 1
+  // the values a bond without an offset reads, and those a contact reads: scenes without
+  // contacts, and without surface bonds, keep no more (fix MCA/PAIRS)
+  H_BOND_SIZE = H_LENGTH_NOW + 1,
+  H_CONTACT_SIZE = H_CLOCK + 1
 };
 
 // a bond, an unbonded pair in contact, an unbonded pair apart

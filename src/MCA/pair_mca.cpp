@@ -935,9 +935,8 @@ void PairMCA::find_removed_partners(std::vector<int> &lost_partner)
                    sums[0], sums[1]);
 }
 
-// A scene without contacts whose records are all bonds without offsets keeps the values such
-// bonds read: less memory, and less for every pass to move. Records of other kinds keep all their
-// values.
+// The records keep the values their scene reads: less memory, and less for every pass to move.
+// Bonds without offsets read H_BOND_SIZE, contacts H_CONTACT_SIZE, bonds with offsets H_SIZE.
 void PairMCA::fit_record_size()
 {
   int kinds[2] = {0, 0};    // unbonded records, bonds with an offset
@@ -952,7 +951,9 @@ void PairMCA::fit_record_size()
     }
   MPI_Allreduce(MPI_IN_PLACE, kinds, 2, MPI_INT, MPI_MAX, world);
   surface_offsets = kinds[1];
-  store->set_record_size(any_contact || kinds[0] || kinds[1] ? H_SIZE : H_BOND_SIZE);
+  store->set_record_size(surface_offsets               ? H_SIZE
+                             : any_contact || kinds[0] ? H_CONTACT_SIZE
+                                                       : H_BOND_SIZE);
 }
 
 // The contact list holds each pair with a ghost on both ranks: a pair is checked for a new
@@ -1460,6 +1461,8 @@ template <int STRESS, int TRIAL, int CONTACTS> void PairMCA::eval(int eflag)
               events[i][1] += 1.0;
               events[j][1] += 1.0;
               h[H_LENGTH_NOW] = g.r;    // a bond now: the later passes of the step take its length
+              // it acts on its axis: the slots of the offset held the contact's friction state
+              if (surface_offsets) std::fill(&h[H_OFFSET], &h[H_OFFSET] + 3, 0.0);
             }
           } else {
             add_bond_work(h, step);
