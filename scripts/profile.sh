@@ -123,9 +123,10 @@ What the first profile of this kind showed, and what changed (the speeds are in 
   of the contact distance, which a bond does not use), so the force pass and the passes of the
   plastic correction and the fracture criteria take no square root for bonds: the elastic step
   became about a fifth faster, with bitwise the same results.
-- A scene without contacts keeps 12 values per record (96 bytes), not 14: the friction state and
-  the bond-forming clock of a contact are never read by a bond. The elastic and the elastic-plastic
-  scene use 96 bytes less per element (doc/benchmarks.md); their speed did not change measurably
+- A scene without contacts and free surfaces keeps 12 values per record (96 bytes), not 14: the
+  friction state and the bond-forming clock of a contact (or the contact-point offset of a
+  surface bond, 15 values) are never read by its bonds. The elastic and the elastic-plastic scene
+  use 96 bytes less per element (doc/benchmarks.md); their speed did not change measurably
   (interleaved runs, 32000 elements: the loop is not bound by the record traffic).
 The two passes of the elastic step and the four of the fracture step remain: each needs a sum
 over the neighbours' bonds that the pass before completes (doc/benchmarks.md).

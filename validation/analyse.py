@@ -440,7 +440,8 @@ mca_errs = [abs(r["w"] / r["wT"] - 1) for r in mca_c]
 steady = all(b < a for a, b in zip(mca_errs, mca_errs[1:]))
 best3 = min((abs(r["w"] / r["wT"] - 1), r["method"]) for r in cant if r["m"] == 3 and not r["d1"])[1]
 w("their free surfaces (elements with no bonds outside), which soften the thin beams most. MCA")
-w("closes the cells of its surface elements and corrects their in-plane areas; its error at 7")
+w("closes the cells of its surface elements, corrects their in-plane areas and lets their bonds")
+w("act at contact points offset outward (the moment of the cells' outer halves); its error at 7")
 w(f"planes is {'the smallest' if best3 == 'mca' else 'not the smallest'}, and it "
   f"{'falls steadily' if steady else 'does not fall steadily'} with resolution ("
   + ", ".join(f"{100 * e:+.1f}%" for e in [r["w"] / r["wT"] - 1 for r in mca_c]) + " from 3 to "

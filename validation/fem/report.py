@@ -220,8 +220,8 @@ if mca:
              "Richardson value above times P / (E a). 'On their axes': the same run with "
              "`-var mcaoptions \"surface_offset no\"`, the surface bonds acting on their axes as "
              "before the offsets.\n")
-    L.append("| m | planes | elements | P (N) | MCA tip (m) | FEM tip (m) | MCA / FEM - 1 | Timoshenko (m) | MCA / Timoshenko - 1 | last 20% | surface bonds on their axes: MCA / FEM - 1 |")
-    L.append("|---|---|---|---|---|---|---|---|---|---|---|")
+    L.append("| m | planes | elements | P (N) | MCA tip (m) | FEM tip (m) | MCA / FEM - 1 | Timoshenko (m) | MCA / Timoshenko - 1 | last 20% | CPU (s) | surface bonds on their axes: MCA / FEM - 1, CPU (s) |")
+    L.append("|---|---|---|---|---|---|---|---|---|---|---|---|")
     error_axial = {}
     for m in sorted(mca):
         r = mca[m]
@@ -232,7 +232,8 @@ if mca:
         error_axial[m] = axial[m]["w"] / wf - 1 if m in axial else float("nan")
         L.append(f"| {m} | {2 * m + 1} | {r['natoms']} | {r['P']:.5g} | {r['w']:.5e} | {wf:.5e} | "
                  f"{100 * (r['w'] / wf - 1):+.2f}% | {wt:.5e} | {100 * (r['w'] / wt - 1):+.2f}% | "
-                 f"{100 * (r['w'] / r['w80'] - 1):+.2f}% | {100 * error_axial[m]:+.2f}% |")
+                 f"{100 * (r['w'] / r['w80'] - 1):+.2f}% | {cost_cantilever[m][0]:.1f} | "
+                 f"{100 * error_axial[m]:+.2f}%, {cpu_of(f'{runs}/mca_axial_m{m}.time'):.1f} |")
     L.append("")
     L.append("'last 20%': the change of the MCA tip deflection over the last fifth of the run. The error "
              "against the FEM of the same body is the error of the method; the error against Timoshenko "
