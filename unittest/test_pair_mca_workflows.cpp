@@ -94,6 +94,22 @@ TEST(Workflows, ForceThatIsNotANumberIsAnError)
   EXPECT_LAMMPS_ERROR(L, "run 0 post no", "the force on element [0-9]+ is not a number at step 0");
 }
 
+// A run far above its stable time step (dtfactor raised past the style's limit) stops with an
+// error once an element changes its volume by half in a step, before its positions grow so far
+// that LAMMPS' binning fails (which crashed it before)
+TEST(Workflows, UnstableRunIsAnError)
+{
+  Lammps L;
+  build_scene(L, {"fcc", "", 2, 2, 2}, 0.3);
+  L.cmds({"pair_style mca dtfactor 10", "pair_coeff * * " + material_file(2e11, 0.3) + " m",
+          "run 0 post no", "velocity all create 1 4711 loop geom",
+          "variable vx atom 1e-3*random(-1,1,123)", "velocity all set v_vx NULL NULL",
+          "timestep $(1.5e-3/sqrt((2e11/(3*(1-0.6))+4*2e11/(6*1.3))/7800))"});
+  EXPECT_LAMMPS_ERROR(L, "run 3000 post no",
+                      "element [0-9]+ \\(the first by atom ID\\) changed its volume by more "
+                      "than 0.5 in step [0-9]+: the run is unstable");
+}
+
 TEST(Workflows, MessagesNameTheCause)
 {
   const auto file = material_file(2e11, 0.3);

@@ -1325,6 +1325,7 @@ void PairMCA::mean_stress_increments()
         if (planar) szz[i] += type_lambda_zz[t] * trace;
       }
     });
+    if (coupling == KINEMATIC && !update->setupflag) check_stable_strain();
   }
   commflag = COMM_DMEAN;
   comm->forward_comm(this);
@@ -1392,6 +1393,26 @@ void PairMCA::compute(int eflag, int vflag)
   // a force that is not a number would only show as nan in the thermo output: at the setup of a
   // run and at every energy evaluation, stop instead, naming an element
   if (update->setupflag || eflag_global) check_finite_forces();
+}
+
+// A run past its stable time step grows without bound; before its positions are far enough out
+// for LAMMPS' binning to fail, some element changes its volume by a large fraction in one step,
+// which no stable step does (the strain of a step is of the order of v dt / d).
+void PairMCA::check_stable_strain() const
+{
+  const double *dmean = avec->dmean;
+  const int *type = atom->type;
+  tagint bad = MAXTAGINT;
+  for (int i = 0; i < atom->nlocal; i++)
+    if (!(std::fabs(dmean[i]) <= UNSTABLE_STEP_STRAIN * std::fabs(type_Kmean[type[i]])))
+      bad = std::min(bad, atom->tag[i]);
+  MPI_Allreduce(MPI_IN_PLACE, &bad, 1, MPI_LMP_TAGINT, MPI_MIN, world);
+  if (bad == MAXTAGINT) return;
+  error->all(FLERR,
+             "Pair style mca: element {} (the first by atom ID) changed its volume by more than "
+             "{} in step {}: the run is unstable; the time step must be smaller (pair_style mca "
+             "refuses one above its stable limit unless dtfactor is raised)",
+             bad, UNSTABLE_STEP_STRAIN, update->ntimestep);
 }
 
 void PairMCA::check_finite_forces()

@@ -235,6 +235,9 @@ class PairMCA : public Pair {
   void resolve_partners_into(std::vector<int> &lost_partner, bool check);
   void find_removed_partners(std::vector<int> &lost_partner);
   void fit_record_size();
+  // the volume change of an element in one step beyond which a run is taken as unstable
+  static constexpr double UNSTABLE_STEP_STRAIN = 0.5;
+  void check_stable_strain() const;
   static bool at_free_surface(const MCA::ElementCell &, const std::vector<double> &others);
   // the offset of a bond's contact point, or nullptr (on the pair axis)
   double *offset_of(double *h) const
