@@ -308,30 +308,45 @@ TEST(ElasticObjectivity, PrestressedBodyTurnedBy90DegreesCarriesTheTurnedStress)
   for (int k = 0; k < 6; k++) EXPECT_NEAR(after[k], expected[k], 1e-3 * scale) << "component " << k;
 }
 
-TEST(ElasticEnergy, FreeVibrationConservesEnergy)
+namespace {
+
+// Runs a freely vibrating scene (set up, its total energy v_etot defined) for blocks x 100 steps:
+// velocity Verlet conserves a shadow energy, so the total fluctuates by O(dt^2) without drift.
+void expect_energy_conserved(Lammps &L, int blocks)
 {
-  Lammps L;
-  build_scene(L, FCC, 0.3, "", 0.1);
-  L.cmds({"run 0 post no", "displace_atoms all random 1e-7 1e-7 1e-7 4711 units box",
-          "compute erot all erotate/sphere", "variable etot equal pe+ke+c_erot",
-          "thermo_style custom step pe ke c_erot v_etot", "thermo 100", "run 0 post no"});
   auto *var = L.lmp()->input->variable;
   const double e0 = var->compute_equal("v_etot");
   ASSERT_GT(e0, 0.0);
-  // velocity Verlet conserves a shadow energy: the total fluctuates by O(dt^2) without drift
   std::vector<double> e;
-  for (int block = 0; block < 100; block++) {
+  for (int block = 0; block < blocks; block++) {
     L.cmd("run 100 pre no post no");
     e.push_back(var->compute_equal("v_etot"));
   }
+  const size_t ends = e.size() / 5;    // the means over the first and the last fifth
   double worst = 0, first = 0, last = 0;
   for (size_t k = 0; k < e.size(); k++) {
     worst = std::max(worst, std::fabs(e[k] - e0) / e0);
-    if (k < 20) first += e[k] / 20;
-    if (k >= e.size() - 20) last += e[k] / 20;
+    if (k < ends) first += e[k] / ends;
+    if (k >= e.size() - ends) last += e[k] / ends;
   }
-  EXPECT_LT(worst, 0.01) << "largest relative energy error over 10^4 steps at dt = 0.1 d/c_p";
-  EXPECT_LT(std::fabs(last - first) / e0, 1e-3) << "energy drift over 10^4 steps";
+  EXPECT_LT(worst, 0.01) << "largest relative energy error over " << 100 * blocks << " steps";
+  EXPECT_LT(std::fabs(last - first) / e0, 1e-3) << "energy drift over " << 100 * blocks << " steps";
+}
+
+const std::vector<std::string> TOTAL_ENERGY = {
+    "compute erot all erotate/sphere", "variable etot equal pe+ke+c_erot",
+    "thermo_style custom step pe ke c_erot v_etot", "thermo 100", "run 0 post no"};
+
+}    // namespace
+
+TEST(ElasticEnergy, FreeVibrationConservesEnergy)
+{
+  // 10^4 steps at dt = 0.1 d/c_p
+  Lammps L;
+  build_scene(L, FCC, 0.3, "", 0.1);
+  L.cmds({"run 0 post no", "displace_atoms all random 1e-7 1e-7 1e-7 4711 units box"});
+  L.cmds(TOTAL_ENERGY);
+  expect_energy_conserved(L, 100);
 }
 
 // A free block (its faces, edges and corners with the offset surface bonds) vibrating freely:
@@ -339,46 +354,16 @@ TEST(ElasticEnergy, FreeVibrationConservesEnergy)
 TEST(ElasticEnergy, FreeBlockWithSurfaceBondsConservesEnergy)
 {
   Lammps L;
-  L.cmds({"units si",
-          "atom_style mca",
-          "atom_modify map array",
-          "boundary f f f",
-          "lattice fcc " + num(std::sqrt(2.0) * ELEMENT_D),
-          "region box block -2 6 -2 6 -2 6",
-          "region body block 0 4 0 4 0 4",
-          "create_box 1 box",
-          "create_atoms 1 region body",
-          "set type 1 diameter " + num(ELEMENT_D),
-          "comm_modify vel yes",
-          "neighbor 1e-5 bin",
-          "pair_style mca",
-          "pair_coeff * * " + material_file(E_TEST, 0.3) + " m",
-          "fix nve all nve/sphere",
-          "timestep 2e-8",
-          "run 0 post no",
+  L.cmds({"units si", "atom_style mca", "atom_modify map array", "boundary f f f",
+          "lattice fcc " + num(std::sqrt(2.0) * ELEMENT_D), "region box block -2 6 -2 6 -2 6",
+          "region body block 0 4 0 4 0 4", "create_box 1 box", "create_atoms 1 region body",
+          "set type 1 diameter " + num(ELEMENT_D), "comm_modify vel yes", "neighbor 1e-5 bin",
+          "pair_style mca", "pair_coeff * * " + material_file(E_TEST, 0.3) + " m",
+          "fix nve all nve/sphere", "timestep 2e-8", "run 0 post no",
           "displace_atoms all random 1e-7 1e-7 1e-7 4711 units box",
-          "set group all omega 2000 -1000 500",
-          "compute erot all erotate/sphere",
-          "variable etot equal pe+ke+c_erot",
-          "thermo_style custom step pe ke c_erot v_etot",
-          "thermo 100",
-          "run 0 post no"});
-  auto *var = L.lmp()->input->variable;
-  const double e0 = var->compute_equal("v_etot");
-  ASSERT_GT(e0, 0.0);
-  std::vector<double> e;
-  for (int block = 0; block < 50; block++) {
-    L.cmd("run 100 pre no post no");
-    e.push_back(var->compute_equal("v_etot"));
-  }
-  double worst = 0, first = 0, last = 0;
-  for (size_t k = 0; k < e.size(); k++) {
-    worst = std::max(worst, std::fabs(e[k] - e0) / e0);
-    if (k < 10) first += e[k] / 10;
-    if (k >= e.size() - 10) last += e[k] / 10;
-  }
-  EXPECT_LT(worst, 0.01) << "largest relative energy error over 5000 steps";
-  EXPECT_LT(std::fabs(last - first) / e0, 1e-3) << "energy drift over 5000 steps";
+          "set group all omega 2000 -1000 500"});
+  L.cmds(TOTAL_ENERGY);
+  expect_energy_conserved(L, 50);
 }
 
 // The cantilever of validation/in.cantilever, 5 atomic planes thick (m = 2, 513 elements): its tip

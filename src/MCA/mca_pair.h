@@ -210,20 +210,26 @@ MCA_HOT void add_pair_force(const Accumulators &acc, int i, int j, const PairGeo
                             double sigma, const double *tau, double *F,
                             const double *offset = nullptr)
 {
-  double Ft[3], t[3], te[3] = {0.0, 0.0, 0.0};
+  double Ft[3], t[3];
   for (int k = 0; k < 3; k++) {
     Ft[k] = S * tau[k];
     F[k] = S * sigma * g.n[k] + Ft[k];
   }
   cross3(g.n, Ft, t);
-  if (offset) cross3(offset, F, te);
   for (int k = 0; k < 3; k++) {
     acc.f[i][k] += F[k];
-    acc.torque[i][k] += g.qi * t[k] + te[k];
+    acc.torque[i][k] += g.qi * t[k];
   }
   for (int k = 0; k < 3; k++) {
     acc.f[j][k] -= F[k];
-    acc.torque[j][k] += g.qj * t[k] - te[k];
+    acc.torque[j][k] += g.qj * t[k];
+  }
+  if (!offset) return;
+  double te[3];
+  cross3(offset, F, te);
+  for (int k = 0; k < 3; k++) {
+    acc.torque[i][k] += te[k];
+    acc.torque[j][k] -= te[k];
   }
 }
 

@@ -1266,6 +1266,40 @@ bool PairMCA::lengths_known() const
   return coupling == KINEMATIC || domain->dimension == 2;
 }
 
+// Each pair's share of its elements' strain traces over the step, summed into atom_work (bonds
+// and contacts carry the strain); with OFFSETS, with the motion of the surface bonds' contact
+// points by the elements' relative rotation.
+template <int OFFSETS> void PairMCA::strain_trace_pass()
+{
+  double **x = atom->x;
+  double **omega = atom->omega;
+  double *radius = atom->radius;
+  const int *type = atom->type;
+  // the elements turn over a step, not in a setup call (eval())
+  const double dt_turn = update->setupflag ? 0.0 : update->dt;
+  run_pass(
+      [=](int first, int last, const PassSink &sink) {
+        double *trace = sink.strain_trace;
+        for_each_interacting(first, last, [=](int i, int j, double *h) {
+          const PairGeometry g(x[i], x[j]);
+          const double r = std::sqrt(g.rsq);
+          // a bond has no use for the contact distance: it keeps the length for the force pass
+          if (h[H_STATE] == BONDED) h[H_LENGTH_NOW] = r;
+          double share_i, share_j, dr_offset = 0.0;
+          if (OFFSETS && h[H_STATE] == BONDED) {
+            double moved[3];
+            offset_motion(&h[H_OFFSET], omega[i], omega[j], dt_turn, moved);
+            dr_offset = dot3(moved, g.d) / r;
+          }
+          strain_trace_shares(h, g.rsq, r, radius[i], radius[j], type_pmod[type[i]],
+                              type_pmod[type[j]], share_i, share_j, dr_offset);
+          trace[i] += share_i;
+          trace[j] += share_j;
+        });
+      },
+      SUMS_TRACE);
+}
+
 void PairMCA::mean_stress_increments()
 {
   const int nlocal = atom->nlocal;
@@ -1277,39 +1311,16 @@ void PairMCA::mean_stress_increments()
   }
   // the strain trace of the step: the kinematic coupling needs it, and so does szz in 2d
   if (coupling == KINEMATIC || planar) {
-    double **x = atom->x;
-    double *radius = atom->radius;
     const int *type = atom->type;
     const int nall = nlocal + atom->nghost;
     double *work = atom_work;
-    // the elements turn over a step, not in a setup call (eval())
-    double **omega = atom->omega;
-    const double dt_turn = update->setupflag ? 0.0 : update->dt;
     for_atoms(0, nall, [=](int first, int last) {
       std::fill(work + first, work + last, 0.0);
     });
-    // bonds and contacts carry the strain
-    run_pass(
-        [=](int first, int last, const PassSink &sink) {
-          double *trace = sink.strain_trace;
-          for_each_interacting(first, last, [=](int i, int j, double *h) {
-            const PairGeometry g(x[i], x[j]);
-            const double r = std::sqrt(g.rsq);
-            // a bond has no use for the contact distance: it keeps the length for the force pass
-            if (h[H_STATE] == BONDED) h[H_LENGTH_NOW] = r;
-            double share_i, share_j, dr_offset = 0.0;
-            if (const double *e = offset_of(h)) {
-              double moved[3];
-              offset_motion(e, omega[i], omega[j], dt_turn, moved);
-              dr_offset = dot3(moved, g.d) / r;
-            }
-            strain_trace_shares(h, g.rsq, r, radius[i], radius[j], type_pmod[type[i]],
-                                type_pmod[type[j]], share_i, share_j, dr_offset);
-            trace[i] += share_i;
-            trace[j] += share_j;
-          });
-        },
-        SUMS_TRACE);
+    if (surface_offsets)
+      strain_trace_pass<1>();
+    else
+      strain_trace_pass<0>();
     commflag = COMM_SCALAR;
     comm->reverse_comm(this);
     const double *volume = avec->volume;
@@ -1367,9 +1378,9 @@ void PairMCA::compute(int eflag, int vflag)
   if (coupling == LAGGED) remember_means();
   if (any_plastic || any_fracture) {
     if (any_contact)
-      eval<1, 1, 1>(eflag);
+      eval_offsets<1, 1, 1>(eflag);
     else
-      eval<1, 1, 0>(eflag);
+      eval_offsets<1, 1, 0>(eflag);
     if (any_plastic) {
       plastic_return();
       apply_corrected_forces(!any_fracture);
@@ -1377,14 +1388,14 @@ void PairMCA::compute(int eflag, int vflag)
     if (any_fracture) break_bonds_and_apply_forces();
   } else if (coupling == LAGGED) {
     if (any_contact)
-      eval<1, 0, 1>(eflag);
+      eval_offsets<1, 0, 1>(eflag);
     else
-      eval<1, 0, 0>(eflag);
+      eval_offsets<1, 0, 0>(eflag);
   } else {
     if (any_contact)
-      eval<0, 0, 1>(eflag);
+      eval_offsets<0, 0, 1>(eflag);
     else
-      eval<0, 0, 0>(eflag);
+      eval_offsets<0, 0, 0>(eflag);
   }
 
   end_force_sums(eflag, vflag);
@@ -1433,7 +1444,7 @@ void PairMCA::check_finite_forces()
 
 // STRESS: sum the averaged stress; TRIAL: stresses only, the forces follow the return and the
 // criteria; CONTACTS: unbonded pairs interact
-template <int STRESS, int TRIAL, int CONTACTS> void PairMCA::eval(int eflag)
+template <int STRESS, int TRIAL, int CONTACTS, int OFFSETS> void PairMCA::eval(int eflag)
 {
   double **x = atom->x;
   double **omega = atom->omega;
@@ -1472,7 +1483,7 @@ template <int STRESS, int TRIAL, int CONTACTS> void PairMCA::eval(int eflag)
           PairStep step;
           advance_pair(h, g, {type_G[itype], type_a[itype] * dmean[i], omega[i]},
                        {type_G[jtype], type_a[jtype] * dmean[j], omega[j]}, dt_turn, step,
-                       offset_of(h));
+                       OFFSETS ? offset_of(h) : nullptr);
           if (CONTACTS && h[H_STATE] == CONTACT) {
             const int t = type_index(itype, jtype);
             const ContactEvent event = update_contact(h, g.r, step.stiffness, dt, moving,
@@ -1490,7 +1501,7 @@ template <int STRESS, int TRIAL, int CONTACTS> void PairMCA::eval(int eflag)
           }
           if (eflag) tally_energy(sink, i, j, h[H_WORK]);
           if (STRESS) add_pair_stress(sink.acc, i, j, g, h[H_AREA], h[H_SIGMA], &h[H_TAU]);
-          if (!TRIAL) apply_pair_force(sink, i, j, g, h);
+          if (!TRIAL) apply_pair_force(sink, i, j, g, h, OFFSETS ? offset_of(h) : nullptr);
         });
       },
       sums);
@@ -1525,10 +1536,10 @@ inline void PairMCA::tally_energy(const PassSink &sink, int i, int j, double wor
 
 // force and torque of a pair on both elements (3), and the virial (half to each element)
 inline void PairMCA::apply_pair_force(const PassSink &sink, int i, int j, const PairGeometry &g,
-                                      const double *h) const
+                                      const double *h, const double *offset) const
 {
   double F[3];
-  add_pair_force(sink.acc, i, j, g, h[H_AREA], h[H_SIGMA], &h[H_TAU], F, offset_of(h));
+  add_pair_force(sink.acc, i, j, g, h[H_AREA], h[H_SIGMA], &h[H_TAU], F, offset);
   if (!vflag_either) return;
   // F acts on i, and d points from i to j
   const double v[6] = {-g.d[0] * F[0], -g.d[1] * F[1], -g.d[2] * F[2],
@@ -1573,7 +1584,7 @@ void PairMCA::break_bonds_and_apply_forces()
               if (h[H_STATE] == SEPARATED) return;
             }
           }
-          apply_pair_force(sink, i, j, g, h);
+          apply_pair_force(sink, i, j, g, h, offset_of(h));
         });
       },
       SUMS_EVENTS);
@@ -1757,7 +1768,7 @@ void PairMCA::apply_corrected_forces(bool forces)
               add_pair_stress(sink.acc, i, j, g, h[H_AREA], h[H_SIGMA] - sigma_trial, dtau);
             }
           }
-          if (forces) apply_pair_force(sink, i, j, g, h);
+          if (forces) apply_pair_force(sink, i, j, g, h, offset_of(h));
         });
       },
       sums ? SUMS_STRESS : 0);

@@ -261,13 +261,23 @@ class PairMCA : public Pair {
   // whether the strain-trace pass of mean_stress_increments() ran in this step, leaving the bonds'
   // lengths in their records (H_LENGTH_NOW) for the passes after it
   bool lengths_known() const;
-  template <int STRESS, int TRIAL, int CONTACTS> void eval(int eflag);
+  template <int STRESS, int TRIAL, int CONTACTS, int OFFSETS> void eval(int eflag);
+  // eval() compiled with or without the surface bonds' offsets (a scene without free surfaces
+  // does not pay for them)
+  template <int STRESS, int TRIAL, int CONTACTS> void eval_offsets(int eflag)
+  {
+    if (surface_offsets)
+      eval<STRESS, TRIAL, CONTACTS, 1>(eflag);
+    else
+      eval<STRESS, TRIAL, CONTACTS, 0>(eflag);
+  }
+  template <int OFFSETS> void strain_trace_pass();
   // centre distance, relative to the radius, below which two elements count as coincident
   static constexpr double COINCIDENT = 1e-6;
   [[noreturn]] void coincident_error(int i, int j) const;
   void tally_energy(const PassSink &sink, int i, int j, double work) const;
   void apply_pair_force(const PassSink &sink, int i, int j, const MCA::PairGeometry &g,
-                        const double *h) const;
+                        const double *h, const double *offset) const;
   void break_bonds_and_apply_forces();
   void break_bond(const PassSink &sink, int i, int j, double *h, const MCA::PairGeometry &g,
                   int criterion, int mode) const;
