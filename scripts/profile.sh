@@ -43,7 +43,7 @@ done
 # the force pass of the elastic scene instruction by instruction: how many, how many are scalar
 # floating-point arithmetic, and the samples on those and on the divisions and square roots
 force_pass=$(perf report -i "$data/mca.data" --no-children --sort symbol --stdio 2>/dev/null |
-  grep -o 'std::_Function_handler<.*eval<0, 0, 0>.*_M_invoke' | head -n 1)
+  grep -o 'std::_Function_handler<.*eval<0, 0, 0, 0>.*_M_invoke' | head -n 1)
 annotation=$(perf annotate -i "$data/mca.data" --stdio -s "$force_pass" 2>/dev/null |
   awk '/^ +[0-9.]+ +:/ { p = $1; n++; t += p
          if ($0 ~ /(div|sqrt)[sp]d/) { d += p; nd++ }
