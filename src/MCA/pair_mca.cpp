@@ -1406,9 +1406,17 @@ void PairMCA::compute(int eflag, int vflag)
   if (update->setupflag || eflag_global) check_finite_forces();
 }
 
+// the smallest of the ranks' atom IDs (MAXTAGINT: none); collective
+tagint PairMCA::first_by_atom_id(tagint local_first) const
+{
+  MPI_Allreduce(MPI_IN_PLACE, &local_first, 1, MPI_LMP_TAGINT, MPI_MIN, world);
+  return local_first;
+}
+
 // A run past its stable time step grows without bound; before its positions are far enough out
 // for LAMMPS' binning to fail, some element changes its volume by a large fraction in one step,
-// which no stable step does (the strain of a step is of the order of v dt / d).
+// which no stable step does (the strain of a step is of the order of v dt / d). Checked every
+// step: a blow-up outruns a check at the reneighborings (atoms are lost first).
 void PairMCA::check_stable_strain() const
 {
   const double *dmean = avec->dmean;
@@ -1417,7 +1425,7 @@ void PairMCA::check_stable_strain() const
   for (int i = 0; i < atom->nlocal; i++)
     if (!(std::fabs(dmean[i]) <= UNSTABLE_STEP_STRAIN * std::fabs(type_Kmean[type[i]])))
       bad = std::min(bad, atom->tag[i]);
-  MPI_Allreduce(MPI_IN_PLACE, &bad, 1, MPI_LMP_TAGINT, MPI_MIN, world);
+  bad = first_by_atom_id(bad);
   if (bad == MAXTAGINT) return;
   error->all(FLERR,
              "Pair style mca: element {} (the first by atom ID) changed its volume by more than "
@@ -1433,7 +1441,7 @@ void PairMCA::check_finite_forces()
     for (int k = 0; k < 3; k++)
       if (!std::isfinite(atom->f[i][k]) || !std::isfinite(atom->torque[i][k]))
         bad = std::min(bad, atom->tag[i]);
-  MPI_Allreduce(MPI_IN_PLACE, &bad, 1, MPI_LMP_TAGINT, MPI_MIN, world);
+  bad = first_by_atom_id(bad);
   if (bad == MAXTAGINT) return;
   error->all(FLERR,
              "Pair style mca: the force on element {} is not a number at step {} (the first "

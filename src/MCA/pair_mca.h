@@ -237,6 +237,7 @@ class PairMCA : public Pair {
   void fit_record_size();
   // the volume change of an element in one step beyond which a run is taken as unstable
   static constexpr double UNSTABLE_STEP_STRAIN = 0.5;
+  tagint first_by_atom_id(tagint local_first) const;
   void check_stable_strain() const;
   static bool at_free_surface(const MCA::ElementCell &, const std::vector<double> &others);
   // the offset of a bond's contact point, or nullptr (on the pair axis)
