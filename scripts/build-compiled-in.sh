@@ -40,7 +40,7 @@ fi
 echo "[mca] smoke test of the compiled-in build" >&2
 out=$(cd unittest && "$build/lmp" -log none -in in.compiled_in_smoke)
 echo "$out" | grep -E "^(styles|bonds|K/K0)"
-echo "$out" | grep -q "^K/K0 1.000" && echo "$out" | grep -q "compute mca/bonds 1" || { echo "$out" | tail -n 20; echo "[mca] smoke test FAILED"; exit 1; }
+echo "$out" | grep -q "^K/K0 1.000" && echo "$out" | grep -q "compute mca/bonds 1 fix mca/pressure 1" || { echo "$out" | tail -n 20; echo "[mca] smoke test FAILED"; exit 1; }
 # the same with 2 OpenMP threads (pair_style mca/omp through the suffix)
 out=$(cd unittest && "$build/lmp" -log none -sf omp -pk omp 2 -in in.compiled_in_smoke)
 echo "$out" | grep -E "^K/K0|OpenMP thread" | sed 's/^/[omp] /'

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Validation: thick-walled cylinder under internal pressure (plane strain, elastic-perfectly
-# plastic) at three resolutions, against Hill's solution; error and run time of each. Writes
+# plastic) at three resolutions on the lattice packing and on the conforming one, against Hill's
+# solution; error and run time of each (the conforming runs include making the packing). Writes
 # doc/validation_cylinder.md and examples/thick_cylinder/cylinder.png. ANALYSE_ONLY=1 redoes the
 # report from the runs already there.
 set -euo pipefail
@@ -9,47 +10,61 @@ source scripts/build-dir.sh
 bash scripts/build.sh >/dev/null
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 cd examples/thick_cylinder
-[ -n "${ANALYSE_ONLY:-}" ] || rm -f times.txt cyl_ra*_*.dump
-for ra in ${RESOLUTIONS:-5 10 20}; do
+[ -n "${ANALYSE_ONLY:-}" ] || rm -f times.txt cyl_*_*.dump
+# packing, load, resolutions: the pressure on both packings, and fix addforce for comparison
+cases=("lattice pressure ${RESOLUTIONS:-5 10 20}" "conforming pressure ${RESOLUTIONS:-5 10 20}"
+       "lattice addforce 10" "conforming addforce 10")
+for case in "${cases[@]}"; do
   [ -n "${ANALYSE_ONLY:-}" ] && break
-  echo "[mca] thick cylinder, inner radius $ra elements" >&2
-  start=$(date +%s.%N)
-  mpirun -np 2 "$MCA_BUILD_DIR/lmp" -in in.cylinder -var ra "$ra" -log log.cylinder_ra$ra -screen none
-  end=$(date +%s.%N)
-  n=$(awk '/^CYLINDER/ {print $5}' log.cylinder_ra$ra)
-  echo "$ra $n $(awk -v s="$start" -v e="$end" 'BEGIN {print e - s}')" >>times.txt
+  read -r packing load resolutions <<<"$case"
+  for ra in $resolutions; do
+    echo "[mca] thick cylinder, $packing packing, $load, inner radius $ra elements" >&2
+    log=log.cylinder_${packing}_${load}_ra$ra
+    start=$(date +%s.%N)
+    mpirun -np 2 "$MCA_BUILD_DIR/lmp" -in in.cylinder -var ra "$ra" -var packing $packing \
+      -var load $load -log $log -screen none
+    end=$(date +%s.%N)
+    n=$(awk '/^CYLINDER/ {print $9}' $log)
+    echo "$packing $ra $load $n $(awk -v s="$start" -v e="$end" 'BEGIN {print e - s}')" >>times.txt
+  done
 done
 {
   echo "# Validation: thick-walled cylinder"
   echo
   echo "Produced by \`bash scripts/validate-cylinder.sh\` (examples/thick_cylinder). Plane strain,"
-  echo "E = 200 GPa, nu = 0.3, von Mises yield 100 MPa without hardening, outer radius b = 2a, hexagonally"
-  echo "packed discs of diameter d, internal pressure raised to 75 MPa in 40 steps, each relaxed"
-  echo "over 200 a/d time steps with viscous damping critical for the ring's breathing mode (on the"
-  echo "first level the energy is static to 5 digits by then at a = 5 d and 10 d). Reference: Hill's"
-  echo "solution, first yield at k (1 - a^2/b^2), front at c when p = k (1 - c^2/b^2 + 2 ln(c/a)),"
-  echo "k = yield/sqrt(3) (exact for the von Mises cylinder when"
-  echo "szz is the mean of the in-plane stresses in the plastic zone). How first yield and the"
-  echo "front are read from the elements: examples/thick_cylinder/analyse.py. Yielding in the ring is"
-  echo "patchy (the hexagonal packing is not radially symmetric), so the front is the radius of the"
-  echo "annulus the yielded elements would fill; elements inside it that have not yielded make it lag,"
-  echo "and p(c) comes out high. The elements of the inner surface lack their inner bonds; the error of"
-  echo "the first yield (read from the single most stressed element) scatters with the surface"
-  echo "geometry: it does not fall steadily with resolution. The error of p(c) falls from a = 10 d to"
-  echo "20 d; a = 40 d (some 17 000 elements, about 8 times the run time of a = 20 d) was not run."
+  echo "E = 200 GPa, nu = 0.3, von Mises yield 100 MPa without hardening, outer radius b = 2a, discs of"
+  echo "diameter d, internal pressure raised to 75 MPa in 40 steps, each relaxed over 200 a/d time"
+  echo "steps with viscous damping critical for the ring's breathing mode (on the first level the"
+  echo "energy is static to 5 digits by then at a = 5 d and 10 d). Two packings: the hexagonal"
+  echo "lattice, which cuts a staircase bore, and a packing whose surface layers follow both circles"
+  echo "(\`-var packing conforming\`: scripts/conforming_packing.py meshes"
+  echo "examples/thick_cylinder/cylinder_conforming.geo with gmsh; its run time includes that). The"
+  echo "pressure is applied by [fix mca/pressure](fix_mca_pressure.md) on the open sides of the"
+  echo "elements within 2 d of the bore, and enters their averaged stress and strain trace."
   echo
-  echo "Why the first yield misses (second table): the bore the lattice cuts is a staircase, and"
-  echo "the pressure is applied by \`fix addforce\` in equal shares to the elements within 0.75 d of"
-  echo "it. The loaded row carries only 0.67-0.78 of the exact stress intensity on average: the"
-  echo "applied force is not part of its averaged stress (eq. 4 sums the bonds, and the loaded face"
-  echo "has none), so the radial compression -p is missing from it. The staircase concentrates the"
-  echo "load on the second row (1.04-1.08 of the exact value on average, up to 1.27) and perturbs"
-  echo "the stresses in a six-fold pattern two to three rows deep (0.7 to 1.2 of the exact value at"
-  echo "a = 20 d); at a = 10 and 20 d the most stressed element of the second row sets the first"
-  echo "yield (at 5 d one of the loaded row, which is why that error is positive). A packing that"
-  echo "follows the bore (scripts/conforming_packing.py) would remove the staircase, but its bore"
-  echo "row would still lack the applied traction in its averaged stress and the second row would"
-  echo "yield first, late: both are needed."
+  echo "Reference: Hill's solution, first yield at k (1 - a^2/b^2) at the bore, front at c when"
+  echo "p = k (1 - c^2/b^2 + 2 ln(c/a)), k = yield/sqrt(3) (exact for the von Mises cylinder when szz is"
+  echo "the mean of the in-plane stresses in the plastic zone). MCA's stresses are averages over the"
+  echo "elements' cells, and the centres of the bore row lie half a layer (0.43 d) inside the body,"
+  echo "where the exact stress intensity is lower by about 0.87 d/a: the element-averaged reference"
+  echo "of the first yield is the exact solution at the element centres (the pressure at which the"
+  echo "most stressed centre yields), and the table gives both, and the bore value extrapolated from"
+  echo "the elements within 3 d of the bore by the form of the exact solution. How first yield and"
+  echo "the front are read from the elements: examples/thick_cylinder/analyse.py. Yielding is patchy"
+  echo "(no packing is radially symmetric), so the front is the radius of the annulus the yielded"
+  echo "elements would fill."
+  echo
+  echo "On the conforming packing the first yield is within 1% of the element-averaged reference at"
+  echo "every resolution, the extrapolated bore value within 0.6% of Hill's, and the error of p(c)"
+  echo "falls with resolution. The bore row carries 0.98-1.01 of the exact stress intensity at its"
+  echo "centres (second table). With \`fix addforce\` instead (the same forces in equal shares on the"
+  echo "bore row, as earlier versions of this example did), whose force is not in the averaged stress"
+  echo "(eq. 4 sums the bonds, and the loaded side has none), the bore row carries 0.87 of the exact"
+  echo "value on the conforming packing and 0.78 on the lattice, and the conforming packing yields 14%"
+  echo "late (rows \`fix addforce\`). The lattice's staircase bore is another body: it"
+  echo "concentrates the load on its second row (1.08-1.11 of the exact value on average, up to 1.28)"
+  echo "and perturbs the stresses in a six-fold pattern two to three rows deep, and that row's most"
+  echo "stressed element sets its first yield at a = 10 and 20 d."
   echo
   /usr/bin/python3 analyse.py
   echo

@@ -769,10 +769,13 @@ def cells(row):
 
 
 cyl = first_table(os.path.join(DOC, "validation_cylinder.md"))
-if len(cyl) > 2:
-    c = cells(cyl[-1])
-    summ.append(f"| thick-walled cylinder, a = {c[0]} d: first yield, pressure at the plastic front | "
-                f"{c[3]}, {c[4]} ({c[2]} s wall) | - | - | - |")
+# the finest run on the packing that follows the bore, under fix mca/pressure
+conforming = [c for c in map(cells, cyl[2:]) if c[0] == "conforming" and c[1] == "fix mca/pressure"]
+if conforming:
+    c = conforming[-1]
+    summ.append(f"| thick-walled cylinder, conforming packing, a = {c[2]} d: first yield against the "
+                f"element centres' and (extrapolated to the bore) Hill's, pressure at the plastic front | "
+                f"{c[6]}, {c[7]}, {c[8]} ({c[4]} s wall) | - | - | - |")
 bra = first_table(os.path.join(DOC, "validation_brazilian.md"))
 if len(bra) > 2:
     parts = [f"{cells(r)[7]} at {cells(r)[0]} across" for r in bra[2:]]

@@ -197,6 +197,27 @@ inline double planar_surface_trace_scale(const double *l, double nu2)
   return open == 1 ? (1.0 - nu2) / (l[1] - nu2 * l[0]) : 1.0;
 }
 
+// A pressure p on the open sides of a surface element (fix mca/pressure) loads them normal to
+// themselves, and the strain there is then not the traction-free contraction the trace scale s
+// assumes: across k open directions (eigenvalues l of the fabric below PARTIAL_FABRIC, lo their
+// mean) it is smaller by p k/(k lambda + 2G) in sum, of which F weighs lo. The true trace is then
+// s F:deps + c dp with c = -k (1 - s lo)/(k lambda + 2G); exact where s is (one open direction
+// with l1 = l2 = 1 in 3d, an edge in 2d; uniaxial strain normal to a pressed fcc (100) face).
+// l: the n eigenvalues of F (3d: n = 3; 2d: the in-plane ones, n = 2, lambda the in-plane one of
+// plane stress or strain).
+inline double pressure_trace_coefficient(const double *l, int n, double s, double lambda, double G)
+{
+  int open = 0;
+  double sum = 0.0;
+  for (int k = 0; k < n; k++)
+    if (l[k] < PARTIAL_FABRIC) {
+      open++;
+      sum += l[k];
+    }
+  if (open == 0) return 0.0;
+  return -open * (1.0 - s * sum / open) / (open * lambda + 2.0 * G);
+}
+
 // Largest component of (1/V) sum q S n n - I (Voigt fabric), the identity being the in-plane one
 // in 2d (where no bond has a z component).
 inline double fabric_deviation(const double *fabric, int dimension)

@@ -12,6 +12,7 @@
 #include "compute_mca_atom.h"
 #include "compute_mca_bonds.h"
 #include "fix_mca_pairs.h"
+#include "fix_mca_pressure.h"
 #include "lammps.h"
 #include "modify.h"
 #include "pair_mca.h"
@@ -51,6 +52,11 @@ static Fix *fix_mca_pairs_creator(LAMMPS *lmp, int argc, char **argv)
   return new FixMCAPairs(lmp, argc, argv);
 }
 
+static Fix *fix_mca_pressure_creator(LAMMPS *lmp, int argc, char **argv)
+{
+  return new FixMCAPressure(lmp, argc, argv);
+}
+
 static AtomVec *atom_vec_mca_creator(LAMMPS *lmp)
 {
   return new AtomVecMCA(lmp);
@@ -81,6 +87,11 @@ extern "C" void lammpsplugin_init(void *lmpptr, void *handle, void *regfunc)
   plugin.name = "MCA/PAIRS";
   plugin.info = "persistent pair records of pair style mca (internal)";
   plugin.creator.v2 = (lammpsplugin_factory2 *) &fix_mca_pairs_creator;
+  (*register_plugin)(&plugin, lmp);
+
+  plugin.name = "mca/pressure";
+  plugin.info = "MCA pressure on the open sides of surface elements";
+  plugin.creator.v2 = (lammpsplugin_factory2 *) &fix_mca_pressure_creator;
   (*register_plugin)(&plugin, lmp);
 
   plugin.style = "compute";

@@ -15,6 +15,7 @@
 #include "domain.h"
 #include "error.h"
 #include "fix_mca_pairs.h"
+#include "fix_mca_pressure.h"
 #include "fix_store_local.h"
 #include "force.h"
 #include "memory.h"
@@ -58,10 +59,10 @@ PairMCA::PairMCA(LAMMPS *lmp) :
     any_fracture(0), any_contact(0), any_plastic(0), any_forming(0), type_stride(0),
     maxrad(nullptr), store(nullptr), list_full(nullptr), avec(nullptr), stress_step(-1),
     violation_step(-1), natoms_checked(-1), nmax(0), atom_work(nullptr), stress_sum(nullptr),
-    stress_sums_wanted(false), face_round_first(0), commflag(COMM_DMEAN), bond_events(nullptr),
-    fix_store_local(nullptr), store_local_created(false), store_local_every(0),
-    element_return(nullptr), yield_violation(nullptr), violations_wanted(false),
-    logged_ghost_cutoff(0.0)
+    side_sums(nullptr), stress_sums_wanted(false), face_round_first(0), commflag(COMM_DMEAN),
+    bond_events(nullptr), fix_store_local(nullptr), store_local_created(false),
+    store_local_every(0), element_return(nullptr), yield_violation(nullptr),
+    violations_wanted(false), logged_ghost_cutoff(0.0)
 {
   if (lmp->citeme) lmp->citeme->add(cite_mca);
   single_enable = 0;
@@ -434,9 +435,12 @@ void PairMCA::init_style()
                "path of the elements; relax with run and a damping fix (fix viscous, fix "
                "damping/cundall) instead");
 
-  // the largest reverse message: stress sums (6), or with newton off also the ghosts' forces,
-  // torques, energy and virial (13)
-  comm_reverse = force->newton_pair ? 6 : 13;
+  // the largest reverse message: the bonded sides of fix mca/pressure (9), or with newton off
+  // the ghosts' forces, torques, energy and virial (13)
+  comm_reverse = force->newton_pair ? 9 : 13;
+  pressure_fixes.clear();
+  for (Fix *fix : modify->get_fix_by_style("^mca/pressure"))
+    pressure_fixes.push_back(dynamic_cast<FixMCAPressure *>(fix));
   if (atom->map_style == Atom::MAP_NONE)
     error->all(FLERR, "Pair style mca requires an atom map: use atom_modify map yes");
   store = FixMCAPairs::instance(lmp);
@@ -1237,18 +1241,28 @@ double PairMCA::cell_trace_scale(const ElementCell &cell, int itype,
                                  const std::vector<double> &others) const
 {
   if (!at_free_surface(cell, others)) return 1.0;
-  if (domain->dimension == 2) {
-    const double *F = cell.fabric;
-    const double nu = library.materials[type_material[itype]].nu();
-    const double mean = 0.5 * (F[0] + F[1]);
-    const double radius = std::sqrt(0.25 * (F[0] - F[1]) * (F[0] - F[1]) + F[3] * F[3]);
-    const double ascending[2] = {mean - radius, mean + radius};
+  const double nu = library.materials[type_material[itype]].nu();
+  double ascending[3];
+  fabric_eigenvalues(cell.fabric, domain->dimension == 2, ascending);
+  if (domain->dimension == 2)
     return planar_surface_trace_scale(ascending, plane == PLANE_STRESS ? nu : nu / (1.0 - nu));
+  return surface_trace_scale(ascending, nu);
+}
+
+// The eigenvalues of a fabric (Voigt) in ascending order: in 2d the two of its in-plane block.
+void PairMCA::fabric_eigenvalues(const double *fabric, bool planar, double *ascending)
+{
+  if (planar) {
+    const double mean = 0.5 * (fabric[0] + fabric[1]);
+    const double radius =
+        std::sqrt(0.25 * (fabric[0] - fabric[1]) * (fabric[0] - fabric[1]) + fabric[3] * fabric[3]);
+    ascending[0] = mean - radius;
+    ascending[1] = mean + radius;
+    return;
   }
   double eigenvalues[3], direction[3];
-  principal_stresses(cell.fabric, eigenvalues, direction);
-  const double ascending[3] = {eigenvalues[2], eigenvalues[1], eigenvalues[0]};
-  return surface_trace_scale(ascending, library.materials[type_material[itype]].nu());
+  principal_stresses(fabric, eigenvalues, direction);
+  for (int k = 0; k < 3; k++) ascending[k] = eigenvalues[2 - k];
 }
 
 /* ----------------------------------------------------------------------
@@ -1329,9 +1343,12 @@ void PairMCA::mean_stress_increments()
     for_atoms(0, nlocal, [=](int first, int last) {
       for (int i = first; i < last; i++) {
         const int t = type[i];
-        const double trace = (type_material[t] >= 0 && volume[i] > 0.0)
-            ? (trace_scale ? trace_scale[i] : 1.0) * work[i] / volume[i]
-            : 0.0;
+        if (type_material[t] < 0 || volume[i] <= 0.0) {
+          if (coupling == KINEMATIC) dmean[i] = 0.0;
+          continue;
+        }
+        double trace = (trace_scale ? trace_scale[i] : 1.0) * work[i] / volume[i];
+        for (const FixMCAPressure *fix : pressure_fixes) trace += fix->trace_increment(i);
         if (coupling == KINEMATIC) dmean[i] = type_Kmean[t] * trace;
         if (planar) szz[i] += type_lambda_zz[t] * trace;
       }
@@ -1360,6 +1377,7 @@ void PairMCA::compute(int eflag, int vflag)
     }
   }
   if (update->setupflag || neighbor->ago == 0) update_pair_store();
+  for (FixMCAPressure *fix : pressure_fixes) fix->update_open_sides();
   if (any_fracture || any_forming) {
     double **events = bond_events;
     for_atoms(0, nall, [=](int first, int last) {
@@ -1852,6 +1870,7 @@ void PairMCA::finish_averaged_stress()
       const double V = avec->volume[i];
       if (type_material[atom->type[i]] < 0 || V <= 0.0) continue;
       for (int k = 0; k < 6; k++) stress[i][k] = stress_sum[i][k] / V;
+      for (const FixMCAPressure *fix : pressure_fixes) fix->add_averaged_stress(i, stress[i]);
       if (planar) stress[i][2] = avec->szz[i];
     }
   });
@@ -1884,6 +1903,64 @@ void PairMCA::sum_bond_tensors(bool fabric)
       },
       SUMS_STRESS);
   reverse_stress_sums();
+}
+
+void PairMCA::sum_bonded_sides(int groupbit, double **sums)
+{
+  const int nall = atom->nlocal + atom->nghost;
+  for (int i = 0; i < nall; i++)
+    for (int k = 0; k < 9; k++) sums[i][k] = 0.0;
+  double **x = atom->x;
+  const double *radius = atom->radius;
+  const int *mask = atom->mask;
+  auto add_side = [](double *sum, const double *n, double S, double q) {
+    double t6[6];
+    const double zero[3] = {0.0, 0.0, 0.0};
+    pair_stress_tensor(S, n, 1.0, zero, t6);
+    for (int k = 0; k < 3; k++) sum[k] += S * n[k];
+    for (int k = 0; k < 6; k++) sum[3 + k] += q * t6[k];
+  };
+  for_each_pair(0, atom->nlocal, [&](int i, int j, const double *h) {
+    if (h[H_STATE] != BONDED || !((mask[i] | mask[j]) & groupbit)) return;
+    PairGeometry g(x[i], x[j]);
+    g.finish(radius[i], radius[j]);
+    if (mask[i] & groupbit) add_side(sums[i], g.n, h[H_AREA], g.qi);
+    if (mask[j] & groupbit) {
+      const double nj[3] = {-g.n[0], -g.n[1], -g.n[2]};
+      add_side(sums[j], nj, h[H_AREA], g.qj);
+    }
+  });
+  side_sums = sums;
+  commflag = COMM_SIDES;
+  comm->reverse_comm(this);
+  side_sums = nullptr;
+}
+
+void PairMCA::open_side_response(int i, const double *sums, double *stress_per_pressure,
+                                 double &trace_per_pressure) const
+{
+  const double V = avec->volume[i];
+  const int t = atom->type[i];
+  for (int k = 0; k < 6; k++) stress_per_pressure[k] = 0.0;
+  trace_per_pressure = 0.0;
+  if (type_material[t] < 0 || V <= 0.0) return;
+  double fabric[6];
+  for (int k = 0; k < 6; k++) fabric[k] = sums[3 + k] / V;
+  const bool planar = domain->dimension == 2;
+  const int dims = planar ? 2 : 3;
+  for (int k = 0; k < 6; k++) {
+    // 2d: the in-plane stress only (szz is the element's own)
+    if (planar && (k == 2 || k == 4 || k == 5)) continue;
+    stress_per_pressure[k] = (k < 3 ? fabric[k] - 1.0 : fabric[k]);
+  }
+  double ascending[3];
+  fabric_eigenvalues(fabric, planar, ascending);
+  // the in-plane Lame constant of 2d plane stress, 2 G lambda / (lambda + 2 G)
+  const double G = type_G[t], lambda = type_K[t] - 2.0 * G / 3.0;
+  const double lambda_in_plane =
+      (planar && plane == PLANE_STRESS) ? 2.0 * G * lambda / (lambda + 2.0 * G) : lambda;
+  const double s = free_surface_trace ? avec->trace_scale[i] : 1.0;
+  trace_per_pressure = pressure_trace_coefficient(ascending, dims, s, lambda_in_plane, G);
 }
 
 // The averaged stress of the current state, for output (collective). With the lagged coupling
@@ -2043,6 +2120,9 @@ int PairMCA::pack_reverse_comm(int n, int first, double *buf)
       case COMM_STRESS:
         for (int k = 0; k < 6; k++) buf[m++] = stress_sum[i][k];
         break;
+      case COMM_SIDES:
+        for (int k = 0; k < 9; k++) buf[m++] = side_sums[i][k];
+        break;
       case COMM_FORCE:
         for (int k = 0; k < 3; k++) buf[m++] = atom->f[i][k];
         for (int k = 0; k < 3; k++) buf[m++] = atom->torque[i][k];
@@ -2072,6 +2152,9 @@ void PairMCA::unpack_reverse_comm(int n, int *list_, double *buf)
         break;
       case COMM_STRESS:
         for (int k = 0; k < 6; k++) stress_sum[j][k] += buf[m++];
+        break;
+      case COMM_SIDES:
+        for (int k = 0; k < 9; k++) side_sums[j][k] += buf[m++];
         break;
       case COMM_FORCE:
         for (int k = 0; k < 3; k++) atom->f[j][k] += buf[m++];

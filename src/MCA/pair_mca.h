@@ -72,6 +72,15 @@ class PairMCA : public Pair {
   // (0 for elements that did not yield in the last step); nullptr without plasticity
   // (collective: a step that did not sum the corrected stresses evaluates them)
   const double *yield_violations();
+  // fix mca/pressure: for the owned elements of the group, sums over their bonds in the current
+  // geometry (with the shares of records on other ranks) of S n (the area vector of the bonded
+  // faces) and of q S n n (Voigt), 9 values per row of sums, nmax rows (collective)
+  void sum_bonded_sides(int groupbit, double **sums);
+  // what a pressure on the open sides of owned element i adds, from its sums: the averaged stress
+  // per unit pressure, -(I - F) (Voigt; F the fabric), and the strain trace per unit pressure
+  // increment (pressure_trace_coefficient())
+  void open_side_response(int i, const double *sums, double *stress_per_pressure,
+                          double &trace_per_pressure) const;
 
  protected:
   // settings
@@ -124,8 +133,10 @@ class PairMCA : public Pair {
 
   // per-atom work arrays (owned + ghost)
   int nmax;
-  double *atom_work;          // per-atom scalar: strain-increment trace (kinematic coupling), bonds
-  double **stress_sum;        // volume-weighted stress sums (4) before division by V
+  double *atom_work;      // per-atom scalar: strain-increment trace (kinematic coupling), bonds
+  double **stress_sum;    // volume-weighted stress sums (4) before division by V
+  double **side_sums;     // sum_bonded_sides() while it communicates
+  std::vector<class FixMCAPressure *> pressure_fixes;    // their pressures enter (4) and (6)
   bool stress_sums_wanted;    // the averaged stress was asked for, or the dynamics needs it
 
   // the cells of new elements while bonds are made (owned + ghost): whether the element is new,
@@ -147,7 +158,8 @@ class PairMCA : public Pair {
     COMM_SCALAR,      // reverse: atom_work
     COMM_STRESS,      // reverse: stress sums
     COMM_EVENTS,      // reverse: bonds broken and formed this step
-    COMM_FORCE        // reverse (newton off): forces, torques and per-atom energy and virial
+    COMM_FORCE,       // reverse (newton off): forces, torques and per-atom energy and virial
+    COMM_SIDES        // reverse: sum_bonded_sides()
   };
   [[noreturn]] void unknown_comm_mode() const;
 
@@ -255,6 +267,7 @@ class PairMCA : public Pair {
   void compute_cells();
   double cell_trace_scale(const MCA::ElementCell &cell, int itype,
                           const std::vector<double> &others) const;
+  static void fabric_eigenvalues(const double *fabric, bool planar, double *ascending);
   void sum_bond_events();
   void reverse_ghost_forces();
   void check_finite_forces();

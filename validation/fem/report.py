@@ -487,11 +487,45 @@ if len(nf) >= 3 and os.path.exists(mca_load):
         dumps = sorted(glob.glob(f"{runs}/notched_conforming_mca/barc_*.dump"))
         cost_notched_conforming = (cpu_of(f"{runs}/notched_conforming_mca.time"),
                                    float(err_c[worst_c]), int(open(dumps[0]).readlines()[3]))
+# The DEM styles on the same bodies, from the runs of scripts/validate.sh (validation/runs), when
+# they are there: the cantilevers of validation/in.cantilever and the plates of
+# validation/in.plate_hole, against the same FEM references; CPU as validate.sh timed them.
+DEM_STYLES = {"hertz": "granular dmt + mindlin", "bpmrot": "bpm/rotational",
+              "bpmspring": "bpm/spring"}
+dem_runs = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "runs")
+dem_cpu = {}
+if os.path.exists(os.path.join(dem_runs, "times.txt")):
+    for line in open(os.path.join(dem_runs, "times.txt")):
+        p = line.split()
+        if len(p) >= 3 and not p[0].startswith("#"):
+            dem_cpu[p[0]] = float(p[1]) + float(p[2])
+dem_cantilever, dem_plate = {}, {}
+for style in DEM_STYLES:
+    for m in sorted(fem) if mca else []:
+        name = f"cantilever_{style}_m{m}"
+        log = os.path.join(dem_runs, name + ".log")
+        if name not in dem_cpu or not os.path.exists(log):
+            continue
+        line = [l for l in open(log) if l.startswith("CANTILEVER ")]
+        if not line:
+            continue
+        q = line[-1].split()
+        P, w, h = float(q[4]), float(q[5]), float(q[6])
+        a = 2 * h / (2 * m + 1)
+        E_beam = float(open(f"{runs}/mca_E.txt").read())
+        dem_cantilever.setdefault(style, []).append((dem_cpu[name], w / (fem[m] * P / (E_beam * a)) - 1, m))
+    for a in sorted(kt_fem) if cost_plate else []:
+        name = f"plate_{style}_a{a}"
+        dump = os.path.join(dem_runs, name + ".dump")
+        if name in dem_cpu and os.path.exists(dump):
+            dem_plate.setdefault(style, []).append((dem_cpu[name], analyse(dump)["kt"] / kt_fem[a] - 1, a))
+DEM_MARKERS = {"hertz": "v:", "bpmrot": "D:", "bpmspring": "P:"}
+
 if cost_cantilever or cost_plate:
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    fig, axes = plt.subplots(1, 3 if cost_notched else 2, figsize=(16 if cost_notched else 11, 4.5))
+    fig, axes = plt.subplots(1, 3 if cost_notched else 2, figsize=(16 if cost_notched else 11, 6.2))
     L.append("## 5. Error against CPU time\n")
     L.append("What each method pays for its error on these bodies: CPU seconds (user + sys; MCA on 2 "
              "MPI ranks, both counted, including the relaxation to static equilibrium; CalculiX on one "
@@ -501,9 +535,10 @@ if cost_cantilever or cost_plate:
              "also holds the staircase hole the lattice cuts, which the FEM of the circular hole does "
              "not have (section 3), except on the conforming packings, whose hole is round. For "
              "the notched bar, the largest load error along the curve, MCA at "
-             "the one resolution of the example. The DEM styles' "
-             "cantilevers, with their CPU times, are in doc/validation.md (section 3, against "
-             "Timoshenko).\n")
+             "the one resolution of the example. The DEM styles (grey, and the table after the "
+             "first) ran the same cantilever and plate bodies in scripts/validate.sh (doc/validation.md, "
+             "sections 3 and 4, with their calibrations), on 2 MPI ranks as well; they are shown when "
+             "that script's runs are in validation/runs.\n")
     L.append("![error against CPU time](validation_fem_cost.png)\n")
     L.append("| body | MCA elements | MCA CPU (s) | MCA error | cheapest CalculiX mesh below that error | its CPU (s) | its error |")
     L.append("|---|---|---|---|---|---|---|")
@@ -523,10 +558,13 @@ if cost_cantilever or cost_plate:
     ms = sorted(cost_cantilever)
     ax.loglog([cost_cantilever[m][0] for m in ms], [100 * abs(cost_cantilever[m][1]) for m in ms],
               "ks-", ms=7, label="MCA, m = " + ", ".join(str(m) for m in ms))
+    for style, pts in dem_cantilever.items():
+        ax.loglog([c for c, _, _ in pts], [100 * abs(e) for _, e, _ in pts], DEM_MARKERS[style],
+                  color="0.45", ms=6, label=f"{DEM_STYLES[style]}, m = " + ", ".join(str(m) for _, _, m in pts))
     ax.set_title("cantilever: tip deflection")
     ax.set_xlabel("CPU time (s)")
     ax.set_ylabel("|error| against the FEM of the same body (%)")
-    ax.legend(fontsize=8)
+    ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.14), ncol=2)
     ax.grid(True, which="both", alpha=0.3)
     ax = axes[1]
     meshes = plate_fem_meshes(pl) if os.path.exists(pl) else {}
@@ -555,9 +593,12 @@ if cost_cantilever or cost_plate:
     if pc:
         ax.loglog([cost_conforming[a][0] for a in pc], [100 * abs(cost_conforming[a][1]) for a in pc],
                   "k^--", ms=7, label="MCA, conforming packing, a = " + ", ".join(f"{a} d" for a in pc))
+    for style, pts in dem_plate.items():
+        ax.loglog([c for c, _, _ in pts], [100 * abs(e) for _, e, _ in pts], DEM_MARKERS[style],
+                  color="0.45", ms=6, label=f"{DEM_STYLES[style]}, a = " + ", ".join(f"{a} d" for _, _, a in pts))
     ax.set_title("plate with a hole: Kt")
     ax.set_xlabel("CPU time (s)")
-    ax.legend(fontsize=8)
+    ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.14), ncol=2)
     ax.grid(True, which="both", alpha=0.3)
     if cost_notched:
         cpu, err, meshes, ref = cost_notched
@@ -573,7 +614,7 @@ if cost_cantilever or cost_plate:
                       ms=7, label="MCA, round notches on a conforming packing (its own FEM)")
         ax.set_title("notched bar: largest load error along the curve")
         ax.set_xlabel("CPU time (s)")
-        ax.legend(fontsize=8)
+        ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.14), ncol=1)
         ax.grid(True, which="both", alpha=0.3)
         below = [(r["cpu"], r, e) for r, e in zip(coarse, errs) if e < abs(err)]
         b = min(below, key=lambda t: t[0]) if below else None
@@ -587,6 +628,20 @@ if cost_cantilever or cost_plate:
     fig.tight_layout()
     fig.savefig(os.path.join(os.path.dirname(os.path.abspath(out)), "validation_fem_cost.png"), dpi=90)
     L.append("")
+    if dem_cantilever or dem_plate:
+        L.append("The DEM styles on the same bodies, against the same FEM references (the plates: the "
+                 "staircase hole of the lattice, as MCA's lattice plates):\n")
+        L.append("| body | style | CPU (s) | error against the FEM |")
+        L.append("|---|---|---|---|")
+        for style, pts in dem_cantilever.items():
+            for cpu, err, m in pts:
+                L.append(f"| cantilever m = {m} ({2 * m + 1} planes) | {DEM_STYLES[style]} | {cpu:.1f} | "
+                         f"{100 * err:+.1f}% |")
+        for style, pts in dem_plate.items():
+            for cpu, err, a in pts:
+                L.append(f"| plate with a hole, a = {a} d (Kt) | {DEM_STYLES[style]} | {cpu:.1f} | "
+                         f"{100 * err:+.1f}% |")
+        L.append("")
 
 
 def times(pattern):

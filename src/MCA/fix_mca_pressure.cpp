@@ -1,0 +1,175 @@
+/* ----------------------------------------------------------------------
+   MCA package for LAMMPS. Copyright (c) 2026 the MCA for LAMMPS developers.
+   SPDX-License-Identifier: GPL-2.0-only (see LICENSE)
+
+   fix mca/pressure
+------------------------------------------------------------------------- */
+
+#include "fix_mca_pressure.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+#include "force.h"
+#include "input.h"
+#include "memory.h"
+#include "modify.h"
+#include "pair_mca.h"
+#include "update.h"
+#include "variable.h"
+
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+
+FixMCAPressure::FixMCAPressure(LAMMPS *lmp, int narg, char **arg) :
+    Fix(lmp, narg, arg), pair(nullptr), pressure(0.0), applied(0.0), pressure_ivar(-1), nmax(0),
+    side_sums(nullptr), stress_per_pressure(nullptr),
+    trace_per_pressure(nullptr), total_force{0.0, 0.0, 0.0}, total_force_all{0.0, 0.0, 0.0},
+    total_known(false)
+{
+  if (narg != 4)
+    error->all(FLERR,
+               "Illegal fix mca/pressure command: expected fix ID group mca/pressure P "
+               "(a number or v_name of an equal-style variable)");
+  if (utils::strmatch(arg[3], "^v_"))
+    pressure_var = arg[3] + 2;
+  else
+    pressure = utils::numeric(FLERR, arg[3], false, lmp);
+  vector_flag = 1;
+  size_vector = 3;
+  global_freq = 1;
+  extvector = 1;
+  restart_global = 1;
+}
+
+FixMCAPressure::~FixMCAPressure()
+{
+  memory->destroy(side_sums);
+  memory->destroy(stress_per_pressure);
+  memory->destroy(trace_per_pressure);
+}
+
+int FixMCAPressure::setmask()
+{
+  return PRE_FORCE | POST_FORCE;
+}
+
+void FixMCAPressure::init()
+{
+  pair = dynamic_cast<PairMCA *>(force->pair_match("^mca", 0));
+  if (!pair) error->all(FLERR, "Fix mca/pressure requires pair style mca (or mca/omp)");
+  if (!pressure_var.empty()) {
+    pressure_ivar = input->variable->find(pressure_var.c_str());
+    if (pressure_ivar < 0)
+      error->all(FLERR, "Variable {} for fix mca/pressure does not exist", pressure_var);
+    if (!input->variable->equalstyle(pressure_ivar))
+      error->all(FLERR, "Variable {} for fix mca/pressure is not equal-style", pressure_var);
+  }
+}
+
+void FixMCAPressure::evaluate_pressure()
+{
+  if (pressure_ivar < 0) return;
+  modify->clearstep_compute();
+  pressure = input->variable->compute_equal(pressure_ivar);
+  modify->addstep_compute(update->ntimestep + 1);
+}
+
+void FixMCAPressure::setup_pre_force(int vflag)
+{
+  pre_force(vflag);
+}
+
+// Before the pair forces: this step's pressure.
+void FixMCAPressure::pre_force(int)
+{
+  evaluate_pressure();
+}
+
+// Each element's open sides in the current geometry (they turn and deform with the body); pair
+// style mca calls it in every force evaluation once its pair records know their partners, before
+// it reads trace_increment() and add_averaged_stress() (collective).
+void FixMCAPressure::update_open_sides()
+{
+  if (atom->nmax > nmax) {
+    nmax = atom->nmax;
+    memory->destroy(side_sums);
+    memory->destroy(stress_per_pressure);
+    memory->destroy(trace_per_pressure);
+    memory->create(side_sums, nmax, 9, "mca/pressure:side_sums");
+    memory->create(stress_per_pressure, nmax, 6, "mca/pressure:stress_per_pressure");
+    memory->create(trace_per_pressure, nmax, "mca/pressure:trace_per_pressure");
+  }
+  pair->sum_bonded_sides(groupbit, side_sums);
+  const int *mask = atom->mask;
+  for (int i = 0; i < atom->nlocal; i++)
+    if (mask[i] & groupbit)
+      pair->open_side_response(i, side_sums[i], stress_per_pressure[i], trace_per_pressure[i]);
+}
+
+double FixMCAPressure::trace_increment(int i) const
+{
+  return (atom->mask[i] & groupbit) ? trace_per_pressure[i] * (pressure - applied) : 0.0;
+}
+
+void FixMCAPressure::add_averaged_stress(int i, double *stress) const
+{
+  if (!(atom->mask[i] & groupbit)) return;
+  for (int k = 0; k < 6; k++) stress[k] += pressure * stress_per_pressure[i][k];
+}
+
+void FixMCAPressure::setup(int vflag)
+{
+  post_force(vflag);
+}
+
+// The open sides close the cell: their area vector is minus that of the bonded faces, and the
+// pressure pushes along sum_j S_ij n_ij (into the body). The elements carry this pressure from
+// now on.
+void FixMCAPressure::post_force(int)
+{
+  double **f = atom->f;
+  const int *mask = atom->mask;
+  total_force[0] = total_force[1] = total_force[2] = 0.0;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    for (int k = 0; k < 3; k++) {
+      const double push = pressure * side_sums[i][k];
+      f[i][k] += push;
+      total_force[k] += push;
+    }
+  }
+  total_known = false;
+  applied = pressure;
+}
+
+// the total force of the pressure on the group
+double FixMCAPressure::compute_vector(int n)
+{
+  if (!total_known) {
+    MPI_Allreduce(total_force, total_force_all, 3, MPI_DOUBLE, MPI_SUM, world);
+    total_known = true;
+  }
+  return total_force_all[n];
+}
+
+// the pressure the elements' pair stresses carry
+void FixMCAPressure::write_restart(FILE *fp)
+{
+  if (comm->me != 0) return;
+  const int size = sizeof(double);
+  fwrite(&size, sizeof(int), 1, fp);
+  fwrite(&applied, sizeof(double), 1, fp);
+}
+
+void FixMCAPressure::restart(char *buf)
+{
+  std::memcpy(&applied, buf, sizeof(double));
+}
+
+double FixMCAPressure::memory_usage()
+{
+  return (double) nmax * 16 * sizeof(double);
+}

@@ -1,0 +1,162 @@
+// MCA package for LAMMPS. Copyright (c) 2026 the MCA for LAMMPS developers.
+// SPDX-License-Identifier: GPL-2.0-only (see LICENSE)
+//
+// fix mca/pressure: a pressure on the open sides of surface elements enters their averaged
+// stress and their strain trace, so that a pressed slab is in the continuum's uniaxial strain up
+// to its surface elements; the pressure the elements carry goes through restart files.
+#include "mca_scenes.h"
+
+#include "input.h"
+#include "lammps.h"
+#include "variable.h"
+
+#include <cmath>
+#include <cstdio>
+
+using namespace mca_test;
+
+namespace {
+
+constexpr double E = 2e11, NU = 0.3, PRESSURE = 1e7;
+const double G = E / (2 * (1 + NU)), LAMBDA = E * NU / ((1 + NU) * (1 - 2 * NU));
+
+double equal(Lammps &L, const std::string &expr)
+{
+  return L.lmp()->input->variable->compute_equal(expr);
+}
+
+// A slab free in y (3d: fcc, 8 planes; 2d: hexagonal discs, 11 rows), periodic across, its two
+// faces pressed by `load` (a command on group faces); bonded at a first run
+void pressed_slab(Lammps &L, bool planar, const std::string &plane, const std::string &load)
+{
+  if (planar) L.cmd("dimension 2");
+  L.cmds({"units si",
+          "atom_style mca",
+          "atom_modify map array",
+          planar ? "boundary p f p" : "boundary p f p",
+          "comm_modify vel yes",
+          planar ? "lattice hex " + num(ELEMENT_D) : "lattice fcc " + num(std::sqrt(2) * ELEMENT_D),
+          planar ? "region box block 0 8 -2 8 -0.5 0.5" : "region box block 0 3 -1 5 0 3",
+          "create_box 1 box",
+          planar ? "region slab block 0 8 0 5 -0.5 0.5" : "region slab block 0 3 0 3.9 0 3",
+          "create_atoms 1 region slab",
+          "set type 1 diameter " + num(ELEMENT_D),
+          "neighbor 1e-5 bin",
+          "pair_style mca" + (planar ? " plane " + plane : ""),
+          "pair_coeff * * " + material_file(E, NU) + " m",
+          "timestep 1e-9",
+          planar ? "fix 1 all nve/sphere disc" : "fix 1 all nve/sphere",
+          "run 0 post no",
+          "variable top equal bound(all,ymax)",
+          "variable bottom equal bound(all,ymin)",
+          "region top block INF INF $(v_top-1e-4) INF INF INF units box",
+          "region bottom block INF INF INF $(v_bottom+1e-4) INF INF units box",
+          "group top region top",
+          "group bottom region bottom",
+          "group faces union top bottom",
+          load});
+}
+
+// uniaxial strain across the slab for the normal stress -P, with lambda2 and M of the slab's
+// (plane) elasticity; run 0 evaluates the stresses and forces
+void strain_for_pressure(Lammps &L, double modulus)
+{
+  L.cmds({"variable uy atom " + num(-PRESSURE / modulus) + "*(y-0.5*(v_top+v_bottom))",
+          "displace_atoms all move 0 v_uy 0 units box", "compute s all mca/atom sxx syy",
+          "variable fy atom abs(fy)", "compute fmax all reduce max v_fy",
+          "compute smin all reduce min c_s[1] c_s[2]", "compute smax all reduce max c_s[1] c_s[2]",
+          "thermo_style custom step c_fmax c_smin[1] c_smin[2] c_smax[1] c_smax[2]",
+          "run 0 post no"});
+}
+
+struct SlabCase {
+  bool planar;
+  std::string plane;
+  double lambda2;    // the Lame constant of the in-plane (3d: the) elasticity
+  double face;       // the area of the slab's face per surface element (m^2)
+};
+
+}    // namespace
+
+TEST(Pressure, PressedSlabCarriesUniaxialStrainUpToItsSurfaceElements)
+{
+  // the exact state: syy = -P everywhere, sxx = -lambda2/M P, and no net force on any element
+  const double l2_stress = 2 * G * LAMBDA / (LAMBDA + 2 * G);
+  const double fcc_face = 0.5 * 2 * ELEMENT_D * ELEMENT_D;    // a^2/2, a = sqrt2 d
+  for (const SlabCase &c :
+       {SlabCase{false, "", LAMBDA, fcc_face}, SlabCase{true, "strain", LAMBDA, ELEMENT_D * 1.0},
+        SlabCase{true, "stress", l2_stress, ELEMENT_D * 1.0}}) {
+    Lammps L;
+    pressed_slab(L, c.planar, c.plane, "fix p faces mca/pressure " + num(PRESSURE));
+    const double M = c.lambda2 + 2 * G;
+    strain_for_pressure(L, M);
+    const std::string what = c.planar ? "2d plane " + c.plane : "3d";
+    const double lateral = -c.lambda2 / M * PRESSURE;
+    EXPECT_NEAR(equal(L, "c_smin[2]") / -PRESSURE, 1.0, 1e-4) << what;
+    EXPECT_NEAR(equal(L, "c_smax[2]") / -PRESSURE, 1.0, 1e-4) << what;
+    EXPECT_NEAR(equal(L, "c_smin[1]") / lateral, 1.0, 1e-4) << what;
+    EXPECT_NEAR(equal(L, "c_smax[1]") / lateral, 1.0, 1e-4) << what;
+    EXPECT_LT(equal(L, "c_fmax") / (PRESSURE * c.face), 1e-4) << what;
+    // the fix's force on the top face is the pressure times its area, into the body
+    EXPECT_NEAR(equal(L, "f_p[2]"), 0.0, 1e-9 * PRESSURE * c.face);
+    if (rank() == 0)
+      std::printf("%s: surface syy/-P %.6f, sxx/(-lambda2/M P) %.6f, max |f|/(P A) %.2g\n",
+                  what.c_str(), equal(L, "c_smax[2]") / -PRESSURE, equal(L, "c_smax[1]") / lateral,
+                  equal(L, "c_fmax") / (PRESSURE * c.face));
+  }
+}
+
+TEST(Pressure, FixAddforceOfTheSameForceLeavesTheSurfaceStressShort)
+{
+  // the same force per face element as fix addforce: in balance, but the averaged stress of the
+  // surface elements lacks the pressure on their open side, and their mean stress is off
+  Lammps L;
+  const double face = ELEMENT_D * ELEMENT_D;
+  pressed_slab(L, false, "",
+               "variable push atom " + num(PRESSURE * face) + "*(2*(y<0.5*(v_top+v_bottom))-1)");
+  L.cmd("fix p faces addforce 0 v_push 0");
+  strain_for_pressure(L, LAMBDA + 2 * G);
+  if (rank() == 0)
+    std::printf("fix addforce: surface syy/-P %.4f\n", equal(L, "c_smax[2]") / -PRESSURE);
+  EXPECT_GT(equal(L, "c_smax[2]") / -PRESSURE, 0.0);
+  EXPECT_LT(equal(L, "c_smax[2]") / -PRESSURE, 0.95);
+}
+
+TEST(Pressure, ThePressureTheElementsCarryGoesThroughARestart)
+{
+  // a restart at a constant pressure continues without a second pressure increment: run 0
+  // after it gives the stresses before it
+  const std::string file = temp_path("pressure.restart");
+  double before[2];
+  {
+    Lammps L;
+    pressed_slab(L, false, "", "fix p faces mca/pressure " + num(PRESSURE));
+    L.cmds({"compute s all mca/atom syy", "compute smin all reduce min c_s",
+            "thermo_style custom step c_smin", "run 50 post no"});
+    before[0] = equal(L, "c_smin");
+    L.cmd("write_restart " + file);
+    L.cmd("run 0 post no");
+    before[1] = equal(L, "c_smin");
+  }
+  Lammps L;
+  L.cmds({"read_restart " + file, "neighbor 1e-5 bin", "pair_style mca",
+          "pair_coeff * * " + material_file(E, NU) + " m", "fix 1 all nve/sphere",
+          "fix p faces mca/pressure " + num(PRESSURE), "compute s all mca/atom syy",
+          "compute smin all reduce min c_s", "thermo_style custom step c_smin", "run 0 post no"});
+  EXPECT_NEAR(equal(L, "c_smin") / before[1], 1.0, 1e-12);
+  EXPECT_NEAR(before[1] / before[0], 1.0, 1e-12);
+}
+
+TEST(Pressure, BadInputIsAnError)
+{
+  Lammps L;
+  pressed_slab(L, false, "", "variable atomic atom x");
+  EXPECT_LAMMPS_ERROR(L, "fix p faces mca/pressure", "Illegal fix mca/pressure command");
+  L.cmd("fix p faces mca/pressure v_missing");
+  EXPECT_LAMMPS_ERROR(L, "run 0", "Variable missing for fix mca/pressure does not exist");
+  L.cmd("fix p faces mca/pressure v_atomic");
+  EXPECT_LAMMPS_ERROR(L, "run 0", "Variable atomic for fix mca/pressure is not equal-style");
+  L.cmds({"unfix p", "pair_style zero 1e-3", "pair_coeff * *",
+          "fix p faces mca/pressure " + num(PRESSURE)});
+  EXPECT_LAMMPS_ERROR(L, "run 0", "Fix mca/pressure requires pair style mca");
+}
