@@ -757,6 +757,50 @@ TEST(Fracture, CriteriaOfASingleBond)
   EXPECT_EQ(failure_ratio(FractureCriterion{}, sbar, n, 1e12, shear), 0.0);
 }
 
+TEST(Fracture, SideFailsExactlyWhereTheFailureRatioReachesOne)
+{
+  // side_fails() decides without the square root and division of failure_ratio(): the same
+  // answer on both sides of every criterion's surface, here 1e-9 inside and outside it, over
+  // random averaged stresses, normals and pair stresses
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  FractureCriterion criteria[3];
+  criteria[0].kind = FractureCriterion::MISES;
+  criteria[0].tensile = 1e8;
+  criteria[1].kind = FractureCriterion::DRUCKER;
+  criteria[1].tensile = 1e7;
+  criteria[1].compressive = 1e8;
+  criteria[2].kind = FractureCriterion::NORMAL;
+  criteria[2].tensile = 2e7;
+  criteria[2].shear = 5e7;
+  int fails = 0, holds = 0;
+  for (int trial = 0; trial < 2000; trial++) {
+    double sbar[6], n[3], tau[3];
+    for (double &v : sbar) v = 1e8 * u(rng);
+    for (double &v : n) v = u(rng);
+    const double len = std::sqrt(dot3(n, n));
+    for (double &v : n) v /= len;
+    for (double &v : tau) v = 5e7 * u(rng);
+    const double tn = dot3(tau, n);
+    for (int k = 0; k < 3; k++) tau[k] -= tn * n[k];
+    const double sigma = 1e8 * u(rng);
+    for (const FractureCriterion &c : criteria) {
+      const double ratio = failure_ratio(c, sbar, n, sigma, tau);
+      if (std::fabs(ratio - 1.0) < 1e-9) continue;
+      EXPECT_EQ(side_fails(c, sbar, n, sigma, tau), ratio >= 1.0) << c.kind << " " << ratio;
+      (ratio >= 1.0 ? fails : holds)++;
+    }
+  }
+  EXPECT_GT(fails, 100);
+  EXPECT_GT(holds, 100);
+  const double sbar0[6] = {0, 0, 0, 0, 0, 0}, n0[3] = {1, 0, 0}, zero[3] = {0, 0, 0};
+  EXPECT_FALSE(side_fails(FractureCriterion{}, sbar0, n0, 1e12, zero));
+  // the surfaces themselves (the single-bond strengths above) fail
+  EXPECT_TRUE(side_fails(criteria[0], sbar0, n0, 1e8, zero));
+  EXPECT_TRUE(side_fails(criteria[1], sbar0, n0, 1e7, zero));
+  EXPECT_TRUE(side_fails(criteria[2], sbar0, n0, 2e7, zero));
+}
+
 TEST(Friction, CoulombAndDieterichLaws)
 {
   FrictionLaw coulomb;

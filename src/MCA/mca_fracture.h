@@ -83,6 +83,26 @@ inline double failure_ratio(const FractureCriterion &c, const double *sbar, cons
   return ((sc - st) * I1 + (sc + st) * sint) / (2.0 * sc * st);
 }
 
+// Whether one side of a pair fails, failure_ratio() >= 1, decided without its square root and
+// division (every bond asks it on both sides every step; most do not fail): the criteria
+// compare squares.
+inline bool side_fails(const FractureCriterion &c, const double *sbar, const double *n,
+                       double sigma, const double *tau)
+{
+  if (c.kind == FractureCriterion::NONE) return false;
+  if (c.kind == FractureCriterion::NORMAL)
+    return sigma >= c.tensile || dot3(tau, tau) >= c.shear * c.shear;
+  double T[6];
+  pair_frame_stress(sbar, n, sigma, tau, T);
+  const double sint2 = stress_intensity_squared(T);
+  const double st = c.tensile;
+  if (c.kind == FractureCriterion::MISES) return sint2 >= st * st;
+  // (sc + st) sint >= 2 sc st - (sc - st) I1
+  const double sc = c.compressive, I1 = T[0] + T[1] + T[2];
+  const double rhs = 2.0 * sc * st - (sc - st) * I1;
+  return rhs <= 0.0 || (sc + st) * (sc + st) * sint2 >= rhs * rhs;
+}
+
 // Friction of unbonded pairs in contact, |tau| <= mu |sigma|.
 //   COULOMB:   mu constant (Amontons-Coulomb).
 //   DIETERICH: rate-and-state friction with the aging law,

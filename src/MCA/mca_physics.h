@@ -230,11 +230,16 @@ inline double fabric_deviation(const double *fabric, int dimension)
   return dev;
 }
 
-// Stress intensity (5), the von Mises equivalent stress, of a Voigt tensor.
-inline double stress_intensity(const double *s)
+// Stress intensity (5), the von Mises equivalent stress, of a Voigt tensor, and its square.
+inline double stress_intensity_squared(const double *s)
 {
   const double a = s[0] - s[1], b = s[1] - s[2], c = s[2] - s[0];
-  return std::sqrt(0.5 * (a * a + b * b + c * c) + 3.0 * (s[3] * s[3] + s[4] * s[4] + s[5] * s[5]));
+  return 0.5 * (a * a + b * b + c * c) + 3.0 * (s[3] * s[3] + s[4] * s[4] + s[5] * s[5]);
+}
+
+inline double stress_intensity(const double *s)
+{
+  return std::sqrt(stress_intensity_squared(s));
 }
 
 inline double mean_stress(const double *s)

@@ -1602,9 +1602,11 @@ void PairMCA::break_bonds_and_apply_forces()
           if (h[H_STATE] == BONDED) {
             const FractureCriterion &ci = side_criterion[type_index(type[i], type[j])];
             const FractureCriterion &cj = side_criterion[type_index(type[j], type[i])];
-            const double fi = failure_ratio(ci, stress[i], g.n, h[H_SIGMA], &h[H_TAU]);
-            const double fj = failure_ratio(cj, stress[j], g.n, h[H_SIGMA], &h[H_TAU]);
-            if (fi >= 1.0 || fj >= 1.0) {
+            if (side_fails(ci, stress[i], g.n, h[H_SIGMA], &h[H_TAU]) ||
+                side_fails(cj, stress[j], g.n, h[H_SIGMA], &h[H_TAU])) {
+              // the side further beyond its strength breaks it
+              const double fi = failure_ratio(ci, stress[i], g.n, h[H_SIGMA], &h[H_TAU]);
+              const double fj = failure_ratio(cj, stress[j], g.n, h[H_SIGMA], &h[H_TAU]);
               const FractureCriterion &c = fi >= fj ? ci : cj;
               break_bond(sink, i, j, h, g, c.kind, break_mode(c, h[H_SIGMA], &h[H_TAU]));
               if (h[H_STATE] == SEPARATED) return;
