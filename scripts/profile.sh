@@ -106,6 +106,10 @@ What the first profile of this kind showed, and what changed (the speeds are in 
   and the strain trace takes its shares in units that need no 1/r.
 - The bond criteria computed the tangential stress magnitude for the failure mode of every bond;
   the mode is now asked only of the bonds that break.
+- The criteria took a square root and a division on both sides of every bond (the instructions
+  waiting on them held 17% and 13% of the fracture pass's samples): they now compare squares
+  (`side_fails()`), and the ratios are taken only for the bonds that break, to pick the side
+  that breaks them (about 7% off the fracture step, the same bond counts).
 - The plastic correction (eq. 10) rebuilt the averaged stress from all pairs; it now adds the
   change of the corrected pairs to the trial sums, and only where the step reads the corrected
   averaged stress (the fracture criteria, the lagged coupling): an elastic-plastic scene without
@@ -158,8 +162,8 @@ instructions over several bonds at a time (the records would need a layout by fi
 Every pass of `PairMCA` is one loop over the pair iterator (`for_each_pair`,
 `for_each_interacting`) whose body calls the kernels with plain arrays: `PairGeometry`,
 `advance_pair`, `add_bond_work`, `strain_trace_shares` (mca_pair.h), the contact life cycle
-(mca_contact.h), `failure_ratio`, `correct_pair_stress`, `radial_return` and the friction laws.
-They touch no LAMMPS object and allocate nothing; the results go through `Accumulators` (forces,
+(mca_contact.h), `side_fails`, `failure_ratio`, `correct_pair_stress`, `radial_return` and the
+friction laws. They touch no LAMMPS object and allocate nothing; the results go through `Accumulators` (forces,
 torques, stress sums), and events (a broken or welded bond) are returned, not counted inside.
 Each pass hands its loop to `run_pass()` with a sink for what it sums over pairs (forces,
 torques, stress sums, strain traces, bond events, energy, virial, broken-bond rows), and each
