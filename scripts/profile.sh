@@ -107,9 +107,11 @@ What the first profile of this kind showed, and what changed (the speeds are in 
 - The bond criteria computed the tangential stress magnitude for the failure mode of every bond;
   the mode is now asked only of the bonds that break.
 - The criteria took a square root and a division on both sides of every bond (the instructions
-  waiting on them held 17% and 13% of the fracture pass's samples): they now compare squares
-  (`side_fails()`), and the ratios are taken only for the bonds that break, to pick the side
-  that breaks them (about 7% off the fracture step, the same bond counts).
+  waiting on them held 17% and 13% of the fracture pass's samples), and formed the pair-frame
+  tensor to take its intensity: they now compare squares of its invariants (`side_fails()`,
+  `pair_frame_invariants()`), and the ratios are taken only for the bonds that break, to pick the
+  side that breaks them (7% off the fracture step for the squares, 7% more for the invariants,
+  in interleaved runs; the same bond counts and energies).
 - The plastic correction (eq. 10) rebuilt the averaged stress from all pairs; it now adds the
   change of the corrected pairs to the trial sums, and only where the step reads the corrected
   averaged stress (the fracture criteria, the lagged coupling): an elastic-plastic scene without

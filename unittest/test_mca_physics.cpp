@@ -759,9 +759,10 @@ TEST(Fracture, CriteriaOfASingleBond)
 
 TEST(Fracture, SideFailsExactlyWhereTheFailureRatioReachesOne)
 {
-  // side_fails() decides without the square root and division of failure_ratio(): the same
-  // answer on both sides of every criterion's surface, here 1e-9 inside and outside it, over
-  // random averaged stresses, normals and pair stresses
+  // side_fails() decides from the invariants of the frame tensor, without forming it and without
+  // the square root and division of failure_ratio(): the same answer on both sides of every
+  // criterion's surface, here 1e-9 inside and outside it, over random averaged stresses, normals
+  // and pair stresses
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   FractureCriterion criteria[3];
@@ -784,6 +785,12 @@ TEST(Fracture, SideFailsExactlyWhereTheFailureRatioReachesOne)
     const double tn = dot3(tau, n);
     for (int k = 0; k < 3; k++) tau[k] -= tn * n[k];
     const double sigma = 1e8 * u(rng);
+    // the invariants are those of the frame tensor itself
+    double T[6], sint2, trace;
+    pair_frame_stress(sbar, n, sigma, tau, T);
+    pair_frame_invariants(sbar, n, sigma, tau, sint2, trace);
+    EXPECT_NEAR(sint2 / (stress_intensity(T) * stress_intensity(T)), 1.0, 1e-10);
+    EXPECT_NEAR(trace / 1e8, (T[0] + T[1] + T[2]) / 1e8, 1e-13);
     for (const FractureCriterion &c : criteria) {
       const double ratio = failure_ratio(c, sbar, n, sigma, tau);
       if (std::fabs(ratio - 1.0) < 1e-9) continue;
