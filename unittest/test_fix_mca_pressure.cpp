@@ -147,11 +147,52 @@ TEST(Pressure, ThePressureTheElementsCarryGoesThroughARestart)
   EXPECT_NEAR(before[1] / before[0], 1.0, 1e-12);
 }
 
+TEST(Pressure, ADataFileContinuesWithThePressureItsElementsCarry)
+{
+  // data files do not hold the fix's state: `carried P` says what the elements carry, and run 0
+  // after read_data then gives the stresses before write_data
+  const std::string file = temp_path("pressure.data");
+  double before;
+  {
+    Lammps L;
+    pressed_slab(L, false, "", "fix p faces mca/pressure " + num(PRESSURE));
+    L.cmds({"compute s all mca/atom syy", "compute smin all reduce min c_s",
+            "thermo_style custom step c_smin", "run 50 post no", "write_data " + file});
+    before = equal(L, "c_smin");
+  }
+  Lammps L;
+  L.cmds({"units si",
+          "atom_style mca",
+          "atom_modify map array",
+          "boundary p f p",
+          "comm_modify vel yes",
+          "read_data " + file + " fix MCA_PAIRS \"mca pairs\" \"MCA Pairs\"",
+          "neighbor 1e-5 bin",
+          "pair_style mca",
+          "pair_coeff * * " + material_file(E, NU) + " m",
+          "fix 1 all nve/sphere",
+          "variable top equal bound(all,ymax)",
+          "variable bottom equal bound(all,ymin)",
+          "region top block INF INF $(v_top-1e-4) INF INF INF units box",
+          "region bottom block INF INF INF $(v_bottom+1e-4) INF INF units box",
+          "group top region top",
+          "group bottom region bottom",
+          "group faces union top bottom",
+          "fix p faces mca/pressure " + num(PRESSURE) + " carried " + num(PRESSURE),
+          "compute s all mca/atom syy",
+          "compute smin all reduce min c_s",
+          "thermo_style custom step c_smin",
+          "run 0 post no"});
+  EXPECT_NEAR(equal(L, "c_smin") / before, 1.0, 1e-9);
+}
+
 TEST(Pressure, BadInputIsAnError)
 {
   Lammps L;
   pressed_slab(L, false, "", "variable atomic atom x");
   EXPECT_LAMMPS_ERROR(L, "fix p faces mca/pressure", "Illegal fix mca/pressure command");
+  EXPECT_LAMMPS_ERROR(L, "fix p faces mca/pressure 1e7 held 0",
+                      "Unknown fix mca/pressure keyword: held");
   L.cmd("fix p faces mca/pressure v_missing");
   EXPECT_LAMMPS_ERROR(L, "run 0", "Variable missing for fix mca/pressure does not exist");
   L.cmd("fix p faces mca/pressure v_atomic");

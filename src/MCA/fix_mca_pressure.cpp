@@ -29,14 +29,20 @@ FixMCAPressure::FixMCAPressure(LAMMPS *lmp, int narg, char **arg) :
     trace_per_pressure(nullptr), total_force{0.0, 0.0, 0.0}, total_force_all{0.0, 0.0, 0.0},
     total_known(false)
 {
-  if (narg != 4)
+  if (narg != 4 && narg != 6)
     error->all(FLERR,
                "Illegal fix mca/pressure command: expected fix ID group mca/pressure P "
-               "(a number or v_name of an equal-style variable)");
+               "[carried P0] (P a number or v_name of an equal-style variable)");
   if (utils::strmatch(arg[3], "^v_"))
     pressure_var = arg[3] + 2;
   else
     pressure = utils::numeric(FLERR, arg[3], false, lmp);
+  // the pressure the elements' pair stresses already carry (a state from a data file)
+  if (narg == 6) {
+    if (strcmp(arg[4], "carried") != 0)
+      error->all(FLERR, "Unknown fix mca/pressure keyword: {}", arg[4]);
+    applied = utils::numeric(FLERR, arg[5], false, lmp);
+  }
   vector_flag = 1;
   size_vector = 3;
   global_freq = 1;
