@@ -186,6 +186,47 @@ TEST(Pressure, ADataFileContinuesWithThePressureItsElementsCarry)
   EXPECT_NEAR(equal(L, "c_smin") / before, 1.0, 1e-9);
 }
 
+TEST(Pressure, OnlyCellsWithAnOpenSideAreLoaded)
+{
+  // the conforming plate with a hole of unittest/data (an irregular interior, fabric residuals up
+  // to about 0.1), the fix on every element, nothing moved: the elements away from the outline
+  // and the hole carry no stress and no force from it, the pressure all round has no net force
+  Lammps L;
+  L.cmds({"dimension 2",
+          "units si",
+          "atom_style mca",
+          "atom_modify map array",
+          "boundary f f p",
+          "comm_modify vel yes",
+          "read_data " MCA_SOURCE_DIR "/unittest/data/conforming_plate.data",
+          "neighbor 6e-4 bin",
+          "pair_style mca plane stress thickness 1e-3 tolerance 0.45",
+          "pair_coeff * * " + material_file(E, NU) + " m",
+          "fix 1 all nve/sphere disc",
+          "timestep 1e-9",
+          "fix p all mca/pressure " + num(PRESSURE),
+          "region hole cylinder z 0 0 4.6e-3 INF INF side out units box",
+          "region core block -7.5e-3 7.5e-3 -7.5e-3 7.5e-3 INF INF units box",
+          "region inner intersect 2 core hole",
+          "group inner region inner",
+          "compute s all mca/atom sxx syy sxy",
+          "variable smag atom abs(c_s[1])+abs(c_s[2])+abs(c_s[3])",
+          "variable fmag atom abs(fx)+abs(fy)",
+          "compute smax inner reduce max v_smag",
+          "compute fmax inner reduce max v_fmag",
+          "compute sall all reduce max v_smag",
+          "thermo_style custom step c_smax c_fmax c_sall f_p[1] f_p[2]",
+          "run 0 post no"});
+  EXPECT_GE(equal(L, "count(inner)"), 50.0);
+  EXPECT_EQ(equal(L, "c_smax"), 0.0);
+  EXPECT_EQ(equal(L, "c_fmax"), 0.0);
+  EXPECT_GT(equal(L, "c_sall"), 0.2 * PRESSURE);    // the surface elements are loaded
+  // against the pressure on the outline (72 mm + the hole's 19 mm, 1 mm thick)
+  const double outline_force = PRESSURE * 91e-3 * 1e-3;
+  EXPECT_LT(std::fabs(equal(L, "f_p[1]")), 1e-3 * outline_force);
+  EXPECT_LT(std::fabs(equal(L, "f_p[2]")), 1e-3 * outline_force);
+}
+
 TEST(Pressure, BadInputIsAnError)
 {
   Lammps L;

@@ -111,8 +111,9 @@ void FixMCAPressure::update_open_sides()
   pair->sum_bonded_sides(groupbit, side_sums);
   const int *mask = atom->mask;
   for (int i = 0; i < atom->nlocal; i++)
-    if (mask[i] & groupbit)
-      pair->open_side_response(i, side_sums[i], stress_per_pressure[i], trace_per_pressure[i]);
+    if ((mask[i] & groupbit) &&
+        !pair->open_side_response(i, side_sums[i], stress_per_pressure[i], trace_per_pressure[i]))
+      for (int k = 0; k < 3; k++) side_sums[i][k] = 0.0;    // no open side to push on
 }
 
 double FixMCAPressure::trace_increment(int i) const

@@ -1938,31 +1938,36 @@ void PairMCA::sum_bonded_sides(int groupbit, double **sums)
   side_sums = nullptr;
 }
 
-void PairMCA::open_side_response(int i, const double *sums, double *stress_per_pressure,
+bool PairMCA::open_side_response(int i, const double *sums, double *stress_per_pressure,
                                  double &trace_per_pressure) const
 {
   const double V = avec->volume[i];
   const int t = atom->type[i];
   for (int k = 0; k < 6; k++) stress_per_pressure[k] = 0.0;
   trace_per_pressure = 0.0;
-  if (type_material[t] < 0 || V <= 0.0) return;
+  if (type_material[t] < 0 || V <= 0.0) return false;
   double fabric[6];
   for (int k = 0; k < 6; k++) fabric[k] = sums[3 + k] / V;
   const bool planar = domain->dimension == 2;
   const int dims = planar ? 2 : 3;
+  // the bonded faces of a closed cell have no net area vector (to round-off); an open side has
+  // one of about 0.6 V/R (an fcc (100) face 0.71, a hexagonal edge 0.58). The fabric does not
+  // tell: the cells of an irregular packing deviate from I by up to 0.2 without an open side.
+  if (!(std::sqrt(dot3(sums, sums)) > OPEN_SIDE_AREA * V / atom->radius[i])) return false;
+  double ascending[3];
+  fabric_eigenvalues(fabric, planar, ascending);
   for (int k = 0; k < 6; k++) {
     // 2d: the in-plane stress only (szz is the element's own)
     if (planar && (k == 2 || k == 4 || k == 5)) continue;
     stress_per_pressure[k] = (k < 3 ? fabric[k] - 1.0 : fabric[k]);
   }
-  double ascending[3];
-  fabric_eigenvalues(fabric, planar, ascending);
   // the in-plane Lame constant of 2d plane stress, 2 G lambda / (lambda + 2 G)
   const double G = type_G[t], lambda = type_K[t] - 2.0 * G / 3.0;
   const double lambda_in_plane =
       (planar && plane == PLANE_STRESS) ? 2.0 * G * lambda / (lambda + 2.0 * G) : lambda;
   const double s = free_surface_trace ? avec->trace_scale[i] : 1.0;
   trace_per_pressure = pressure_trace_coefficient(ascending, dims, s, lambda_in_plane, G);
+  return true;
 }
 
 // The averaged stress of the current state, for output (collective). With the lagged coupling

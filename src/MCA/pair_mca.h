@@ -78,8 +78,8 @@ class PairMCA : public Pair {
   void sum_bonded_sides(int groupbit, double **sums);
   // what a pressure on the open sides of owned element i adds, from its sums: the averaged stress
   // per unit pressure, -(I - F) (Voigt; F the fabric), and the strain trace per unit pressure
-  // increment (pressure_trace_coefficient())
-  void open_side_response(int i, const double *sums, double *stress_per_pressure,
+  // increment (pressure_trace_coefficient()); false (and zeros) if its cell has no open side
+  bool open_side_response(int i, const double *sums, double *stress_per_pressure,
                           double &trace_per_pressure) const;
 
  protected:
@@ -268,6 +268,9 @@ class PairMCA : public Pair {
   double cell_trace_scale(const MCA::ElementCell &cell, int itype,
                           const std::vector<double> &others) const;
   static void fabric_eigenvalues(const double *fabric, bool planar, double *ascending);
+  // net area vector of an element's bonded faces, relative to V/R, above which it has an open
+  // side (open_side_response())
+  static constexpr double OPEN_SIDE_AREA = 0.1;
   void sum_bond_events();
   void reverse_ghost_forces();
   void check_finite_forces();
