@@ -12,6 +12,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <string>
+#include <vector>
 
 using namespace mca_test;
 
@@ -225,6 +227,57 @@ TEST(Pressure, OnlyCellsWithAnOpenSideAreLoaded)
   const double outline_force = PRESSURE * 91e-3 * 1e-3;
   EXPECT_LT(std::fabs(equal(L, "f_p[1]")), 1e-3 * outline_force);
   EXPECT_LT(std::fabs(equal(L, "f_p[2]")), 1e-3 * outline_force);
+}
+
+namespace {
+
+// The ring a = 5 mm, b = 10 mm of unittest/data/conforming_ring.data (scripts/conforming_packing.py
+// on examples/thick_cylinder/cylinder_conforming.geo, -setnumber a 5e-3 b 10e-3 d 1e-3), plane
+// strain, its bore pressed by `load` (commands on group bore, the elements within 2 d of it) and
+// relaxed to rest with viscous damping critical for its breathing mode (as in.cylinder); then
+// the stress intensity of the bore row (r < a + 0.75 d) against Lame's solution at the element
+// centres: mean, lowest, highest
+std::vector<double> pressed_ring_bore_row(const std::vector<std::string> &load)
+{
+  const double a = 5e-3, b = 10e-3, A = PRESSURE * a * a / (b * b - a * a), B = A * b * b;
+  Lammps L;
+  L.cmds({"dimension 2", "units si", "atom_style mca", "atom_modify map array", "boundary f f p",
+          "comm_modify vel yes", "read_data " MCA_SOURCE_DIR "/unittest/data/conforming_ring.data",
+          "neighbor 6e-4 bin", "pair_style mca plane strain tolerance 0.45",
+          "pair_coeff * * " + material_file(E, NU) + " m", "fix 1 all nve/sphere disc",
+          "timestep 2e-8", "variable rr atom sqrt(x*x+y*y)", "variable inbore atom v_rr<7e-3",
+          "group bore variable inbore", "variable inrow atom v_rr<5.75e-3",
+          "group row variable inrow", "run 0 post no"});
+  L.cmds(load);
+  L.cmds({"fix relax all viscous $(2*mass(all)/count(all)*sqrt(2e11/7800/(1-0.09))/7.5e-3)",
+          "compute s all mca/atom sint",
+          "variable ratio atom c_s/sqrt(3*" + num(B * B) + "/v_rr^4+" +
+              num((1 - 2 * NU) * A * (1 - 2 * NU) * A) + ")",
+          "compute rmean row reduce ave v_ratio", "compute rmin row reduce min v_ratio",
+          "compute rmax row reduce max v_ratio", "thermo_style custom step c_rmean", "thermo 1000",
+          "run 1000 post no"});
+  return {equal(L, "c_rmean"), equal(L, "c_rmin"), equal(L, "c_rmax")};
+}
+
+}    // namespace
+
+TEST(Pressure, ConformingRingCarriesLamesStressUpToItsBoreRow)
+{
+  // the thick cylinder of doc/validation_cylinder.md at its coarsest, elastic: the bore row
+  // carries the exact stress intensity at its centres; the same forces by fix addforce in equal
+  // shares on the row leave it well short (the pressure is missing from its averaged stress)
+  const auto pressed = pressed_ring_bore_row({"fix p bore mca/pressure " + num(PRESSURE)});
+  const double share = PRESSURE * 2 * M_PI * 5e-3 * 1.0;    // the bore's force per unit thickness
+  const auto forced = pressed_ring_bore_row(
+      {"variable share equal " + num(share) + "/count(row)", "variable fx atom v_share*x/v_rr",
+       "variable fy atom v_share*y/v_rr", "fix p row addforce v_fx v_fy 0.0"});
+  if (rank() == 0)
+    std::printf("bore row sint / Lame: mca/pressure %.4f (%.4f .. %.4f), addforce %.4f\n",
+                pressed[0], pressed[1], pressed[2], forced[0]);
+  EXPECT_NEAR(pressed[0], 1.0, 0.02);
+  EXPECT_NEAR(pressed[1], 1.0, 0.03);
+  EXPECT_NEAR(pressed[2], 1.0, 0.03);
+  EXPECT_LT(forced[0], 0.95);
 }
 
 TEST(Pressure, BadInputIsAnError)
