@@ -27,36 +27,33 @@ double equal(Lammps &L, const std::string &expr)
   return L.lmp()->input->variable->compute_equal(expr);
 }
 
+// the elements of a slab's two faces normal to y: group faces
+const std::vector<std::string> FACE_GROUPS = {
+    "variable top equal bound(all,ymax)",
+    "variable bottom equal bound(all,ymin)",
+    "region top block INF INF $(v_top-1e-4) INF INF INF units box",
+    "region bottom block INF INF INF $(v_bottom+1e-4) INF INF units box",
+    "group top region top",
+    "group bottom region bottom",
+    "group faces union top bottom"};
+
 // A slab free in y (3d: fcc, 8 planes; 2d: hexagonal discs, 11 rows), periodic across, its two
 // faces pressed by `load` (a command on group faces); bonded at a first run
 void pressed_slab(Lammps &L, bool planar, const std::string &plane, const std::string &load)
 {
   if (planar) L.cmd("dimension 2");
-  L.cmds({"units si",
-          "atom_style mca",
-          "atom_modify map array",
-          planar ? "boundary p f p" : "boundary p f p",
+  L.cmds({"units si", "atom_style mca", "atom_modify map array", "boundary p f p",
           "comm_modify vel yes",
           planar ? "lattice hex " + num(ELEMENT_D) : "lattice fcc " + num(std::sqrt(2) * ELEMENT_D),
           planar ? "region box block 0 8 -2 8 -0.5 0.5" : "region box block 0 3 -1 5 0 3",
           "create_box 1 box",
           planar ? "region slab block 0 8 0 5 -0.5 0.5" : "region slab block 0 3 0 3.9 0 3",
-          "create_atoms 1 region slab",
-          "set type 1 diameter " + num(ELEMENT_D),
-          "neighbor 1e-5 bin",
-          "pair_style mca" + (planar ? " plane " + plane : ""),
-          "pair_coeff * * " + material_file(E, NU) + " m",
-          "timestep 1e-9",
-          planar ? "fix 1 all nve/sphere disc" : "fix 1 all nve/sphere",
-          "run 0 post no",
-          "variable top equal bound(all,ymax)",
-          "variable bottom equal bound(all,ymin)",
-          "region top block INF INF $(v_top-1e-4) INF INF INF units box",
-          "region bottom block INF INF INF $(v_bottom+1e-4) INF INF units box",
-          "group top region top",
-          "group bottom region bottom",
-          "group faces union top bottom",
-          load});
+          "create_atoms 1 region slab", "set type 1 diameter " + num(ELEMENT_D),
+          "neighbor 1e-5 bin", "pair_style mca" + (planar ? " plane " + plane : ""),
+          "pair_coeff * * " + material_file(E, NU) + " m", "timestep 1e-9",
+          planar ? "fix 1 all nve/sphere disc" : "fix 1 all nve/sphere", "run 0 post no"});
+  L.cmds(FACE_GROUPS);
+  L.cmd(load);
 }
 
 // uniaxial strain across the slab for the normal stress -P, with lambda2 and M of the slab's
@@ -163,28 +160,14 @@ TEST(Pressure, ADataFileContinuesWithThePressureItsElementsCarry)
     before = equal(L, "c_smin");
   }
   Lammps L;
-  L.cmds({"units si",
-          "atom_style mca",
-          "atom_modify map array",
-          "boundary p f p",
-          "comm_modify vel yes",
-          "read_data " + file + " fix MCA_PAIRS \"mca pairs\" \"MCA Pairs\"",
-          "neighbor 1e-5 bin",
-          "pair_style mca",
-          "pair_coeff * * " + material_file(E, NU) + " m",
-          "fix 1 all nve/sphere",
-          "variable top equal bound(all,ymax)",
-          "variable bottom equal bound(all,ymin)",
-          "region top block INF INF $(v_top-1e-4) INF INF INF units box",
-          "region bottom block INF INF INF $(v_bottom+1e-4) INF INF units box",
-          "group top region top",
-          "group bottom region bottom",
-          "group faces union top bottom",
-          "fix p faces mca/pressure " + num(PRESSURE) + " carried " + num(PRESSURE),
-          "compute s all mca/atom syy",
-          "compute smin all reduce min c_s",
-          "thermo_style custom step c_smin",
-          "run 0 post no"});
+  L.cmds({"units si", "atom_style mca", "atom_modify map array", "boundary p f p",
+          "comm_modify vel yes", "read_data " + file + " fix MCA_PAIRS \"mca pairs\" \"MCA Pairs\"",
+          "neighbor 1e-5 bin", "pair_style mca", "pair_coeff * * " + material_file(E, NU) + " m",
+          "fix 1 all nve/sphere"});
+  L.cmds(FACE_GROUPS);
+  L.cmds({"fix p faces mca/pressure " + num(PRESSURE) + " carried " + num(PRESSURE),
+          "compute s all mca/atom syy", "compute smin all reduce min c_s",
+          "thermo_style custom step c_smin", "run 0 post no"});
   EXPECT_NEAR(equal(L, "c_smin") / before, 1.0, 1e-9);
 }
 
