@@ -135,6 +135,14 @@ bigint FixMCAPairs::take_unbonded_from_data()
 
 /* ---------------------------------------------------------------------- */
 
+// Restart and data files hold all H_SIZE values of a record, an unbonded pair's Dieterich state
+// before its bond-forming clock (the records keep the clock first, so that scenes without
+// rate-and-state friction hold one value less); a swap, its own inverse.
+void FixMCAPairs::swap_file_order(double *values)
+{
+  if (values[MCA::H_STATE] != MCA::BONDED) std::swap(values[MCA::H_CLOCK], values[MCA::H_THETA]);
+}
+
 double *FixMCAPairs::add_record(int i, tagint partner, int partner_local)
 {
   rearranged = true;
@@ -158,12 +166,15 @@ double *FixMCAPairs::add_record(int i, tagint partner, int partner_local)
   return record(first[i] + count[i] - 1);
 }
 
-void FixMCAPairs::add_file_record(int i, tagint partner, const double *values)
+void FixMCAPairs::add_file_record(int i, tagint partner, const double *file_values)
 {
+  double values[MCA::H_SIZE];
+  std::copy(file_values, file_values + MCA::H_SIZE, values);
+  swap_file_order(values);
   const double *e = &values[MCA::H_OFFSET];
   int needed = 0;
   if (values[MCA::H_STATE] != MCA::BONDED)
-    needed = MCA::H_CONTACT_SIZE;
+    needed = values[MCA::H_THETA] != 0.0 ? MCA::H_STATEFUL_CONTACT_SIZE : MCA::H_CONTACT_SIZE;
   else if (e[0] != 0.0 || e[1] != 0.0 || e[2] != 0.0)
     needed = MCA::H_SIZE;
   if (needed > stride) set_record_size(needed);
@@ -256,20 +267,23 @@ bigint FixMCAPairs::total_records()
    exchanges send the values the records hold, restart files all H_SIZE
 ------------------------------------------------------------------------- */
 
-int FixMCAPairs::pack_records(int i, double *buf, int values_per_record)
+int FixMCAPairs::pack_records(int i, double *buf, bool file)
 {
+  const int values = file ? MCA::H_SIZE : stride;
   int m = 0;
   buf[m++] = count[i];
   buf[m++] = bonds_expected[i];
   buf[m++] = known_tag[i];
   for (int k = first[i]; k < first[i] + count[i]; k++) {
     buf[m++] = ubuf(partner_tag[k]).d;
-    for (int v = 0; v < values_per_record; v++) buf[m++] = v < stride ? record(k)[v] : 0.0;
+    for (int v = 0; v < values; v++) buf[m + v] = v < stride ? record(k)[v] : 0.0;
+    if (file) swap_file_order(buf + m);
+    m += values;
   }
   return m;
 }
 
-int FixMCAPairs::unpack_records(int nlocal, const double *buf, int values_per_record)
+int FixMCAPairs::unpack_records(int nlocal, const double *buf, bool file)
 {
   int m = 0;
   const int n = (int) buf[m++];
@@ -278,11 +292,13 @@ int FixMCAPairs::unpack_records(int nlocal, const double *buf, int values_per_re
   known_tag[nlocal] = buf[m++];
   for (int k = 0; k < n; k++) {
     const tagint partner = (tagint) ubuf(buf[m++]).i;
-    if (values_per_record == stride)
-      std::copy(buf + m, buf + m + stride, add_record(nlocal, partner, -1));
-    else
+    if (file) {
       add_file_record(nlocal, partner, buf + m);
-    m += values_per_record;
+      m += MCA::H_SIZE;
+    } else {
+      std::copy(buf + m, buf + m + stride, add_record(nlocal, partner, -1));
+      m += stride;
+    }
   }
   return m;
 }
@@ -290,17 +306,17 @@ int FixMCAPairs::unpack_records(int nlocal, const double *buf, int values_per_re
 int FixMCAPairs::pack_exchange(int i, double *buf)
 {
   rearranged = true;
-  return pack_records(i, buf, stride);
+  return pack_records(i, buf, false);
 }
 
 int FixMCAPairs::unpack_exchange(int nlocal, double *buf)
 {
-  return unpack_records(nlocal, buf, stride);
+  return unpack_records(nlocal, buf, false);
 }
 
 int FixMCAPairs::pack_restart(int i, double *buf)
 {
-  const int n = pack_records(i, buf + 1, MCA::H_SIZE);
+  const int n = pack_records(i, buf + 1, true);
   buf[0] = n + 1;
   return n + 1;
 }
@@ -317,7 +333,7 @@ void FixMCAPairs::unpack_restart(int nlocal, int nth)
                "Fix MCA/PAIRS: the restart file holds pair records of another size than this "
                "version's {} values: continue it with the version that wrote it",
                (int) MCA::H_SIZE);
-  unpack_records(nlocal, block + 1, MCA::H_SIZE);
+  unpack_records(nlocal, block + 1, true);
 }
 
 int FixMCAPairs::size_restart(int i)
@@ -462,6 +478,7 @@ void FixMCAPairs::write_data_section_pack(int, double **buf)
       buf[row][0] = ubuf(atom->tag[i]).d;
       buf[row][1] = ubuf(partner_tag[k]).d;
       for (int v = 0; v < MCA::H_SIZE; v++) buf[row][2 + v] = v < stride ? record(k)[v] : 0.0;
+      swap_file_order(&buf[row][2]);
     }
 }
 

@@ -78,9 +78,10 @@ class FixMCAPairs : public Fix {
   std::vector<int> partner_index;
 
   double *record(int k) { return &records[(size_t) k * stride]; }
-  // values held per record (mca_pair.h): H_SIZE with surface bonds, else H_CONTACT_SIZE with
-  // contacts, else H_BOND_SIZE (pair_style mca decides in init, and when surface bonds are
-  // made); restart and data files always hold H_SIZE
+  // values held per record (mca_pair.h): H_SIZE with surface bonds, else with contacts
+  // H_STATEFUL_CONTACT_SIZE if a friction law has a state and H_CONTACT_SIZE if not, else
+  // H_BOND_SIZE (pair_style mca decides in init, and when surface bonds are made); restart and
+  // data files always hold H_SIZE
   int record_size() const { return stride; }
   void set_record_size(int values);
   // a new record of owned element i (all zero); moves i's records to the end of the array
@@ -116,9 +117,11 @@ class FixMCAPairs : public Fix {
   void update_maxexchange();
   int max_count() const;
   // a record of H_SIZE values from a file, which widens the store if it holds values it lacks
-  void add_file_record(int i, tagint partner, const double *values);
-  int pack_records(int i, double *buf, int values_per_record);
-  int unpack_records(int nlocal, const double *buf, int values_per_record);
+  void add_file_record(int i, tagint partner, const double *file_values);
+  static void swap_file_order(double *values);
+  // file: all H_SIZE values in the order of files (restart), else the values the records hold
+  int pack_records(int i, double *buf, bool file);
+  int unpack_records(int nlocal, const double *buf, bool file);
 };
 
 }    // namespace LAMMPS_NS

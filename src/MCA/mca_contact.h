@@ -19,6 +19,12 @@
 
 namespace MCA {
 
+// the friction state of a new contact, in records that hold one
+inline void start_friction_state(double *h, const FrictionLaw &friction)
+{
+  if (friction.has_state()) h[H_THETA] = friction.initial_state();
+}
+
 // A contact of two elements that were never bonded, starting when their spheres touch (r < r0
 // = R_i + R_j) with zero stress at r0; area: the face of a simple cubic packing, min(V_i/d_i,
 // V_j/d_j).
@@ -31,7 +37,7 @@ inline void start_contact(double *h, const double *d, double r, double r0, doubl
   h[H_AREA] = area;
   h[H_STATE] = CONTACT;
   h[H_RZERO] = r0;
-  h[H_THETA] = friction.initial_state();
+  start_friction_state(h, friction);
 }
 
 // An open pair closes again when its centres come within r0: its normal stress grows from zero
@@ -43,7 +49,7 @@ inline bool close_if_touching(double *h, const PairGeometry &g, const FrictionLa
   for (int k = 0; k < 3; k++) h[H_DOLD + k] = g.d[k] * r0 * g.rinv;
   h[H_ROLD] = r0;
   h[H_STATE] = CONTACT;
-  h[H_THETA] = friction.initial_state();
+  start_friction_state(h, friction);
   return true;
 }
 
@@ -66,13 +72,14 @@ inline double contact_slip(double *h, double stiffness, double dt, bool moving,
   if (!moving) return 0.0;
   double *tau = &h[H_TAU];
   const double trial = std::sqrt(dot3(tau, tau));
-  const double rate =
-      trial > 0.0 ? friction.slip_rate(trial, -h[H_SIGMA], stiffness * dt, h[H_THETA]) : 0.0;
+  const double theta = friction.has_state() ? h[H_THETA] : 0.0;
+  const double rate = trial > 0.0 ? friction.slip_rate(trial, -h[H_SIGMA], stiffness * dt, theta)
+                                  : 0.0;
   if (rate > 0.0) {
     const double scale = std::max(0.0, 1.0 - stiffness * dt * rate / trial);
     for (int k = 0; k < 3; k++) tau[k] *= scale;
   }
-  h[H_THETA] = friction.evolve_state(h[H_THETA], rate, dt);
+  if (friction.has_state()) h[H_THETA] = friction.evolve_state(theta, rate, dt);
   return rate;
 }
 
@@ -116,7 +123,7 @@ inline void break_into_contact(double *h, double r, double stiffness, double dt,
   h[H_RZERO] = r - h[H_SIGMA] / stiffness;
   h[H_CLOCK] = 0.0;
   h[H_STATE] = CONTACT;
-  h[H_THETA] = friction.initial_state();
+  start_friction_state(h, friction);
   contact_slip(h, stiffness, dt, moving, friction);
   store_contact_energy(h, stiffness);
 }

@@ -132,6 +132,9 @@ struct FrictionLaw {
   double mu = 0.0;                                // COULOMB: mu; DIETERICH: mu0
   double a = 0.0, b = 0.0, v0 = 0.0, dc = 0.0;    // DIETERICH
 
+  // whether a contact keeps the law's state (H_THETA): only records of scenes with such a law
+  // hold that value
+  bool has_state() const { return kind == DIETERICH; }
   // state of a new contact: steady state at the reference rate
   double initial_state() const { return kind == DIETERICH ? dc / v0 : 0.0; }
 

@@ -19,10 +19,10 @@ namespace MCA {
 
 // The record of a pair, H_SIZE doubles: state, area, length and vector of the pair at the last
 // step, normal and tangential stress, stored work (bonds) or elastic energy (contacts); for
-// unbonded pairs the centre distance of zero normal stress, the Dieterich state and the time held
-// under bond-forming conditions; for a bond at a free surface, in their place, the offset of its
-// contact point (surface_offset()). The strain-trace pass reads only the first three, which sit
-// together in memory.
+// unbonded pairs the centre distance of zero normal stress, the time held under bond-forming
+// conditions and the Dieterich state; for a bond at a free surface, in their place, the offset of
+// its contact point (surface_offset()). The strain-trace pass reads only the first three, which
+// sit together in memory.
 enum PairRecord {
   H_STATE = 0,
   H_AREA = 1,
@@ -32,17 +32,18 @@ enum PairRecord {
   H_TAU = 7,
   H_WORK = 10,
   H_RZERO = 11,
-  H_THETA = 12,
-  H_CLOCK = 13,
+  H_CLOCK = 12,
+  H_THETA = 13,
   H_OFFSET = 12,
   H_SIZE = 15,
   // a bond has no contact distance: in its place the strain-trace pass leaves the pair's length
   // of this step for the force pass
   H_LENGTH_NOW = H_RZERO,
-  // the values a bond without an offset reads, and those a contact reads: scenes without
-  // contacts, and without surface bonds, keep no more (fix MCA/PAIRS)
+  // the values a bond without an offset reads, those a contact reads, and those a contact with
+  // a friction law that has a state reads: scenes keep no more than they read (fix MCA/PAIRS)
   H_BOND_SIZE = H_LENGTH_NOW + 1,
-  H_CONTACT_SIZE = H_CLOCK + 1
+  H_CONTACT_SIZE = H_CLOCK + 1,
+  H_STATEFUL_CONTACT_SIZE = H_THETA + 1
 };
 
 // a bond, an unbonded pair in contact, an unbonded pair apart

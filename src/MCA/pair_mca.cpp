@@ -56,13 +56,13 @@ static const char cite_mca[] =
 PairMCA::PairMCA(LAMMPS *lmp) :
     Pair(lmp), type_G(nullptr), type_K(nullptr), type_a(nullptr), type_rho(nullptr),
     type_pmod(nullptr), type_Kmean(nullptr), type_lambda_zz(nullptr), type_bondable(nullptr),
-    any_fracture(0), any_contact(0), any_plastic(0), any_forming(0), type_stride(0),
-    maxrad(nullptr), store(nullptr), list_full(nullptr), avec(nullptr), stress_step(-1),
-    violation_step(-1), natoms_checked(-1), nmax(0), atom_work(nullptr), stress_sum(nullptr),
-    side_sums(nullptr), stress_sums_wanted(false), face_round_first(0), commflag(COMM_DMEAN),
-    bond_events(nullptr), fix_store_local(nullptr), store_local_created(false),
-    store_local_every(0), element_return(nullptr), yield_violation(nullptr),
-    violations_wanted(false), logged_ghost_cutoff(0.0)
+    any_fracture(0), any_contact(0), any_plastic(0), any_forming(0), any_friction_state(0),
+    type_stride(0), maxrad(nullptr), store(nullptr), list_full(nullptr), avec(nullptr),
+    stress_step(-1), violation_step(-1), natoms_checked(-1), nmax(0), atom_work(nullptr),
+    stress_sum(nullptr), side_sums(nullptr), stress_sums_wanted(false), face_round_first(0),
+    commflag(COMM_DMEAN), bond_events(nullptr), fix_store_local(nullptr),
+    store_local_created(false), store_local_every(0), element_return(nullptr),
+    yield_violation(nullptr), violations_wanted(false), logged_ghost_cutoff(0.0)
 {
   if (lmp->citeme) lmp->citeme->add(cite_mca);
   single_enable = 0;
@@ -286,7 +286,7 @@ void PairMCA::coeff(int narg, char **arg)
   side_criterion.assign(type_stride * type_stride, FractureCriterion{});
   pair_friction.assign(type_stride * type_stride, FrictionLaw{});
   pair_forming.assign(type_stride * type_stride, BondForming{});
-  any_fracture = any_forming = 0;
+  any_fracture = any_forming = any_friction_state = 0;
   int unbonded_physics = 0;
   int count = 0;
   for (int i = 1; i <= ntypes; i++)
@@ -331,6 +331,7 @@ void PairMCA::coeff(int narg, char **arg)
         any_fracture = 1;
       if (fr.kind != FrictionLaw::NONE || bf.enabled || !type_bondable[i][j]) unbonded_physics = 1;
       if (bf.enabled) any_forming = 1;
+      if (fr.has_state()) any_friction_state = 1;
       setflag[i][j] = 1;
       count++;
     }
@@ -940,7 +941,8 @@ void PairMCA::find_removed_partners(std::vector<int> &lost_partner)
 }
 
 // The records keep the values their scene reads: less memory, and less for every pass to move.
-// Bonds without offsets read H_BOND_SIZE, contacts H_CONTACT_SIZE, bonds with offsets H_SIZE.
+// Bonds without offsets read H_BOND_SIZE, contacts H_CONTACT_SIZE (H_STATEFUL_CONTACT_SIZE with
+// a friction law that has a state), bonds with offsets H_SIZE.
 void PairMCA::fit_record_size()
 {
   int kinds[2] = {0, 0};    // unbonded records, bonds with an offset
@@ -955,8 +957,9 @@ void PairMCA::fit_record_size()
     }
   MPI_Allreduce(MPI_IN_PLACE, kinds, 2, MPI_INT, MPI_MAX, world);
   surface_offsets = kinds[1];
+  const int contact_size = any_friction_state ? H_STATEFUL_CONTACT_SIZE : H_CONTACT_SIZE;
   store->set_record_size(surface_offsets               ? H_SIZE
-                             : any_contact || kinds[0] ? H_CONTACT_SIZE
+                             : any_contact || kinds[0] ? contact_size
                                                        : H_BOND_SIZE);
 }
 

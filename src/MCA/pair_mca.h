@@ -108,7 +108,7 @@ class PairMCA : public Pair {
   std::vector<MCA::FractureCriterion> side_criterion;
   std::vector<MCA::FrictionLaw> pair_friction;
   std::vector<MCA::BondForming> pair_forming;
-  int any_fracture, any_contact, any_plastic, any_forming, type_stride;
+  int any_fracture, any_contact, any_plastic, any_forming, any_friction_state, type_stride;
   int type_index(int itype, int jtype) const { return itype * type_stride + jtype; }
   bool interacting_types(int itype, int jtype) const
   {
