@@ -57,7 +57,7 @@ PairMCA::PairMCA(LAMMPS *lmp) :
     Pair(lmp), type_G(nullptr), type_K(nullptr), type_a(nullptr), type_rho(nullptr),
     type_pmod(nullptr), type_Kmean(nullptr), type_lambda_zz(nullptr), type_bondable(nullptr),
     any_fracture(0), any_contact(0), any_plastic(0), any_forming(0), any_friction_state(0),
-    type_stride(0), maxrad(nullptr), store(nullptr), list_full(nullptr), avec(nullptr),
+    type_stride(0), maxrad(nullptr), store(nullptr), list_bonding(nullptr), avec(nullptr),
     stress_step(-1), violation_step(-1), natoms_checked(-1), nmax(0), atom_work(nullptr),
     stress_sum(nullptr), side_sums(nullptr), stress_sums_wanted(false), face_round_first(0),
     commflag(COMM_DMEAN), bond_events(nullptr), fix_store_local(nullptr),
@@ -449,11 +449,15 @@ void PairMCA::init_style()
 
   // the records hold the bonds; a list every step only finds the unbonded pairs that touch,
   // and holds each pair with a ghost on both ranks, so that the rank owning the pair's record
-  // starts it
-  if (any_contact) neighbor->add_request(this, NeighConst::REQ_SIZE | NeighConst::REQ_NEWTON_OFF);
-  neighbor
-      ->add_request(this, NeighConst::REQ_SIZE | NeighConst::REQ_FULL | NeighConst::REQ_OCCASIONAL)
-      ->set_id(1);
+  // starts it. The bonding takes the same kind of list: that one with contacts, else its own,
+  // built when elements bond.
+  if (any_contact)
+    neighbor->add_request(this, NeighConst::REQ_SIZE | NeighConst::REQ_NEWTON_OFF);
+  else
+    neighbor
+        ->add_request(
+            this, NeighConst::REQ_SIZE | NeighConst::REQ_NEWTON_OFF | NeighConst::REQ_OCCASIONAL)
+        ->set_id(1);
 
   // largest radius per type, for the cutoffs (as pair granular)
   const int ntypes = atom->ntypes;
@@ -494,10 +498,8 @@ void PairMCA::init_style()
 
 void PairMCA::init_list(int id, NeighList *ptr)
 {
-  if (id == 0)
-    list = ptr;
-  else
-    list_full = ptr;
+  if (id == 0) list = ptr;
+  list_bonding = ptr;
 }
 
 // The partner of a record must be a ghost on the rank of the record: the ghosts reach at least
@@ -1059,11 +1061,9 @@ bool PairMCA::create_bonds()
   // pairs within the tolerance whose cells share no face (a third element lies between them)
   bigint faceless[2] = {0, 0};    // apart, overlapping
   tagint faceless_overlap[2] = {0, 0};
-  for (int ii = 0; ii < list_full->inum; ii++) {
-    const int i = list_full->ilist[ii];
-    const int *jlist = list_full->firstneigh[i];
-    for (int jj = 0; jj < list_full->numneigh[i]; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
+  for (int i = 0; i < atom->nlocal; i++)
+    for (int m = neighbor_first[i]; m < neighbor_first[i + 1]; m++) {
+      const int j = neighbor_index[m];
       if (!cell_is_new[i] && !cell_is_new[j]) continue;
       if (!interacting_types(type[i], type[j]) || !type_bondable[type[i]][type[j]]) continue;
       const PairGeometry g(x[i], x[j]);
@@ -1102,8 +1102,9 @@ bool PairMCA::create_bonds()
       h[H_STATE] = BONDED;
       if (offsets) pair_offset(&cell_offset[3 * i], &cell_offset[3 * j], n, &h[H_OFFSET]);
     }
-  }
-  // the face tables serve the bonding only
+  // the neighbours and the face tables serve the bonding only
+  std::vector<int>().swap(neighbor_first);
+  std::vector<int>().swap(neighbor_index);
   std::vector<char>().swap(cell_is_new);
   std::vector<int>().swap(face_begin);
   std::vector<int>().swap(face_count);
@@ -1133,9 +1134,38 @@ bool PairMCA::create_bonds()
    face table that create_bonds() reads, then sends them to the ghosts.
 ------------------------------------------------------------------------- */
 
+// The neighbours of every owned element (CSR over local indices) from the bonding's list, which
+// holds a pair of two owned elements once and a pair with a ghost with the owned element.
+void PairMCA::gather_neighbors()
+{
+  if (list_bonding->occasional) neighbor->build_one(list_bonding);
+  const int nlocal = atom->nlocal;
+  neighbor_first.assign(nlocal + 1, 0);
+  auto each_listed = [this, nlocal](auto &&visit) {
+    for (int ii = 0; ii < list_bonding->inum; ii++) {
+      const int i = list_bonding->ilist[ii];
+      const int *jlist = list_bonding->firstneigh[i];
+      for (int jj = 0; jj < list_bonding->numneigh[i]; jj++) {
+        const int j = jlist[jj] & NEIGHMASK;
+        visit(i, j);
+        if (j < nlocal) visit(j, i);
+      }
+    }
+  };
+  each_listed([this](int i, int) {
+    neighbor_first[i + 1]++;
+  });
+  for (int i = 0; i < nlocal; i++) neighbor_first[i + 1] += neighbor_first[i];
+  neighbor_index.resize(neighbor_first[nlocal]);
+  std::vector<int> filled(neighbor_first.begin(), neighbor_first.end() - 1);
+  each_listed([&](int i, int j) {
+    neighbor_index[filled[i]++] = j;
+  });
+}
+
 void PairMCA::compute_cells()
 {
-  neighbor->build_one(list_full);
+  gather_neighbors();
   double **x = atom->x;
   double *radius = atom->radius;
   double *rmass = atom->rmass;
@@ -1154,14 +1184,12 @@ void PairMCA::compute_cells()
 
   std::vector<CellPartner> partners;
   std::vector<double> others;    // unit vectors to the listed neighbours that are no partners
-  for (int ii = 0; ii < list_full->inum; ii++) {
-    const int i = list_full->ilist[ii];
+  for (int i = 0; i < atom->nlocal; i++) {
     if (type_material[type[i]] < 0 || volume[i] != 0.0) continue;
     partners.clear();
     others.clear();
-    const int *jlist = list_full->firstneigh[i];
-    for (int jj = 0; jj < list_full->numneigh[i]; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
+    for (int m = neighbor_first[i]; m < neighbor_first[i + 1]; m++) {
+      const int j = neighbor_index[m];
       if (!interacting_types(type[i], type[j])) continue;
       const PairGeometry g(x[i], x[j]);
       const double r = std::sqrt(g.rsq);

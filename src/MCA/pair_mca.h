@@ -117,7 +117,10 @@ class PairMCA : public Pair {
   double *maxrad;
 
   class FixMCAPairs *store;
-  class NeighList *list_full;    // occasional full list for the cell geometry and the bonding
+  // the list for the cell geometry and the bonding (the contacts' list, or an occasional one),
+  // and the neighbours of each owned element from it (gather_neighbors()) while elements bond
+  class NeighList *list_bonding;
+  std::vector<int> neighbor_first, neighbor_index;
 
   class AtomVecMCA *avec;
   bigint stress_step;       // time step of the last averaged-stress evaluation
@@ -264,6 +267,7 @@ class PairMCA : public Pair {
   void settle_listed_pairs();
   void start_contacts();
   bool create_bonds();
+  void gather_neighbors();
   void compute_cells();
   double cell_trace_scale(const MCA::ElementCell &cell, int itype,
                           const std::vector<double> &others) const;
