@@ -199,7 +199,7 @@ inline double pair_stiffness(double Gi, double qi, double Gj, double qj)
 
 // Where the pair kernels add their results, for owned and ghost elements alike (each pair is
 // computed once; the ghosts' shares go back to their owners): forces, torques and the
-// volume-weighted stress sums of (4); nlocal: the number of owned elements.
+// stress sums of (4); nlocal: the number of owned elements.
 struct Accumulators {
   double **f, **torque, **stress_sum;
   int nlocal;
@@ -245,16 +245,24 @@ inline void pair_offset(const double *oi, const double *oj, const double *n, dou
   for (int k = 0; k < 3; k++) e[k] -= en * n[k];
 }
 
+// A pair's contribution S sym(n (x) T) to the stress sums of both elements, with the weights wi,
+// wj (q_ij, q_ji for the sums of (4); q/V for the averaged stress itself).
+MCA_HOT void add_weighted_pair_stress(const Accumulators &acc, int i, int j, double wi, double wj,
+                                      const double *n, double S, double sigma, const double *tau)
+{
+  double t6[6];
+  pair_stress_tensor(S, n, sigma, tau, t6);
+  double *si = acc.stress_sum[i];
+  for (int k = 0; k < 6; k++) si[k] += wi * t6[k];
+  double *sj = acc.stress_sum[j];
+  for (int k = 0; k < 6; k++) sj[k] += wj * t6[k];
+}
+
 // A pair's contribution q S sym(n (x) T) to the stress sums (4) of both elements.
 MCA_HOT void add_pair_stress(const Accumulators &acc, int i, int j, const PairGeometry &g, double S,
                              double sigma, const double *tau)
 {
-  double t6[6];
-  pair_stress_tensor(S, g.n, sigma, tau, t6);
-  double *si = acc.stress_sum[i];
-  for (int k = 0; k < 6; k++) si[k] += g.qi * t6[k];
-  double *sj = acc.stress_sum[j];
-  for (int k = 0; k < 6; k++) sj[k] += g.qj * t6[k];
+  add_weighted_pair_stress(acc, i, j, g.qi, g.qj, g.n, S, sigma, tau);
 }
 
 }    // namespace MCA

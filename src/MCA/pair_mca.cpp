@@ -59,7 +59,7 @@ PairMCA::PairMCA(LAMMPS *lmp) :
     any_fracture(0), any_contact(0), any_plastic(0), any_forming(0), any_friction_state(0),
     type_stride(0), maxrad(nullptr), store(nullptr), list_bonding(nullptr), avec(nullptr),
     stress_step(-1), violation_step(-1), natoms_checked(-1), nmax(0), atom_work(nullptr),
-    stress_sum(nullptr), side_sums(nullptr), stress_sums_wanted(false), face_round_first(0),
+    fabric_sums(nullptr), side_sums(nullptr), stress_sums_wanted(false), face_round_first(0),
     commflag(COMM_DMEAN), bond_events(nullptr), fix_store_local(nullptr),
     store_local_created(false), store_local_every(0), element_return(nullptr),
     yield_violation(nullptr), violations_wanted(false), logged_ghost_cutoff(0.0)
@@ -628,7 +628,6 @@ void PairMCA::check_timestep()
 void PairMCA::destroy_work_arrays()
 {
   memory->destroy(atom_work);
-  memory->destroy(stress_sum);
   memory->destroy(element_return);
   memory->destroy(yield_violation);
   memory->destroy(bond_events);
@@ -636,14 +635,14 @@ void PairMCA::destroy_work_arrays()
 
 void PairMCA::grow_work_arrays()
 {
-  // the plastic return, the bond events and the stress sums have arrays only in scenes that use
-  // them (an elastic run forms the averaged stress only for output, sum_bond_tensors())
+  // the plastic return and the bond events have arrays only in scenes that use them; the
+  // stress sums are wanted (by pair_style mca/omp's thread copies) where the dynamics sums them,
+  // or once output asked for the averaged stress (sum_bond_tensors())
   const bool plastic = any_plastic, events = any_fracture || any_forming;
   const bool violations = plastic && violations_wanted;
   stress_sums_wanted = stress_sums_wanted || plastic || any_fracture || coupling == LAGGED;
   if (atom->nmax <= nmax && plastic == (element_return != nullptr) &&
-      violations == (yield_violation != nullptr) && events == (bond_events != nullptr) &&
-      stress_sums_wanted == (stress_sum != nullptr))
+      violations == (yield_violation != nullptr) && events == (bond_events != nullptr))
     return;
   nmax = atom->nmax;
   destroy_work_arrays();
@@ -655,7 +654,6 @@ void PairMCA::grow_work_arrays()
   }
   if (events) memory->create(bond_events, nmax, 2, "pair:bond_events");
   memory->create(atom_work, nmax, "pair:atom_work");
-  if (stress_sums_wanted) memory->create(stress_sum, nmax, 6, "pair:stress_sum");
 }
 
 /* ----------------------------------------------------------------------
@@ -703,7 +701,7 @@ int PairMCA::find_record(int i, int j) const
 // reverse_ghost_forces() with newton off).
 void PairMCA::run_pass(const Pass &pass, int)
 {
-  const PassSink sink{{atom->f, atom->torque, stress_sum, atom->nlocal},
+  const PassSink sink{{atom->f, atom->torque, stress_sums(), atom->nlocal},
                       atom_work,
                       bond_events,
                       &eng_vdwl,
@@ -1798,16 +1796,24 @@ void PairMCA::plastic_return(int first, int last)
 // (10): each bond and contact takes the mean of its elements' returns, each about its
 // element's mean stress; then the forces (unless the fracture pass applies them). The averaged
 // stress after the correction is summed only where the step needs it (the fracture criteria,
-// the lagged coupling); the owned sums of the trial pass are kept and only the corrected pairs
-// add their change, so pairs of two elastic elements cost nothing here unless the forces are
-// applied. Output evaluates it from the pair stresses when asked (update_averaged_stress()).
+// the lagged coupling); the corrected pairs add their change, weighted by q/V, to the trial
+// pass's averaged stress, so pairs of two elastic elements cost nothing here unless the forces
+// are applied. Output evaluates it from the pair stresses when asked (update_averaged_stress()).
 void PairMCA::apply_corrected_forces(bool forces)
 {
   double **x = atom->x;
   double *radius = atom->radius;
   const bool lengths_known = this->lengths_known();
   const bool sums = !forces || coupling == LAGGED;
-  if (sums) zero_stress_sums(atom->nlocal);
+  double *inverse_volume = atom_work;
+  if (sums) {
+    zero_stress_sums(atom->nlocal);
+    const double *volume = avec->volume;
+    for_atoms(0, atom->nlocal + atom->nghost, [=](int first, int last) {
+      for (int i = first; i < last; i++)
+        inverse_volume[i] = volume[i] > 0.0 ? 1.0 / volume[i] : 0.0;
+    });
+  }
   run_pass(
       [=](int first, int last, const PassSink &sink) {
         for_each_interacting(first, last, [=](int i, int j, double *h) {
@@ -1824,7 +1830,9 @@ void PairMCA::apply_corrected_forces(bool forces)
             if (sums) {
               const double dtau[3] = {tau[0] - tau_trial[0], tau[1] - tau_trial[1],
                                       tau[2] - tau_trial[2]};
-              add_pair_stress(sink.acc, i, j, g, h[H_AREA], h[H_SIGMA] - sigma_trial, dtau);
+              add_weighted_pair_stress(sink.acc, i, j, g.qi * inverse_volume[i],
+                                       g.qj * inverse_volume[j], g.n, h[H_AREA],
+                                       h[H_SIGMA] - sigma_trial, dtau);
             }
           }
           if (forces) apply_pair_force(sink, i, j, g, h, offset_of(h));
@@ -1836,7 +1844,13 @@ void PairMCA::apply_corrected_forces(bool forces)
     return;
   }
   reverse_stress_sums();
-  finish_averaged_stress();
+  if (domain->dimension == 2) {
+    // the out-of-plane stress is the element's own, which the return changed
+    double **stress = avec->stress;
+    const double *szz = avec->szz;
+    for (int i = 0; i < atom->nlocal; i++)
+      if (type_material[atom->type[i]] >= 0 && avec->volume[i] > 0.0) stress[i][2] = szz[i];
+  }
   if (yield_violation)
     find_yield_violations();
   else
@@ -1878,10 +1892,15 @@ const double *PairMCA::yield_violations()
    averaged stress (4): sums of q S sym(n (x) T) over the bonds of each element, divided by V
 ------------------------------------------------------------------------- */
 
+double **PairMCA::stress_sums() const
+{
+  return fabric_sums ? fabric_sums : avec->stress;
+}
+
 // from: the first atom index to zero (atom->nlocal: the ghosts only)
 void PairMCA::zero_stress_sums(int from)
 {
-  double **sums = stress_sum;
+  double **sums = stress_sums();
   for_atoms(from, atom->nlocal + atom->nghost, [=](int first, int last) {
     if (last > first) std::fill(&sums[first][0], &sums[last - 1][6], 0.0);
   });
@@ -1902,7 +1921,7 @@ void PairMCA::finish_averaged_stress()
     for (int i = first; i < last; i++) {
       const double V = avec->volume[i];
       if (type_material[atom->type[i]] < 0 || V <= 0.0) continue;
-      for (int k = 0; k < 6; k++) stress[i][k] = stress_sum[i][k] / V;
+      for (int k = 0; k < 6; k++) stress[i][k] /= V;
       for (const FixMCAPressure *fix : pressure_fixes) fix->add_averaged_stress(i, stress[i]);
       if (planar) stress[i][2] = avec->szz[i];
     }
@@ -2015,15 +2034,18 @@ void PairMCA::update_averaged_stress()
 // elements at a free surface lack their outer bonds and show it.
 void PairMCA::fabric_residual(double *residual)
 {
+  // summed apart: the averaged stress stays as it is
+  memory->create(fabric_sums, atom->nlocal + atom->nghost, 6, "pair:fabric_sums");
   sum_bond_tensors(true);
   for (int i = 0; i < atom->nlocal; i++) {
     residual[i] = 0.0;
     const double V = avec->volume[i];
     if (type_material[atom->type[i]] < 0 || V <= 0.0) continue;
     double fabric[6];
-    for (int k = 0; k < 6; k++) fabric[k] = stress_sum[i][k] / V;
+    for (int k = 0; k < 6; k++) fabric[k] = fabric_sums[i][k] / V;
     residual[i] = fabric_deviation(fabric, domain->dimension);
   }
+  memory->destroy(fabric_sums);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -2145,6 +2167,7 @@ void PairMCA::unpack_forward_comm(int n, int first, double *buf)
 
 int PairMCA::pack_reverse_comm(int n, int first, double *buf)
 {
+  double **sums = stress_sums();
   int m = 0;
   for (int i = first; i < first + n; i++) {
     switch (commflag) {
@@ -2156,7 +2179,7 @@ int PairMCA::pack_reverse_comm(int n, int first, double *buf)
         buf[m++] = bond_events[i][1];
         break;
       case COMM_STRESS:
-        for (int k = 0; k < 6; k++) buf[m++] = stress_sum[i][k];
+        for (int k = 0; k < 6; k++) buf[m++] = sums[i][k];
         break;
       case COMM_SIDES:
         for (int k = 0; k < 9; k++) buf[m++] = side_sums[i][k];
@@ -2177,6 +2200,7 @@ int PairMCA::pack_reverse_comm(int n, int first, double *buf)
 
 void PairMCA::unpack_reverse_comm(int n, int *list_, double *buf)
 {
+  double **sums = stress_sums();
   int m = 0;
   for (int ii = 0; ii < n; ii++) {
     const int j = list_[ii];
@@ -2189,7 +2213,7 @@ void PairMCA::unpack_reverse_comm(int n, int *list_, double *buf)
         bond_events[j][1] += buf[m++];
         break;
       case COMM_STRESS:
-        for (int k = 0; k < 6; k++) stress_sum[j][k] += buf[m++];
+        for (int k = 0; k < 6; k++) sums[j][k] += buf[m++];
         break;
       case COMM_SIDES:
         for (int k = 0; k < 9; k++) side_sums[j][k] += buf[m++];
@@ -2211,7 +2235,7 @@ double PairMCA::memory_usage()
 {
   // per-atom work arrays, and the contact list's flags
   const int plastic = (element_return ? 3 : 0) + (yield_violation ? 1 : 0),
-            events = bond_events ? 2 : 0, sums = stress_sum ? 6 : 0;
-  return (double) nmax * sizeof(double) * (1 + sums + plastic + events) +
+            events = bond_events ? 2 : 0;
+  return (double) nmax * sizeof(double) * (1 + plastic + events) +
       (double) pair_settled.capacity() + (double) pair_settled_first.capacity() * sizeof(int);
 }

@@ -136,11 +136,15 @@ class PairMCA : public Pair {
 
   // per-atom work arrays (owned + ghost)
   int nmax;
-  double *atom_work;      // per-atom scalar: strain-increment trace (kinematic coupling), bonds
-  double **stress_sum;    // volume-weighted stress sums (4) before division by V
-  double **side_sums;     // sum_bonded_sides() while it communicates
+  // per-atom scalar: strain-increment trace (kinematic coupling), bonds, 1/V (the correction)
+  double *atom_work;
+  double **fabric_sums;    // fabric_residual()'s sums while it takes them
+  double **side_sums;      // sum_bonded_sides() while it communicates
   std::vector<class FixMCAPressure *> pressure_fixes;    // their pressures enter (4) and (6)
   bool stress_sums_wanted;    // the averaged stress was asked for, or the dynamics needs it
+  // Where the passes sum (4) over pairs: the averaged stress itself, which holds the sums of
+  // q S sym(n (x) T) until finish_averaged_stress() divides them by V (no array of its own).
+  double **stress_sums() const;
 
   // the cells of new elements while bonds are made (owned + ghost): whether the element is new,
   // and its bonded faces in cell_faces

@@ -61,7 +61,7 @@ void PairMCAOMP::destroy_copies()
 void PairMCAOMP::grow_copies(int nthreads)
 {
   const int count = nthreads - 1;
-  const bool stress = count > 0 && stress_sum, events = count > 0 && bond_events;
+  const bool stress = count > 0 && stress_sums_wanted, events = count > 0 && bond_events;
   if (copies_count == count && (count == 0 || copies_nmax >= atom->nmax) &&
       stress == (stress_copies != nullptr) && events == (events_copies != nullptr))
     return;
@@ -129,7 +129,8 @@ void PairMCAOMP::run_pass(const Pass &pass, int sums)
     // threads 1.. add to their copies of the sums the pass declares, and to no other (a sum it
     // did not declare would fail at once instead of racing); the copies are zero between
     // passes (the reduction below clears what it adds)
-    double *trace = atom_work, **stress = stress_sum, **events = bond_events;
+    double **stress_all = stress_sums();
+    double *trace = atom_work, **stress = stress_all, **events = bond_events;
     if (tid > 0) {
       trace = nullptr;
       stress = events = nullptr;
@@ -163,7 +164,7 @@ void PairMCAOMP::run_pass(const Pass &pass, int sums)
           }
           if (sums & SUMS_STRESS)
             for (int k = 0; k < 6; k++) {
-              stress_sum[i][k] += stress_copies[c][i][k];
+              stress_all[i][k] += stress_copies[c][i][k];
               stress_copies[c][i][k] = 0.0;
             }
           if (sums & SUMS_EVENTS)
