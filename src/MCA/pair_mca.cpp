@@ -1408,9 +1408,9 @@ void PairMCA::compute(int eflag, int vflag)
   if (update->setupflag || neighbor->ago == 0) update_pair_store();
   for (FixMCAPressure *fix : pressure_fixes) fix->update_open_sides();
   if (any_fracture || any_forming) {
-    double **events = bond_events;
+    int **events = bond_events;
     for_atoms(0, nall, [=](int first, int last) {
-      for (int i = first; i < last; i++) events[i][0] = events[i][1] = 0.0;
+      for (int i = first; i < last; i++) events[i][0] = events[i][1] = 0;
     });
   }
 
@@ -1524,7 +1524,7 @@ template <int STRESS, int TRIAL, int CONTACTS, int OFFSETS> void PairMCA::eval(i
 
   run_pass(
       [=](int first, int last, const PassSink &sink) {
-        double **events = sink.bond_events;
+        int **events = sink.bond_events;
         for_each_pair(first, last, [=](int i, int j, double *h) {
           if (!CONTACTS && h[H_STATE] != BONDED) return;
           const int itype = type[i], jtype = type[j];
@@ -1545,8 +1545,8 @@ template <int STRESS, int TRIAL, int CONTACTS, int OFFSETS> void PairMCA::eval(i
                                                       pair_friction[t], pair_forming[t]);
             if (event == CONTACT_OPENED) return;
             if (event == CONTACT_WELDED) {
-              events[i][1] += 1.0;
-              events[j][1] += 1.0;
+              events[i][1]++;
+              events[j][1]++;
               h[H_LENGTH_NOW] = g.r;    // a bond now: the later passes of the step take its length
               // it acts on its axis: the slots of the offset held the contact's friction state
               if (surface_offsets) std::fill(&h[H_OFFSET], &h[H_OFFSET] + 3, 0.0);
@@ -1674,8 +1674,8 @@ void PairMCA::break_bond(const PassSink &sink, int i, int j, double *h, const Pa
                          int criterion, int mode) const
 {
   if (fix_store_local) record_broken_bond(*sink.broken, i, j, h, g, criterion, mode);
-  sink.bond_events[i][0] += 1.0;
-  sink.bond_events[j][0] += 1.0;
+  sink.bond_events[i][0]++;
+  sink.bond_events[j][0]++;
   const int ti = atom->type[i], tj = atom->type[j];
   const double stiffness = pair_stiffness(type_G[ti], g.qi, type_G[tj], g.qj);
   break_into_contact(h, g.r, stiffness, update->dt, !update->setupflag,
@@ -2209,8 +2209,8 @@ void PairMCA::unpack_reverse_comm(int n, int *list_, double *buf)
         atom_work[j] += buf[m++];
         break;
       case COMM_EVENTS:
-        bond_events[j][0] += buf[m++];
-        bond_events[j][1] += buf[m++];
+        bond_events[j][0] += (int) buf[m++];
+        bond_events[j][1] += (int) buf[m++];
         break;
       case COMM_STRESS:
         for (int k = 0; k < 6; k++) sums[j][k] += buf[m++];
@@ -2236,6 +2236,6 @@ double PairMCA::memory_usage()
   // per-atom work arrays, and the contact list's flags
   const int plastic = (element_return ? 3 : 0) + (yield_violation ? 1 : 0),
             events = bond_events ? 2 : 0;
-  return (double) nmax * sizeof(double) * (1 + plastic + events) +
+  return (double) nmax * (sizeof(double) * (1 + plastic) + sizeof(int) * events) +
       (double) pair_settled.capacity() + (double) pair_settled_first.capacity() * sizeof(int);
 }

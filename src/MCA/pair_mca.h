@@ -172,7 +172,7 @@ class PairMCA : public Pair {
 
   // fracture and bond formation: bonds broken and formed per element in the step (owned + ghost),
   // and the broken-bond records (pair_style store/local)
-  double **bond_events;
+  int **bond_events;
   class FixStoreLocal *fix_store_local;
   std::string store_local_id;
   bool store_local_created;    // by this pair style (a user's own fix is left alone)
@@ -219,7 +219,7 @@ class PairMCA : public Pair {
   struct PassSink {
     MCA::Accumulators acc;     // forces, torques, stress sums (4)
     double *strain_trace;      // shares of the strain-increment trace
-    double **bond_events;      // bonds broken, bonds formed
+    int **bond_events;         // bonds broken, bonds formed
     double *energy, *eatom;    // stored work: sum, per atom (if asked for)
     double *virial, **vatom;
     BrokenBonds *broken;

@@ -78,7 +78,7 @@ void PairMCAOMP::grow_copies(int nthreads)
   }
   if (events) {
     memory->create(events_copies, copies_count, copies_nmax, 2, "pair:events_copies");
-    std::fill(&events_copies[0][0][0], &events_copies[0][0][0] + 2 * n, 0.0);
+    std::fill(&events_copies[0][0][0], &events_copies[0][0][0] + 2 * n, 0);
   }
 }
 
@@ -130,10 +130,12 @@ void PairMCAOMP::run_pass(const Pass &pass, int sums)
     // did not declare would fail at once instead of racing); the copies are zero between
     // passes (the reduction below clears what it adds)
     double **stress_all = stress_sums();
-    double *trace = atom_work, **stress = stress_all, **events = bond_events;
+    double *trace = atom_work, **stress = stress_all;
+    int **events = bond_events;
     if (tid > 0) {
       trace = nullptr;
-      stress = events = nullptr;
+      stress = nullptr;
+      events = nullptr;
       if (sums & SUMS_TRACE) trace = trace_copies[tid - 1];
       if (sums & SUMS_STRESS) stress = stress_copies[tid - 1];
       if (sums & SUMS_EVENTS) events = events_copies[tid - 1];
@@ -170,7 +172,7 @@ void PairMCAOMP::run_pass(const Pass &pass, int sums)
           if (sums & SUMS_EVENTS)
             for (int k = 0; k < 2; k++) {
               bond_events[i][k] += events_copies[c][i][k];
-              events_copies[c][i][k] = 0.0;
+              events_copies[c][i][k] = 0;
             }
         }
       thr->timer(Timer::PAIR);
@@ -224,6 +226,7 @@ void PairMCAOMP::end_force_sums(int eflag, int vflag)
 
 double PairMCAOMP::memory_usage()
 {
-  const int per_atom = 1 + (stress_copies ? 6 : 0) + (events_copies ? 2 : 0);
-  return PairMCA::memory_usage() + (double) copies_count * copies_nmax * per_atom * sizeof(double);
+  const double per_atom =
+      sizeof(double) * (1 + (stress_copies ? 6 : 0)) + sizeof(int) * (events_copies ? 2 : 0);
+  return PairMCA::memory_usage() + (double) copies_count * copies_nmax * per_atom;
 }

@@ -43,7 +43,7 @@ class PairMCAOMP : public PairMCA, public ThrOMP {
   int copies_nmax, copies_count;
   double **trace_copies;                               // [thread - 1][atom]
   double ***stress_copies;                             // [thread - 1][atom][6]
-  double ***events_copies;                             // [thread - 1][atom][2]
+  int ***events_copies;                                // [thread - 1][atom][2]
   std::vector<double> thread_energy, thread_virial;    // [thread], [thread][6]
   std::vector<BrokenBonds> thread_broken;
   // thread t takes the owned elements thread_first[t] .. thread_first[t + 1] - 1
