@@ -97,6 +97,12 @@ TEST(Physics, RotateWithPairIsARotation)
   rotate_with_pair(axis, 1.0, axis, psi, w);
   EXPECT_NEAR(w[1], std::cos(psi), 1e-12);
   EXPECT_NEAR(w[2], std::sin(psi), 1e-10);
+  // a component along the old axis (round-off of earlier steps) does not survive the turn: the
+  // result is tangential to the new axis, so no normal part accumulates over the steps
+  const double b[3] = {0.6, 0.8, 0.0};
+  double u[3] = {1e-3, 2.0, 1.0};
+  rotate_with_pair(a, la, b, 0.02, u);
+  EXPECT_NEAR(dot3(u, b), 0.0, 1e-15);
 }
 
 TEST(Physics, SurfaceAreaFactorIsExactForCubicFaces)

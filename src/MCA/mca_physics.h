@@ -80,8 +80,10 @@ inline void cross3(const double *a, const double *b, double *c)
 // v - (b.v) (a/la + b) / (1 + a.b/la), exactly; then about b by the angle spin, through the
 // Gibbs vector s b (s = spin/2 for tan(spin/2), an angle error of spin^3/12): v + f (s b x v -
 // s^2 v) for v normal to b, with f = 2/(1 + s^2) taken as 2(1 - s^2), a rotation to O(s^4).
-// Keeps a stored tangential stress attached to a pair that turns as a rigid body (objectivity),
-// and leaves v tangential to b. Taking la and the unscaled a spares the force loop a division.
+// Keeps a stored tangential stress attached to a pair that turns as a rigid body (objectivity).
+// The result is tangential to b whatever part of v lies along a (b.v - c (a.b + la) = 0, and the
+// spin keeps it so), so round-off gives no normal part that could grow over the steps. Taking
+// la and the unscaled a spares the force loop a division.
 inline void rotate_with_pair(const double *a, double la, const double *b, double spin, double *v)
 {
   const double c = dot3(b, v) / (la + dot3(a, b));
@@ -90,9 +92,6 @@ inline void rotate_with_pair(const double *a, double la, const double *b, double
   double bv[3];
   cross3(b, v, bv);
   for (int k = 0; k < 3; k++) v[k] += f * (s * bv[k] - s * s * v[k]);
-  // remove the round-off normal component
-  const double vn = dot3(v, b);
-  for (int k = 0; k < 3; k++) v[k] -= vn * b[k];
 }
 
 // S sym(n (x) T) of a pair, T = sigma n + tau its traction, Voigt order xx yy zz xy xz yz.
