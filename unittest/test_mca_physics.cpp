@@ -76,6 +76,27 @@ TEST(Physics, SurfaceDistanceIsRadicalPlane)
   EXPECT_DOUBLE_EQ(surface_distance(3.3, 1.0, 2.0) + surface_distance(3.3, 2.0, 1.0), 3.3);
 }
 
+// Files keep the order of values they always had: an unbonded pair's Dieterich state at slot 12,
+// its bond-forming clock at 13; a bond's contact-point offset in slots 12-14 as in the record
+TEST(Physics, FilesKeepTheRecordOrderOfEarlierVersions)
+{
+  double contact[H_SIZE] = {};
+  contact[H_STATE] = CONTACT;
+  contact[H_CLOCK] = 3e-7;
+  contact[H_THETA] = 5e-4;
+  swap_file_order(contact);
+  EXPECT_EQ(contact[12], 5e-4);
+  EXPECT_EQ(contact[13], 3e-7);
+  swap_file_order(contact);
+  EXPECT_EQ(contact[H_CLOCK], 3e-7);
+  EXPECT_EQ(contact[H_THETA], 5e-4);
+  double bond[H_SIZE] = {};
+  bond[H_STATE] = BONDED;
+  for (int k = 0; k < 3; k++) bond[H_OFFSET + k] = k + 1.0;
+  swap_file_order(bond);
+  for (int k = 0; k < 3; k++) EXPECT_EQ(bond[12 + k], k + 1.0);
+}
+
 TEST(Physics, RotateWithPairIsARotation)
 {
   // a pair turning by an angle: the in-plane tangential part turns with it, the out-of-plane

@@ -135,14 +135,6 @@ bigint FixMCAPairs::take_unbonded_from_data()
 
 /* ---------------------------------------------------------------------- */
 
-// Restart and data files hold all H_SIZE values of a record, an unbonded pair's Dieterich state
-// before its bond-forming clock (the records keep the clock first, so that scenes without
-// rate-and-state friction hold one value less); a swap, its own inverse.
-void FixMCAPairs::swap_file_order(double *values)
-{
-  if (values[MCA::H_STATE] != MCA::BONDED) std::swap(values[MCA::H_CLOCK], values[MCA::H_THETA]);
-}
-
 double *FixMCAPairs::add_record(int i, tagint partner, int partner_local)
 {
   rearranged = true;
@@ -170,7 +162,7 @@ void FixMCAPairs::add_file_record(int i, tagint partner, const double *file_valu
 {
   double values[MCA::H_SIZE];
   std::copy(file_values, file_values + MCA::H_SIZE, values);
-  swap_file_order(values);
+  MCA::swap_file_order(values);
   const double *e = &values[MCA::H_OFFSET];
   int needed = 0;
   if (values[MCA::H_STATE] != MCA::BONDED)
@@ -277,7 +269,7 @@ int FixMCAPairs::pack_records(int i, double *buf, bool file)
   for (int k = first[i]; k < first[i] + count[i]; k++) {
     buf[m++] = ubuf(partner_tag[k]).d;
     for (int v = 0; v < values; v++) buf[m + v] = v < stride ? record(k)[v] : 0.0;
-    if (file) swap_file_order(buf + m);
+    if (file) MCA::swap_file_order(buf + m);
     m += values;
   }
   return m;
@@ -478,7 +470,7 @@ void FixMCAPairs::write_data_section_pack(int, double **buf)
       buf[row][0] = ubuf(atom->tag[i]).d;
       buf[row][1] = ubuf(partner_tag[k]).d;
       for (int v = 0; v < MCA::H_SIZE; v++) buf[row][2 + v] = v < stride ? record(k)[v] : 0.0;
-      swap_file_order(&buf[row][2]);
+      MCA::swap_file_order(&buf[row][2]);
     }
 }
 

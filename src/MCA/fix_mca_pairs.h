@@ -118,7 +118,6 @@ class FixMCAPairs : public Fix {
   int max_count() const;
   // a record of H_SIZE values from a file, which widens the store if it holds values it lacks
   void add_file_record(int i, tagint partner, const double *file_values);
-  static void swap_file_order(double *values);
   // file: all H_SIZE values in the order of files (restart), else the values the records hold
   int pack_records(int i, double *buf, bool file);
   int unpack_records(int nlocal, const double *buf, bool file);

@@ -49,6 +49,19 @@ enum PairRecord {
 // a bond, an unbonded pair in contact, an unbonded pair apart
 enum PairState { BONDED = 1, CONTACT = 2, SEPARATED = 3 };
 
+// Restart and data files hold all H_SIZE values of a record, an unbonded pair's Dieterich state
+// before its bond-forming clock (the records keep the clock first, so that scenes without
+// rate-and-state friction hold one value less): between record and file order, a swap, its own
+// inverse.
+inline void swap_file_order(double *values)
+{
+  if (values[H_STATE] != BONDED) {
+    const double clock = values[H_CLOCK];
+    values[H_CLOCK] = values[H_THETA];
+    values[H_THETA] = clock;
+  }
+}
+
 inline bool interacts(const double *h)
 {
   return h[H_STATE] != SEPARATED;
