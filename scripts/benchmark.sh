@@ -76,9 +76,11 @@ name() {
   esac
 }
 small=$((4 * 12 * 12 * 12))
+declare -A B
 for style in $STYLES; do
   m1=$(memory_mb "$style" 12); m2=$(memory_mb "$style" "$N")
   bytes=$(awk -v a="$m1" -v b="$m2" -v n1="$small" -v n2="$natoms" 'BEGIN {printf "%.0f", (b - a) * 1048576 / (n2 - n1)}')
+  B[$style]=$bytes
   for ranks in 1 2; do
     t=${T[$style$ranks]}
     awk -v n="$natoms" -v s="$STEPS" -v t="$t" -v g="${T[gran$ranks]}" -v t1="${T[${style}1]}" \
@@ -156,10 +158,12 @@ done
 awk -v n="$natoms" -v s="$STEPS" \
     -v m1="${T[mca1]}" -v m2="${T[mca2]}" -v p1="${T[mcaplastic1]}" -v p2="${T[mcaplastic2]}" \
     -v f1="${T[mcafracture1]}" -v f2="${T[mcafracture2]}" -v g1="${T[gran1]}" -v b1="${T[bpm1]}" \
-    -v b2="${T[bpm2]}" -v g2="${T[gran2]}" -v k1="${T[mcaskin1]}" 'function verdict(ok) { return ok ? "met" : "NOT met" }
+    -v b2="${T[bpm2]}" -v g2="${T[gran2]}" -v k1="${T[mcaskin1]}" \
+    -v bm="${B[mca]}" -v bp="${B[mcaplastic]}" -v bf="${B[mcafracture]}" 'function verdict(ok) { return ok ? "met" : "NOT met" }
   BEGIN {
     printf "\nTargets, from the numbers above:\n\n"
     printf "- Per element-step against gran/hooke/history (1 rank): MCA elastic at least 1.0x: %.2fx, %s; elastic-plastic at least 0.7x: %.2fx, %s; with fracture, contacts and welding at least 0.5x: %.2fx, %s.\n", g1/m1, verdict(g1/m1 >= 1.0), g1/p1, verdict(g1/p1 >= 0.7), g1/f1, verdict(g1/f1 >= 0.5)
+    printf "- Memory per element not above the 1338 bytes of the issue'"'"'s starting point: elastic %d, elastic-plastic %d, with fracture %d, %s.\n", bm, bp, bf, verdict(bm <= 1338 && bp <= 1338 && bf <= 1338)
     printf "- Speed of a bonded scene independent of the skin: LAMMPS'"'"' default skin (0.001 m) within 10%% of neighbor 1e-5 bin (1 rank): %.2fx, %s.\n", m1/k1, verdict(k1 <= 1.1 * m1)
     slow1 = f1 > p1 ? f1 : p1; slow1 = slow1 > m1 ? slow1 : m1
     slow2 = f2 > p2 ? f2 : p2; slow2 = slow2 > m2 ? slow2 : m2

@@ -133,7 +133,24 @@ What the first profile of this kind showed, and what changed (the speeds are in 
   friction state and the bond-forming clock of a contact (or the contact-point offset of a
   surface bond, 15 values) are never read by its bonds. The elastic and the elastic-plastic scene
   use 96 bytes less per element (doc/benchmarks.md); their speed did not change measurably
-  (interleaved runs, 32000 elements: the loop is not bound by the record traffic).
+  (interleaved runs, 32000 elements: the loop is not bound by the record traffic). Contacts keep
+  13 values, 14 only where a friction law has a state (rate-and-state): the bond-forming clock
+  comes before the Dieterich state in the record (files keep their order).
+- Memory per element of the fracture scene, 1502 -> 1322 bytes: the averaged stress holds its own
+  sums of (4) until they are divided by V (no array of stress sums; the plastic correction adds
+  its changes weighted by q/V), the bond events are integers, the contact records have one value
+  less (above), and the bonding takes its neighbours from a half list gathered per element (with
+  contacts the contacts' own list, else an occasional one), not from a full list that LAMMPS
+  kept between bondings. Of the 1322 bytes, 624 are the pair records and partner indices, about
+  400 LAMMPS' per-atom arrays of the atom style, about 110 LAMMPS' neighbor list and bins of the
+  contacts, the rest the pair style's and fix MCA/PAIRS' per-atom arrays (LAMMPS sizes per-atom
+  arrays in steps of 16384 atoms: 1.31 slots per element between the two packings measured).
+- The turn of the stored tangential stress with the pair projected the result onto the new pair
+  normal a second time; the smallest rotation already leaves it exactly tangential whatever part
+  lies along the old axis (`rotate_with_pair()`, test), so round-off cannot accumulate a normal
+  part. Without the second projection the force pass's chain of dependent operations is shorter:
+  the elastic step is about 9% faster, the elastic-plastic one 7% (interleaved runs, the same
+  results to round-off).
 The two passes of the elastic step and the four of the fracture step remain: each needs a sum
 over the neighbours' bonds that the pass before completes (doc/benchmarks.md).
 
