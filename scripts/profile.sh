@@ -141,10 +141,12 @@ What the first profile of this kind showed, and what changed (the speeds are in 
   its changes weighted by q/V), the bond events are integers, the contact records have one value
   less (above), and the bonding takes its neighbours from a half list gathered per element (with
   contacts the contacts' own list, else an occasional one), not from a full list that LAMMPS
-  kept between bondings. Of the 1322 bytes, 624 are the pair records and partner indices, about
-  400 LAMMPS' per-atom arrays of the atom style, about 110 LAMMPS' neighbor list and bins of the
-  contacts, the rest the pair style's and fix MCA/PAIRS' per-atom arrays (LAMMPS sizes per-atom
-  arrays in steps of 16384 atoms: 1.31 slots per element between the two packings measured).
+  kept between bondings. Of the 1322 bytes, 672 are the pair records (13 values each) with their
+  partners' IDs and local indices, 31 fix MCA/PAIRS' per-atom arrays, 401 LAMMPS' per-atom
+  arrays of the atom style, 122 LAMMPS' neighbor list of the contacts (42) with its bins and
+  position copy, 34 the communication buffers and 62 the pair style's per-atom arrays (LAMMPS
+  sizes per-atom arrays in steps of 16384 atoms: 1.31 slots per element between the two
+  packings measured; the shares from the memory estimates of atom, neighbor, comm and modify).
 - The turn of the stored tangential stress with the pair projected the result onto the new pair
   normal a second time; the smallest rotation already leaves it exactly tangential whatever part
   lies along the old axis (`rotate_with_pair()`, test), so round-off cannot accumulate a normal
@@ -172,8 +174,13 @@ once they leave the caches. With the records in the neighbor-list history the ra
 1.1x to 0.53x over the same sizes (the benchmark quoted in issue 14).
 Folding the three divisions into one (the two divisors times r need no 1/r, so one reciprocal
 of their product with r gives all three) was tried and measured 15% slower on this machine (the
-chain before that one division is longer than the two it saves); what remains to try are vector
-instructions over several bonds at a time (the records would need a layout by field). Threads:
+chain before that one division is longer than the two it saves). Also tried and measured no
+faster (interleaved runs, within 1%): two bonds at a time in the two lanes of SSE2 registers
+(the kernels as templates on their number type, the records and atoms gathered per lane: the
+gathering and scattering cost what the packed arithmetic saves; a layout of the records by
+field would be needed), an element's own force and torque summed over its records in registers
+before one store, the later passes' geometry taken from the record (this step's vector, length
+and inverse length) instead of the positions, and `-fno-trapping-math`. Threads:
 `pair_style mca/omp` (below, and doc/benchmarks.md).
 
 ## The OpenMP variant, and what a KOKKOS variant would need
