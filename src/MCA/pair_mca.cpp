@@ -1126,12 +1126,6 @@ bool PairMCA::create_bonds()
   return true;
 }
 
-/* ----------------------------------------------------------------------
-   Laguerre cell of each new owned element, cut by the radical planes of the partners it will
-   bond with and closed at free surfaces (laguerre_cell()). Sets V_i, the mass rho V_i and the
-   face table that create_bonds() reads, then sends them to the ghosts.
-------------------------------------------------------------------------- */
-
 // The neighbours of every owned element (CSR over local indices) from the bonding's list, which
 // holds a pair of two owned elements once and a pair with a ghost with the owned element.
 void PairMCA::gather_neighbors()
@@ -1160,6 +1154,12 @@ void PairMCA::gather_neighbors()
     neighbor_index[filled[i]++] = j;
   });
 }
+
+/* ----------------------------------------------------------------------
+   Laguerre cell of each new owned element, cut by the radical planes of the partners it will
+   bond with and closed at free surfaces (laguerre_cell()). Sets V_i, the mass rho V_i and the
+   face table that create_bonds() reads, then sends them to the ghosts.
+------------------------------------------------------------------------- */
 
 void PairMCA::compute_cells()
 {
@@ -1372,7 +1372,7 @@ void PairMCA::mean_stress_increments()
     for_atoms(0, nlocal, [=](int first, int last) {
       for (int i = first; i < last; i++) {
         const int t = type[i];
-        if (type_material[t] < 0 || volume[i] <= 0.0) {
+        if (!has_cell(i)) {
           if (coupling == KINEMATIC) dmean[i] = 0.0;
           continue;
         }
@@ -1772,7 +1772,7 @@ void PairMCA::plastic_return(int first, int last)
     const int t = atom->type[i];
     ElementReturn &ret = element_return[i];
     ret = {1.0, 1.0, mean_stress(stress[i])};
-    if (type_material[t] < 0 || avec->volume[i] <= 0.0) continue;
+    if (!has_cell(i)) continue;
     const Material &m = library.materials[type_material[t]];
     if (!m.plastic()) continue;
     if (domain->dimension == 2 && plane == PLANE_STRESS) {
@@ -1849,7 +1849,7 @@ void PairMCA::apply_corrected_forces(bool forces)
     double **stress = avec->stress;
     const double *szz = avec->szz;
     for (int i = 0; i < atom->nlocal; i++)
-      if (type_material[atom->type[i]] >= 0 && avec->volume[i] > 0.0) stress[i][2] = szz[i];
+      if (has_cell(i)) stress[i][2] = szz[i];
   }
   if (yield_violation)
     find_yield_violations();
@@ -1892,6 +1892,11 @@ const double *PairMCA::yield_violations()
    averaged stress (4): sums of q S sym(n (x) T) over the bonds of each element, divided by V
 ------------------------------------------------------------------------- */
 
+bool PairMCA::has_cell(int i) const
+{
+  return type_material[atom->type[i]] >= 0 && avec->volume[i] > 0.0;
+}
+
 double **PairMCA::stress_sums() const
 {
   return fabric_sums ? fabric_sums : avec->stress;
@@ -1919,9 +1924,8 @@ void PairMCA::finish_averaged_stress()
   for_atoms(0, atom->nlocal, [=](int first, int last) {
     double **stress = avec->stress;
     for (int i = first; i < last; i++) {
-      const double V = avec->volume[i];
-      if (type_material[atom->type[i]] < 0 || V <= 0.0) continue;
-      for (int k = 0; k < 6; k++) stress[i][k] /= V;
+      if (!has_cell(i)) continue;
+      for (int k = 0; k < 6; k++) stress[i][k] /= avec->volume[i];
       for (const FixMCAPressure *fix : pressure_fixes) fix->add_averaged_stress(i, stress[i]);
       if (planar) stress[i][2] = avec->szz[i];
     }
@@ -1995,7 +1999,7 @@ bool PairMCA::open_side_response(int i, const double *sums, double *stress_per_p
   const int t = atom->type[i];
   for (int k = 0; k < 6; k++) stress_per_pressure[k] = 0.0;
   trace_per_pressure = 0.0;
-  if (type_material[t] < 0 || V <= 0.0) return false;
+  if (!has_cell(i)) return false;
   double fabric[6];
   for (int k = 0; k < 6; k++) fabric[k] = sums[3 + k] / V;
   const bool planar = domain->dimension == 2;
@@ -2039,10 +2043,9 @@ void PairMCA::fabric_residual(double *residual)
   sum_bond_tensors(true);
   for (int i = 0; i < atom->nlocal; i++) {
     residual[i] = 0.0;
-    const double V = avec->volume[i];
-    if (type_material[atom->type[i]] < 0 || V <= 0.0) continue;
+    if (!has_cell(i)) continue;
     double fabric[6];
-    for (int k = 0; k < 6; k++) fabric[k] = fabric_sums[i][k] / V;
+    for (int k = 0; k < 6; k++) fabric[k] = fabric_sums[i][k] / avec->volume[i];
     residual[i] = fabric_deviation(fabric, domain->dimension);
   }
   memory->destroy(fabric_sums);

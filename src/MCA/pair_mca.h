@@ -145,6 +145,8 @@ class PairMCA : public Pair {
   // Where the passes sum (4) over pairs: the averaged stress itself, which holds the sums of
   // q S sym(n (x) T) until finish_averaged_stress() divides them by V (no array of its own).
   double **stress_sums() const;
+  // an element of a type with a material and with its cell: it has an averaged stress (4)
+  bool has_cell(int i) const;
 
   // the cells of new elements while bonds are made (owned + ghost): whether the element is new,
   // and its bonded faces in cell_faces
