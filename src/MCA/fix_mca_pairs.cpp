@@ -51,8 +51,8 @@ FixMCAPairs *FixMCAPairs::instance(LAMMPS *lmp)
 
 FixMCAPairs::FixMCAPairs(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), first(nullptr), count(nullptr), bonds_expected(nullptr),
-    known_tag(nullptr), stride(MCA::H_SIZE), rearranged(false), nmax_atoms(0), nrecords_total(0),
-    data_section_read(false), data_records_total(0), unbonded_from_data(0)
+    known_tag(nullptr), stride(MCA::H_SIZE), rearranged(false), layout_changes(0), nmax_atoms(0),
+    nrecords_total(0), data_section_read(false), data_records_total(0), unbonded_from_data(0)
 {
   if (narg != 3) error->all(FLERR, "Illegal fix MCA/PAIRS command: it takes no arguments");
   restart_peratom = 1;
@@ -95,7 +95,7 @@ void FixMCAPairs::grow_arrays(int nmax)
 
 void FixMCAPairs::copy_arrays(int i, int j, int)
 {
-  rearranged = true;
+  records_moved();
   first[j] = first[i];
   count[j] = count[i];
   bonds_expected[j] = bonds_expected[i];
@@ -137,7 +137,7 @@ bigint FixMCAPairs::take_unbonded_from_data()
 
 double *FixMCAPairs::add_record(int i, tagint partner, int partner_local)
 {
-  rearranged = true;
+  records_moved();
   const size_t end = partner_tag.size();
   if ((size_t) (first[i] + count[i]) != end || count[i] == 0) {
     // i's records move to the end, where the new one can follow them
@@ -189,7 +189,7 @@ void FixMCAPairs::set_record_size(int values)
 
 void FixMCAPairs::remove_record(int i, int k)
 {
-  rearranged = true;
+  records_moved();
   const int last = first[i] + count[i] - 1;
   if (k != last) {
     partner_tag[k] = partner_tag[last];
@@ -210,6 +210,7 @@ void FixMCAPairs::compact()
 {
   if (!rearranged) return;
   rearranged = false;
+  layout_changes++;
   const int nlocal = atom->nlocal;
   std::vector<double> packed;
   std::vector<tagint> tags;
@@ -297,7 +298,7 @@ int FixMCAPairs::unpack_records(int nlocal, const double *buf, bool file)
 
 int FixMCAPairs::pack_exchange(int i, double *buf)
 {
-  rearranged = true;
+  records_moved();
   return pack_records(i, buf, false);
 }
 

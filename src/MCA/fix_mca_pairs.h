@@ -103,10 +103,21 @@ class FixMCAPairs : public Fix {
   std::vector<std::vector<double>> handed_over;
   void hand_over();
   bigint total_records();
+  // counts the changes of the records' layout (records added, removed or moved, partners
+  // resolved anew, elements moved): what is derived from the layout is valid while it stays
+  bigint layout_version() const { return layout_changes; }
+  // the partners' local indices were set anew
+  void partners_resolved() { layout_changes++; }
 
  private:
   int stride;
   bool rearranged;    // records moved, added or removed, or atoms moved, since compact()
+  bigint layout_changes;
+  void records_moved()
+  {
+    rearranged = true;
+    layout_changes++;
+  }
   int nmax_atoms;
   bigint nrecords_total;    // over all ranks, at the last init()
   // records of the data file being read, by local index of their owner, until set_arrays()

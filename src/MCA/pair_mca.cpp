@@ -865,6 +865,7 @@ void PairMCA::resolve_partners_into(std::vector<int> &lost_partner, bool check)
       k++;
     }
   }
+  store->partners_resolved();
 }
 
 // Partners not found among the ghosts: removed atoms, or partners beyond the ghost cutoff (an

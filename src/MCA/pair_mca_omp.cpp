@@ -36,8 +36,8 @@ static int thread_id()
 
 PairMCAOMP::PairMCAOMP(LAMMPS *lmp) :
     PairMCA(lmp), ThrOMP(lmp, THR_PAIR), copies_nmax(0), copies_count(0), trace_copies(nullptr),
-    stress_copies(nullptr), events_copies(nullptr), split_step(-1), split_nlocal(-1),
-    split_records(0)
+    stress_copies(nullptr), events_copies(nullptr), split_layout(-1), split_nlocal(-1),
+    split_nall(-1), touched_stale(true)
 {
   suffix_flag |= Suffix::OMP;
   respa_enable = 0;
@@ -83,17 +83,19 @@ void PairMCAOMP::grow_copies(int nthreads)
 }
 
 // contiguous ranges of owned elements with about the same number of records each; redone when
-// the records may have changed (each step: contacts start, bonds open)
+// the layout of the records has changed (contacts start, a reneighboring)
 void PairMCAOMP::split_elements(int nthreads)
 {
-  const int nlocal = atom->nlocal;
-  const size_t nrecords = store->records.size();
-  if ((int) thread_first.size() == nthreads + 1 && split_step == update->ntimestep &&
-      split_nlocal == nlocal && split_records == nrecords)
+  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
+  if ((int) thread_first.size() == nthreads + 1 && split_layout == store->layout_version() &&
+      split_nlocal == nlocal && split_nall == nall)
     return;
-  split_step = update->ntimestep;
+  split_layout = store->layout_version();
   split_nlocal = nlocal;
-  split_records = nrecords;
+  split_nall = nall;
+  touched_stale = true;
+  touched_first.assign(nthreads, 0);
+  touched_end.assign(nthreads, nall);
   thread_first.assign(nthreads + 1, nlocal);
   thread_first[0] = 0;
   bigint total = 0;
@@ -104,6 +106,20 @@ void PairMCAOMP::split_elements(int nthreads)
     while (t < nthreads && seen >= total * t / nthreads) thread_first[t++] = i;
     seen += store->count[i];
   }
+}
+
+// the atoms a thread's pairs write to: its own elements and their partners
+void PairMCAOMP::find_touched_range(int tid)
+{
+  int lo = thread_first[tid], hi = thread_first[tid + 1];
+  const int *partner = store->partner_index.data();
+  for (int i = thread_first[tid]; i < thread_first[tid + 1]; i++)
+    for (int k = store->first[i]; k < store->first[i] + store->count[i]; k++) {
+      lo = std::min(lo, partner[k]);
+      hi = std::max(hi, partner[k] + 1);
+    }
+  touched_first[tid] = lo;
+  touched_end[tid] = hi;
 }
 
 void PairMCAOMP::run_pass(const Pass &pass, int sums)
@@ -126,6 +142,7 @@ void PairMCAOMP::run_pass(const Pass &pass, int sums)
     const int tid = thread_id();
     ThrData *thr = fix->get_thr(tid);
     thr->timer(Timer::START);
+    if (touched_stale && tid > 0) find_touched_range(tid);
     // threads 1.. add to their copies of the sums the pass declares, and to no other (a sum it
     // did not declare would fail at once instead of racing); the copies are zero between
     // passes (the reduction below clears what it adds)
@@ -152,14 +169,16 @@ void PairMCAOMP::run_pass(const Pass &pass, int sums)
     thr->timer(Timer::PAIR);
 
     if (nthreads > 1 && sums) {
-      // every thread sums a slice of the atoms over the copies and clears them, which shares the
-      // clearing among the threads (the loop waits for the pass)
+      // every thread sums a slice of the atoms the copy's thread touched and clears it, which
+      // shares the clearing among the threads (the loop waits for the pass); copy by copy, so
+      // that each atom's sum is taken in thread order
       sync_threads();
+      for (int c = 0; c < nthreads - 1; c++) {
+        const int from = touched_first[c + 1], to = touched_end[c + 1];
 #if defined(_OPENMP)
 #pragma omp for schedule(static)
 #endif
-      for (int i = 0; i < nall; i++)
-        for (int c = 0; c < nthreads - 1; c++) {
+        for (int i = from; i < to; i++) {
           if (sums & SUMS_TRACE) {
             atom_work[i] += trace_copies[c][i];
             trace_copies[c][i] = 0.0;
@@ -175,9 +194,11 @@ void PairMCAOMP::run_pass(const Pass &pass, int sums)
               events_copies[c][i][k] = 0;
             }
         }
+      }
       thr->timer(Timer::PAIR);
     }
   }
+  touched_stale = false;
 
   for (int t = 0; t < nthreads; t++) {
     eng_vdwl += thread_energy[t];

@@ -46,15 +46,20 @@ class PairMCAOMP : public PairMCA, public ThrOMP {
   int ***events_copies;                                // [thread - 1][atom][2]
   std::vector<double> thread_energy, thread_virial;    // [thread], [thread][6]
   std::vector<BrokenBonds> thread_broken;
-  // thread t takes the owned elements thread_first[t] .. thread_first[t + 1] - 1
-  std::vector<int> thread_first;
-  bigint split_step;
-  int split_nlocal;
-  size_t split_records;
+  // thread t takes the owned elements thread_first[t] .. thread_first[t + 1] - 1; its pairs
+  // touch the atoms touched_first[t] .. touched_end[t] - 1 (owned and ghost), the part of its
+  // copies that the reduction adds
+  std::vector<int> thread_first, touched_first, touched_end;
+  // the layout of the records (FixMCAPairs::layout_version()) and the atom counts they were
+  // split for, and whether the touched ranges are still to be found for that split
+  bigint split_layout;
+  int split_nlocal, split_nall;
+  bool touched_stale;
 
   void grow_copies(int nthreads);
   void destroy_copies();
   void split_elements(int nthreads);
+  void find_touched_range(int tid);
 };
 
 }    // namespace LAMMPS_NS
