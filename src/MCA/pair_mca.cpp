@@ -660,6 +660,12 @@ void PairMCA::grow_work_arrays()
    the pair iterator of every pass, and what the passes share
 ------------------------------------------------------------------------- */
 
+// defined ahead of the per-atom loops, which inline it
+inline bool PairMCA::has_cell(int i) const
+{
+  return type_material[atom->type[i]] >= 0 && avec->volume[i] > 0.0;
+}
+
 template <class Visit>
 MCA_LOOP void PairMCA::for_each_pair(int first_atom, int last_atom, Visit &&visit)
 {
@@ -1893,11 +1899,6 @@ const double *PairMCA::yield_violations()
    averaged stress (4): sums of q S sym(n (x) T) over the bonds of each element, divided by V
 ------------------------------------------------------------------------- */
 
-bool PairMCA::has_cell(int i) const
-{
-  return type_material[atom->type[i]] >= 0 && avec->volume[i] > 0.0;
-}
-
 double **PairMCA::stress_sums() const
 {
   return fabric_sums ? fabric_sums : avec->stress;
@@ -1926,7 +1927,8 @@ void PairMCA::finish_averaged_stress()
     double **stress = avec->stress;
     for (int i = first; i < last; i++) {
       if (!has_cell(i)) continue;
-      for (int k = 0; k < 6; k++) stress[i][k] /= avec->volume[i];
+      const double volume = avec->volume[i];
+      for (int k = 0; k < 6; k++) stress[i][k] /= volume;
       for (const FixMCAPressure *fix : pressure_fixes) fix->add_averaged_stress(i, stress[i]);
       if (planar) stress[i][2] = avec->szz[i];
     }

@@ -142,7 +142,7 @@ void PairMCAOMP::run_pass(const Pass &pass, int sums)
     const int tid = thread_id();
     ThrData *thr = fix->get_thr(tid);
     thr->timer(Timer::START);
-    if (touched_stale && tid > 0) find_touched_range(tid);
+    if (touched_stale && sums && tid > 0) find_touched_range(tid);
     // threads 1.. add to their copies of the sums the pass declares, and to no other (a sum it
     // did not declare would fail at once instead of racing); the copies are zero between
     // passes (the reduction below clears what it adds)
@@ -198,7 +198,7 @@ void PairMCAOMP::run_pass(const Pass &pass, int sums)
       thr->timer(Timer::PAIR);
     }
   }
-  touched_stale = false;
+  if (sums) touched_stale = false;
 
   for (int t = 0; t < nthreads; t++) {
     eng_vdwl += thread_energy[t];
