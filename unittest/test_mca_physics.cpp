@@ -815,24 +815,25 @@ TEST(Fracture, SideFailsExactlyWhereTheFailureRatioReachesOne)
     // the invariants are those of the frame tensor itself
     double T[6], sint2, trace;
     pair_frame_stress(sbar, n, sigma, tau, T);
-    pair_frame_invariants(sbar, n, sigma, tau, sint2, trace);
+    pair_frame_invariants(sbar, stress_intensity_squared(sbar), n, sigma, tau, sint2, trace);
     EXPECT_NEAR(sint2 / (stress_intensity(T) * stress_intensity(T)), 1.0, 1e-10);
     EXPECT_NEAR(trace / 1e8, (T[0] + T[1] + T[2]) / 1e8, 1e-13);
     for (const FractureCriterion &c : criteria) {
       const double ratio = failure_ratio(c, sbar, n, sigma, tau);
       if (std::fabs(ratio - 1.0) < 1e-9) continue;
-      EXPECT_EQ(side_fails(c, sbar, n, sigma, tau), ratio >= 1.0) << c.kind << " " << ratio;
+      EXPECT_EQ(side_fails(c, sbar, stress_intensity_squared(sbar), n, sigma, tau), ratio >= 1.0)
+          << c.kind << " " << ratio;
       (ratio >= 1.0 ? fails : holds)++;
     }
   }
   EXPECT_GT(fails, 100);
   EXPECT_GT(holds, 100);
   const double sbar0[6] = {0, 0, 0, 0, 0, 0}, n0[3] = {1, 0, 0}, zero[3] = {0, 0, 0};
-  EXPECT_FALSE(side_fails(FractureCriterion{}, sbar0, n0, 1e12, zero));
+  EXPECT_FALSE(side_fails(FractureCriterion{}, sbar0, 0.0, n0, 1e12, zero));
   // the surfaces themselves (the single-bond strengths above) fail
-  EXPECT_TRUE(side_fails(criteria[0], sbar0, n0, 1e8, zero));
-  EXPECT_TRUE(side_fails(criteria[1], sbar0, n0, 1e7, zero));
-  EXPECT_TRUE(side_fails(criteria[2], sbar0, n0, 2e7, zero));
+  EXPECT_TRUE(side_fails(criteria[0], sbar0, 0.0, n0, 1e8, zero));
+  EXPECT_TRUE(side_fails(criteria[1], sbar0, 0.0, n0, 1e7, zero));
+  EXPECT_TRUE(side_fails(criteria[2], sbar0, 0.0, n0, 2e7, zero));
 }
 
 TEST(Friction, CoulombAndDieterichLaws)

@@ -86,32 +86,35 @@ inline double failure_ratio(const FractureCriterion &c, const double *sbar, cons
 // The squared intensity and the trace of the tensor T of pair_frame_stress(), from invariants,
 // without forming T: its three parts (tangential block, sigma n n, sym(n tau) with tau normal to
 // n) are orthogonal, so |T|^2 = |s|^2 - 2 |s n|^2 + (n s n)^2 + sigma^2 + 2 |tau|^2, and
-// tr T = tr s - n s n + sigma; sint^2 = 3/2 |T|^2 - 1/2 (tr T)^2.
-inline void pair_frame_invariants(const double *sbar, const double *n, double sigma,
-                                  const double *tau, double &sint2, double &trace)
+// tr T = tr s + u with u = sigma - n s n. sint^2 = 3/2 |T|^2 - 1/2 (tr T)^2 then splits into the
+// element's own squared intensity sbar_sint2 = 3/2 |s|^2 - 1/2 (tr s)^2
+// (stress_intensity_squared(), taken once per element, not once per bond side) and the pair's
+// part: sint^2 = sbar_sint2 - 3 |s n|^2 + 3/2 ((n s n)^2 + sigma^2 + 2 |tau|^2) - u tr s - u^2/2.
+inline void pair_frame_invariants(const double *sbar, double sbar_sint2, const double *n,
+                                  double sigma, const double *tau, double &sint2, double &trace)
 {
   const double sn[3] = {sbar[0] * n[0] + sbar[3] * n[1] + sbar[4] * n[2],
                         sbar[3] * n[0] + sbar[1] * n[1] + sbar[5] * n[2],
                         sbar[4] * n[0] + sbar[5] * n[1] + sbar[2] * n[2]};
   const double nsn = dot3(n, sn);
-  const double s2 = sbar[0] * sbar[0] + sbar[1] * sbar[1] + sbar[2] * sbar[2] +
-      2.0 * (sbar[3] * sbar[3] + sbar[4] * sbar[4] + sbar[5] * sbar[5]);
-  const double T2 = s2 - 2.0 * dot3(sn, sn) + nsn * nsn + sigma * sigma + 2.0 * dot3(tau, tau);
-  trace = sbar[0] + sbar[1] + sbar[2] - nsn + sigma;
-  sint2 = 1.5 * T2 - 0.5 * trace * trace;
+  const double trs = sbar[0] + sbar[1] + sbar[2];
+  const double u = sigma - nsn;
+  trace = trs + u;
+  sint2 = sbar_sint2 - 3.0 * dot3(sn, sn) +
+      1.5 * (nsn * nsn + sigma * sigma + 2.0 * dot3(tau, tau)) - u * trs - 0.5 * u * u;
 }
 
 // Whether one side of a pair fails, failure_ratio() >= 1, decided without its square root and
 // division (every bond asks it on both sides every step; most do not fail): the criteria
-// compare squares, of pair_frame_invariants().
-inline bool side_fails(const FractureCriterion &c, const double *sbar, const double *n,
-                       double sigma, const double *tau)
+// compare squares, of pair_frame_invariants(); sbar_sint2: stress_intensity_squared(sbar).
+inline bool side_fails(const FractureCriterion &c, const double *sbar, double sbar_sint2,
+                       const double *n, double sigma, const double *tau)
 {
   if (c.kind == FractureCriterion::NONE) return false;
   if (c.kind == FractureCriterion::NORMAL)
     return sigma >= c.tensile || dot3(tau, tau) >= c.shear * c.shear;
   double sint2, I1;
-  pair_frame_invariants(sbar, n, sigma, tau, sint2, I1);
+  pair_frame_invariants(sbar, sbar_sint2, n, sigma, tau, sint2, I1);
   const double st = c.tensile;
   if (c.kind == FractureCriterion::MISES) return sint2 >= st * st;
   // (sc + st) sint >= 2 sc st - (sc - st) I1

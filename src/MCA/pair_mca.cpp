@@ -1630,6 +1630,11 @@ void PairMCA::break_bonds_and_apply_forces()
   double **stress = avec->stress;
   int *type = atom->type;
   const bool lengths_known = this->lengths_known();
+  // each element's squared stress intensity, the part of the criteria that is its own
+  double *sint2 = atom_work;
+  for_atoms(0, atom->nlocal + atom->nghost, [=](int first, int last) {
+    for (int i = first; i < last; i++) sint2[i] = stress_intensity_squared(stress[i]);
+  });
   run_pass(
       [=](int first, int last, const PassSink &sink) {
         for_each_interacting(first, last, [=](int i, int j, double *h) {
@@ -1638,8 +1643,8 @@ void PairMCA::break_bonds_and_apply_forces()
           if (h[H_STATE] == BONDED) {
             const FractureCriterion &ci = side_criterion[type_index(type[i], type[j])];
             const FractureCriterion &cj = side_criterion[type_index(type[j], type[i])];
-            if (side_fails(ci, stress[i], g.n, h[H_SIGMA], &h[H_TAU]) ||
-                side_fails(cj, stress[j], g.n, h[H_SIGMA], &h[H_TAU])) {
+            if (side_fails(ci, stress[i], sint2[i], g.n, h[H_SIGMA], &h[H_TAU]) ||
+                side_fails(cj, stress[j], sint2[j], g.n, h[H_SIGMA], &h[H_TAU])) {
               // the side further beyond its strength breaks it
               const double fi = failure_ratio(ci, stress[i], g.n, h[H_SIGMA], &h[H_TAU]);
               const double fj = failure_ratio(cj, stress[j], g.n, h[H_SIGMA], &h[H_TAU]);

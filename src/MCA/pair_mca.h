@@ -136,7 +136,8 @@ class PairMCA : public Pair {
 
   // per-atom work arrays (owned + ghost)
   int nmax;
-  // per-atom scalar: strain-increment trace (kinematic coupling), bonds, 1/V (the correction)
+  // per-atom scalar: strain-increment trace (kinematic coupling), bonds, 1/V (the correction),
+  // the squared stress intensity (the fracture criteria)
   double *atom_work;
   double **fabric_sums;    // fabric_residual()'s sums while it takes them
   double **side_sums;      // sum_bonded_sides() while it communicates
