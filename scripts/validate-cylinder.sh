@@ -28,6 +28,18 @@ for case in "${cases[@]}"; do
     echo "$packing $ra $load $n $(awk -v s="$start" -v e="$end" 'BEGIN {print e - s}')" >>times.txt
   done
 done
+# the example's own run (its README) replaces the suite's runs: a report from those would lose
+# the other rows, so the page is kept as it is
+runs_expected=0
+for case in "${cases[@]}"; do
+  read -r _ _ resolutions <<<"$case"
+  runs_expected=$((runs_expected + $(wc -w <<<"$resolutions")))
+done
+if [ "$( (cat times.txt 2>/dev/null || true) | wc -l)" -ne "$runs_expected" ]; then
+  echo "[mca] examples/thick_cylinder holds no complete set of this suite's runs (the example's own" \
+       "run replaces them): doc/validation_cylinder.md is kept as it is; run without ANALYSE_ONLY" >&2
+  exit 0
+fi
 {
   echo "# Validation: thick-walled cylinder"
   echo
