@@ -40,15 +40,25 @@ for style in $STYLES; do
              $1 = ""; $2 = ""; sub(/^ +/, ""); sub(/[ -]+$/, ""); printf "| %s%% | `%s` |\n", p, $0 }'
   } >>"$out"
 done
-# the force pass of the elastic scene instruction by instruction: how many, how many are scalar
-# floating-point arithmetic, and the samples on those and on the divisions and square roots
-force_pass=$(perf report -i "$data/mca.data" --no-children --sort symbol --stdio 2>/dev/null |
-  grep -o 'std::_Function_handler<.*eval<0, 0, 0, 0>.*_M_invoke' | head -n 1)
-annotation=$(perf annotate -i "$data/mca.data" --stdio -s "$force_pass" 2>/dev/null |
-  awk '/^ +[0-9.]+ +:/ { p = $1; n++; t += p
-         if ($0 ~ /(div|sqrt)[sp]d/) { d += p; nd++ }
-         if ($0 ~ /(add|sub|mul)[sp]d/) { f += p; nf++ } }
-       END { printf "%d instructions, %d of them scalar additions, subtractions and multiplications holding %.0f%% of its samples; its %d divisions and square roots hold %.1f%%", n, nf, 100 * f / t, nd, 100 * d / t }')
+# a pass instruction by instruction: how many, how many are scalar floating-point arithmetic,
+# divisions and square roots, and moves (loads, stores, register copies; those to and from the
+# stack: spilled registers), with their shares of the pass's samples
+annotate_pass() {    # data file, pattern of the pass's symbol
+  local symbol
+  symbol=$(perf report -i "$1" --no-children --sort symbol --stdio 2>/dev/null |
+    grep -o "std::_Function_handler<.*$2.*_M_invoke" | head -n 1)
+  perf annotate -i "$1" --stdio -s "$symbol" 2>/dev/null |
+    awk '/^ +[0-9.]+ +:/ { p = $1; n++; t += p
+           if ($0 ~ /(div|sqrt)[sp]d/) { d += p; nd++ }
+           if ($0 ~ /(add|sub|mul)[sp]d/) { f += p; nf++ }
+           if ($0 ~ /mov(sd|apd|upd|q) /) { m += p; nm++; if ($0 ~ /%rsp/) { sp += p; nsp++ } } }
+         END { printf "%d instructions: %d scalar additions, subtractions and multiplications holding %.0f%% of its samples, %d divisions and square roots %.1f%%, %d moves %.0f%% (%d of them to or from the stack, %.0f%%)", n, nf, 100 * f / t, nd, 100 * d / t, nm, 100 * m / t, nsp, 100 * sp / t }'
+}
+annotation=$(annotate_pass "$data/mca.data" 'eval<0, 0, 0, 0>')
+annotation_trial=""
+if [ -f "$data/mcaplastic.data" ]; then
+  annotation_trial=$(annotate_pass "$data/mcaplastic.data" 'eval<1, 1, 0, 0>')
+fi
 rm -rf "$data"
 # the elastic loop over packings from cache-sized to memory-sized: 4000, 32000, 108000 elements
 {
@@ -86,8 +96,10 @@ print('%.1f' % (2 * a.nbytes / best / 1e9))")
   echo
   echo "One core of this machine copies memory at $bandwidth GB/s (read plus write, a 1 GiB array)."
   echo
-  echo "\`perf annotate\` of the elastic force pass: $annotation (a long instruction's wait shows"
-  echo "on the instructions that use its result, so the last share is a lower bound)."
+  echo "\`perf annotate\` of the elastic force pass: $annotation. Of the elastic-plastic trial"
+  echo "pass (the stresses and their sums, no forces): $annotation_trial. A long instruction's"
+  echo "wait shows on the instructions that use its result, so the share of the divisions and"
+  echo "square roots is a lower bound."
   # record traffic of the elastic step per element: 6 records of 96 bytes read and written by
   # the force pass, and the cache lines (64 bytes) of their first values read by the strain pass
   awk -v r="$rate32k" 'BEGIN {b = 6 * (2 * 96 + 64);
@@ -153,6 +165,17 @@ What the first profile of this kind showed, and what changed (the speeds are in 
   part. Without the second projection the force pass's chain of dependent operations is shorter:
   the elastic step is about 9% faster, the elastic-plastic one 7% (interleaved runs, the same
   results to round-off).
+- The fracture criteria took the squared norm and the trace of each element's averaged stress
+  on both sides of every bond. `pair_frame_invariants()` now takes the element's own squared
+  stress intensity, 3/2 |s|^2 - 1/2 (tr s)^2, formed once per element and step (in the pair
+  style's per-atom scratch array), and adds the pair's part: about 3% off the fracture step in
+  interleaved runs; the examples' bond counts and energies did not change.
+- `pair_style mca/omp` reduced each thread's copies of the sums over all owned and ghost atoms
+  after every pass that has them. It now adds the range of atoms that thread's pairs touch (its
+  elements and their partners), found in parallel when the layout of the records changes
+  (`FixMCAPairs::layout_version()`: records added, removed or moved, partners resolved anew), and
+  it splits the elements among the threads only then, not every step. The results are bitwise
+  those of before.
 The two passes of the elastic step and the four of the fracture step remain: each needs a sum
 over the neighbours' bonds that the pass before completes (doc/benchmarks.md).
 
@@ -180,7 +203,25 @@ faster (interleaved runs, within 1%): two bonds at a time in the two lanes of SS
 gathering and scattering cost what the packed arithmetic saves; a layout of the records by
 field would be needed), an element's own force and torque summed over its records in registers
 before one store, the later passes' geometry taken from the record (this step's vector, length
-and inverse length) instead of the positions, and `-fno-trapping-math`. Threads:
+and inverse length) instead of the positions, and `-fno-trapping-math`; later, with the same
+result: the 2x2 split without its division for pairs of one material (1/(G r) from the 1/r at
+hand), an element's own share of the strain trace summed in a register, the fracture pass's
+geometry from the record alone (bitwise the same results), the time step over r factored out of
+the rotation term with the spin's factors combined and q = r/2 for equal radii (all three
+together within the spread of the runs), and the averaged stress divided by V as one reciprocal
+and six products.
+
+So the loop is bound by the number of instructions the core retires, not by memory traffic or
+the divider: the annotations above put nearly all of each pass's samples on scalar arithmetic
+and on moves (the loads and stores of records, atoms and sums, and the register copies that SSE2's
+two-operand instructions need; a few are spilled registers). What would go further is less
+arithmetic per bond (a different formulation of the kinematics) or fewer instructions per
+operation: AVX's three-operand forms and FMA, which LAMMPS' own baseline build does not use
+either, which is why a build for this machine's instruction set (`-march=native`) speeds
+gran/hooke/history at least as much as MCA (tried in interleaved runs, LAMMPS and the plugin
+built alike). In the OpenMP runs the pair style's own communications (four per step
+with plasticity, seven with fracture) are serial: LAMMPS calls their pack and unpack once per
+swap, about a thousand ghosts each here, too little work for threads to pay. Threads:
 `pair_style mca/omp` (below, and doc/benchmarks.md).
 
 ## The OpenMP variant, and what a KOKKOS variant would need
@@ -195,7 +236,8 @@ Each pass hands its loop to `run_pass()` with a sink for what it sums over pairs
 torques, stress sums, strain traces, bond events, energy, virial, broken-bond rows), and each
 per-atom loop to `for_atoms()`. `pair_style mca/omp` (pair_mca_omp.cpp) overrides just these:
 ranges of elements with equal record counts per thread, the j-side sums in per-thread copies
-(forces and torques in LAMMPS' `ThrData`) reduced in thread order after the pass; the pair
+(forces and torques in LAMMPS' `ThrData`) reduced in thread order after the pass, each over
+the atoms its thread touched; the pair
 records are written only by the pair's own iteration and need nothing. A device variant keeps
 the bodies too and changes the plumbing around them:
 - the j-side writes race between device threads: atomics or
