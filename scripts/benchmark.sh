@@ -112,7 +112,7 @@ done
   done
   awk -v n="$large" -v m="${TL[mca]}" -v p="${TL[mcaplastic]}" -v f="${TL[mcafracture]}" -v g="${TL[gran]}" \
     'function verdict(ok) { return ok ? "met" : "NOT met" } BEGIN {
-      printf "\nAt %d elements against gran/hooke/history: elastic %.2fx (target 1.0x, %s), elastic-plastic %.2fx (0.7x, %s), with fracture %.2fx (0.5x, %s).\n", n, g/m, verdict(g/m >= 1.0), g/p, verdict(g/p >= 0.7), g/f, verdict(g/f >= 0.5) }'
+      printf "\nAt %d elements against gran/hooke/history: elastic %.3fx (target 1.0x, %s), elastic-plastic %.3fx (0.7x, %s), with fracture %.3fx (0.5x, %s).\n", n, g/m, verdict(g/m >= 1.0), g/p, verdict(g/p >= 0.7), g/f, verdict(g/f >= 0.5) }'
 } >>"$out"
 # OpenMP threads against MPI ranks: 1 rank x 1 thread, 1 rank x 2 threads, 2 ranks x 1 thread
 REPEATS_OMP=${REPEATS_OMP:-9}
@@ -151,7 +151,7 @@ done
       -v f="${TO[mcafracture1x1]}/${TO[mcafracture1x2]}" -v g="${TO[gran1x1]}/${TO[gran1x2]}" \
     'function ratio(s,  a) { split(s, a, "/"); return a[1] / a[2] }
      function verdict(ok) { return ok ? "met" : "NOT met" } BEGIN {
-      printf "\nTarget: at least 1.8x from 1 to 2 threads: elastic %.2fx, %s; elastic-plastic %.2fx, %s; with fracture %.2fx, %s (gran/hooke/history/omp: %.2fx).\n",
+      printf "\nTarget: at least 1.8x from 1 to 2 threads: elastic %.3fx, %s; elastic-plastic %.3fx, %s; with fracture %.3fx, %s (gran/hooke/history/omp: %.3fx).\n",
         ratio(m), verdict(ratio(m) >= 1.8), ratio(p), verdict(ratio(p) >= 1.8), ratio(f), verdict(ratio(f) >= 1.8), ratio(g) }'
 } >>"$out"
 # the issue's targets, checked on the numbers above
@@ -162,7 +162,7 @@ awk -v n="$natoms" -v s="$STEPS" \
     -v bm="${B[mca]}" -v bp="${B[mcaplastic]}" -v bf="${B[mcafracture]}" 'function verdict(ok) { return ok ? "met" : "NOT met" }
   BEGIN {
     printf "\nTargets, from the numbers above:\n\n"
-    printf "- Per element-step against gran/hooke/history (1 rank): MCA elastic at least 1.0x: %.2fx, %s; elastic-plastic at least 0.7x: %.2fx, %s; with fracture, contacts and welding at least 0.5x: %.2fx, %s.\n", g1/m1, verdict(g1/m1 >= 1.0), g1/p1, verdict(g1/p1 >= 0.7), g1/f1, verdict(g1/f1 >= 0.5)
+    printf "- Per element-step against gran/hooke/history (1 rank): MCA elastic at least 1.0x: %.3fx, %s; elastic-plastic at least 0.7x: %.3fx, %s; with fracture, contacts and welding at least 0.5x: %.3fx, %s.\n", g1/m1, verdict(g1/m1 >= 1.0), g1/p1, verdict(g1/p1 >= 0.7), g1/f1, verdict(g1/f1 >= 0.5)
     printf "- Memory per element not above the 1338 bytes of the issue'"'"'s starting point: elastic %d, elastic-plastic %d, with fracture %d, %s.\n", bm, bp, bf, verdict(bm <= 1338 && bp <= 1338 && bf <= 1338)
     printf "- Speed of a bonded scene independent of the skin: LAMMPS'"'"' default skin (0.001 m) within 10%% of neighbor 1e-5 bin (1 rank): %.2fx, %s.\n", m1/k1, verdict(k1 <= 1.1 * m1)
     slow1 = f1 > p1 ? f1 : p1; slow1 = slow1 > m1 ? slow1 : m1
