@@ -999,6 +999,12 @@ void PairMCA::settle_listed_pairs()
       pair_settled[pair_settled_first[ii] + jj] = find_record(owner, partner) >= 0;
     }
   }
+  unsettled_rows.clear();
+  for (int ii = 0; ii < list->inum; ii++) {
+    const char *row = pair_settled.data() + pair_settled_first[ii];
+    const char *end = pair_settled.data() + pair_settled_first[ii + 1];
+    if (std::find(row, end, 0) != end) unsettled_rows.push_back(ii);
+  }
 }
 
 // unbonded elements that touch start a contact, on the element that owns the pair's record
@@ -1008,7 +1014,7 @@ void PairMCA::start_contacts()
   double **x = atom->x;
   double *radius = atom->radius;
   const int *type = atom->type;
-  for (int ii = 0; ii < list->inum; ii++) {
+  for (const int ii : unsettled_rows) {
     const int i = list->ilist[ii];
     const int *jlist = list->firstneigh[i];
     char *settled = &pair_settled[pair_settled_first[ii]];
@@ -2248,5 +2254,6 @@ double PairMCA::memory_usage()
   const int plastic = (element_return ? 3 : 0) + (yield_violation ? 1 : 0),
             events = bond_events ? 2 : 0;
   return (double) nmax * (sizeof(double) * (1 + plastic) + sizeof(int) * events) +
-      (double) pair_settled.capacity() + (double) pair_settled_first.capacity() * sizeof(int);
+      (double) pair_settled.capacity() +
+      (double) (pair_settled_first.capacity() + unsettled_rows.capacity()) * sizeof(int);
 }

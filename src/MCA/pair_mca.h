@@ -131,6 +131,9 @@ class PairMCA : public Pair {
   // no check for a new contact: they have a record, or the other rank starts theirs
   std::vector<char> pair_settled;
   std::vector<int> pair_settled_first;
+  // the rows (ii) of the contact list that have pairs without a record, in list order: a bonded
+  // scene checks none each step
+  std::vector<int> unsettled_rows;
   // records whose partner is not among this rank's atoms: (element, record)
   std::vector<std::pair<int, int>> missing_records;
 
