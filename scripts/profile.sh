@@ -176,6 +176,10 @@ What the first profile of this kind showed, and what changed (the speeds are in 
   (`FixMCAPairs::layout_version()`: records added, removed or moved, partners resolved anew), and
   it splits the elements among the threads only then, not every step. The results are bitwise
   those of before.
+- The scan for new contacts went over the whole contact list every step; it now visits only the
+  rows that have pairs without a record (found at each reneighboring), so a bonded scene with
+  contacts enabled (the fracture scene before its bonds break) scans none. Bitwise the same
+  results; a serial part less in the OpenMP runs.
 The two passes of the elastic step and the four of the fracture step remain: each needs a sum
 over the neighbours' bonds that the pass before completes (doc/benchmarks.md).
 
