@@ -32,6 +32,7 @@
 #include "mca_principal_stress.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstring>
 #include <map>
@@ -1477,15 +1478,21 @@ tagint PairMCA::first_by_atom_id(tagint local_first) const
 // for LAMMPS' binning to fail, some element changes its volume by a large fraction in one step,
 // which no stable step does (the strain of a step is of the order of v dt / d). Checked every
 // step: a blow-up outruns a check at the reneighborings (atoms are lost first).
-void PairMCA::check_stable_strain() const
+void PairMCA::check_stable_strain()
 {
   const double *dmean = avec->dmean;
   const int *type = atom->type;
-  tagint bad = MAXTAGINT;
-  for (int i = 0; i < atom->nlocal; i++)
-    if (!(std::fabs(dmean[i]) <= UNSTABLE_STEP_STRAIN * std::fabs(type_Kmean[type[i]])))
-      bad = std::min(bad, atom->tag[i]);
-  bad = first_by_atom_id(bad);
+  const tagint *tag = atom->tag;
+  std::atomic<tagint> first_bad{MAXTAGINT};
+  for_atoms(0, atom->nlocal, [&](int first, int last) {
+    tagint bad = MAXTAGINT;
+    for (int i = first; i < last; i++)
+      if (!(std::fabs(dmean[i]) <= UNSTABLE_STEP_STRAIN * std::fabs(type_Kmean[type[i]])))
+        bad = std::min(bad, tag[i]);
+    tagint seen = first_bad.load();
+    while (bad < seen && !first_bad.compare_exchange_weak(seen, bad)) {}
+  });
+  const tagint bad = first_by_atom_id(first_bad.load());
   if (bad == MAXTAGINT) return;
   error->all(FLERR,
              "Pair style mca: element {} (the first by atom ID) changed its volume by more than "

@@ -263,7 +263,7 @@ class PairMCA : public Pair {
   // the volume change of an element in one step beyond which a run is taken as unstable
   static constexpr double UNSTABLE_STEP_STRAIN = 0.5;
   tagint first_by_atom_id(tagint local_first) const;
-  void check_stable_strain() const;
+  void check_stable_strain();
   static bool at_free_surface(const MCA::ElementCell &, const std::vector<double> &others);
   // the offset of a bond's contact point, or nullptr (on the pair axis)
   double *offset_of(double *h) const
