@@ -212,8 +212,9 @@ result: the 2x2 split without its division for pairs of one material (1/(G r) fr
 hand), an element's own share of the strain trace summed in a register, the fracture pass's
 geometry from the record alone (bitwise the same results), the time step over r factored out of
 the rotation term with the spin's factors combined and q = r/2 for equal radii (all three
-together within the spread of the runs), and the averaged stress divided by V as one reciprocal
-and six products.
+together within the spread of the runs), the strain-trace shares without their division for
+equal radii and moduli (half the pair's area times the change of its length to each side), and
+the averaged stress divided by V as one reciprocal and six products.
 
 So the loop is bound by the number of instructions the core retires, not by memory traffic or
 the divider: the annotations above put nearly all of each pass's samples on scalar arithmetic
