@@ -987,24 +987,22 @@ void PairMCA::settle_listed_pairs()
   }
   pair_settled_first[list->inum] = n;
   pair_settled.assign(n, 1);
+  unsettled_rows.clear();
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
     const int *jlist = list->firstneigh[i];
+    bool unsettled = false;
     for (int jj = 0; jj < list->numneigh[i]; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
       if (!interacting_types(type[i], type[j])) continue;
       const PairGeometry g(x[i], x[j]);
       const bool i_owns = owns_pair(tag[i], tag[j], g.d);
       const int owner = i_owns ? i : j, partner = i_owns ? j : i;
-      if (owner >= nlocal) continue;
-      pair_settled[pair_settled_first[ii] + jj] = find_record(owner, partner) >= 0;
+      if (owner >= nlocal || find_record(owner, partner) >= 0) continue;
+      pair_settled[pair_settled_first[ii] + jj] = 0;
+      unsettled = true;
     }
-  }
-  unsettled_rows.clear();
-  for (int ii = 0; ii < list->inum; ii++) {
-    const char *row = pair_settled.data() + pair_settled_first[ii];
-    const char *end = pair_settled.data() + pair_settled_first[ii + 1];
-    if (std::find(row, end, 0) != end) unsettled_rows.push_back(ii);
+    if (unsettled) unsettled_rows.push_back(ii);
   }
 }
 
