@@ -33,8 +33,6 @@ target_compile_definitions(lammps_interface INTERFACE LAMMPS_SMALLBIG)
 target_link_libraries(lammps_interface INTERFACE "${LAMMPS_LIBRARY}" MPI::MPI_CXX)
 
 set(MCA_WARNINGS -Wall -Wextra -Wno-unused-parameter)
-# errno of sqrt is never read: lets the compiler drop its slow-path branch in the pair loops
-set(MCA_MATH_FLAGS -fno-math-errno)
 
 file(GLOB MCA_STYLE_SOURCES CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/src/MCA/*.cpp")
 list(FILTER MCA_STYLE_SOURCES EXCLUDE REGEX ".*(mcaplugin|_omp)\\.cpp$")
@@ -65,7 +63,7 @@ add_library(mca_styles OBJECT ${MCA_STYLE_SOURCES})
 target_include_directories(mca_styles PUBLIC "${PROJECT_SOURCE_DIR}/src/MCA")
 target_include_directories(mca_styles SYSTEM PUBLIC "${VORO_INCLUDE_DIR}")
 target_link_libraries(mca_styles PUBLIC lammps_interface Eigen3::Eigen "${VORO_LIBRARY}")
-target_compile_options(mca_styles PRIVATE ${MCA_WARNINGS} ${MCA_MATH_FLAGS})
+target_compile_options(mca_styles PRIVATE ${MCA_WARNINGS})
 if(MCA_WITH_OPENMP)
   target_include_directories(mca_styles PUBLIC "${LAMMPS_SOURCE}/src/OPENMP")
   target_link_libraries(mca_styles PUBLIC OpenMP::OpenMP_CXX)

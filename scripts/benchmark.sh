@@ -4,12 +4,21 @@
 # and welding), pair_style gran/hooke/history, pair_style granular hertz/material,
 # bond_style bpm/rotational and pair_style peri/lps, on 1 and 2 MPI ranks; fastest of REPEATS
 # interleaved runs each, memory per element, OpenMP threads against MPI ranks (pair_style
-# mca/omp, gran/hooke/history/omp), and the targets checked. Writes doc/benchmarks.md.
+# mca/omp, gran/hooke/history/omp), and the targets checked; for reference gran/hooke/history
+# also built with -fno-math-errno (bench/gran_noerrno_plugin.cpp). Writes doc/benchmarks.md.
 #   bash scripts/benchmark.sh            (n = 20: 32000 elements, 200 steps; about 25 minutes)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/build-dir.sh
 bash scripts/build.sh >/dev/null
+settings=$(bash scripts/lammps.sh | tail -n 1)
+eval "export $settings"
+# LAMMPS' own gran/hooke/history source, compiled as LAMMPS' CMake build does (Release: -O3
+# -DNDEBUG) but with -fno-math-errno
+GRAN_PLUGIN=$MCA_BUILD_DIR/gran_noerrno_plugin.so
+mpicxx -O3 -DNDEBUG -fno-math-errno -std=c++17 -fPIC -shared -fvisibility=hidden \
+  -fvisibility-inlines-hidden -DLAMMPS_SMALLBIG -I"$LAMMPS_SOURCE/src" -I"$LAMMPS_SOURCE/src/GRANULAR" \
+  bench/gran_noerrno_plugin.cpp "$LAMMPS_SOURCE/src/GRANULAR/pair_gran_hooke_history.cpp" -o "$GRAN_PLUGIN"
 N=${N:-20}; STEPS=${STEPS:-200}; REPEATS=${REPEATS:-9}
 out=doc/benchmarks.md
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
@@ -21,16 +30,17 @@ run_once() {    # style ranks [threads] -> "loop_time|pair/bond/comm/neigh split
   # (mpirun binds a rank to one core unless told otherwise: its threads need the cores free)
   local omp=() bind=(); [ -n "${3:-}" ] && { omp=(-sf omp -pk omp "$3"); bind=(--bind-to none); }
   (cd bench && mpirun "${bind[@]}" -np "$2" "$MCA_BUILD_DIR/lmp" -in in.bench -var style "$1" -var n "$N" \
-     -var steps "$STEPS" -log none -echo none "${omp[@]}" >"$log" 2>&1) || { cat "$log" >&2; exit 1; }
+     -var steps "$STEPS" -var granplugin "$GRAN_PLUGIN" -log none -echo none "${omp[@]}" >"$log" 2>&1) ||
+    { cat "$log" >&2; exit 1; }
   echo "$(awk '/^Loop time/ {print $4}' "$log")|$(awk '/^(Pair|Bond|Neigh|Comm|Modify) +\|/ {printf "%s %.1f%% ", $1, $NF}' "$log")"
   rm -f "$log"
 }
 
-STYLES="mca mcaskin mcaplastic mcafracture gran hertz bpm peri"
+STYLES="mca mcaskin mcaplastic mcafracture gran grannoerrno hertz bpm peri"
 
 memory_mb() {    # style n -> LAMMPS' per-rank memory estimate at setup (1 rank, no steps)
-  (cd bench && "$MCA_BUILD_DIR/lmp" -in in.bench -var style "$1" -var n "$2" -var steps 0 -log none \
-     -echo none 2>&1) | awk '/^Per MPI rank memory/ {print $(NF-1)}'
+  (cd bench && "$MCA_BUILD_DIR/lmp" -in in.bench -var style "$1" -var n "$2" -var steps 0 \
+     -var granplugin "$GRAN_PLUGIN" -log none -echo none 2>&1) | awk '/^Per MPI rank memory/ {print $(NF-1)}'
 }
 
 {
@@ -70,6 +80,7 @@ name() {
     mcaplastic) echo "pair_style mca (elastic-plastic, yielding)";;
     mcafracture) echo "pair_style mca (elastic-plastic, fracture, contacts, welding)";;
     gran) echo "pair_style gran/hooke/history";;
+    grannoerrno) echo "pair_style gran/hooke/history, its LAMMPS source built with -fno-math-errno";;
     hertz) echo "pair_style granular hertz/material mindlin";;
     bpm) echo "bond_style bpm/rotational";;
     peri) echo "pair_style peri/lps (12-neighbour family)";;
@@ -158,11 +169,12 @@ done
 awk -v n="$natoms" -v s="$STEPS" \
     -v m1="${T[mca1]}" -v m2="${T[mca2]}" -v p1="${T[mcaplastic1]}" -v p2="${T[mcaplastic2]}" \
     -v f1="${T[mcafracture1]}" -v f2="${T[mcafracture2]}" -v g1="${T[gran1]}" -v b1="${T[bpm1]}" \
-    -v b2="${T[bpm2]}" -v g2="${T[gran2]}" -v k1="${T[mcaskin1]}" \
+    -v b2="${T[bpm2]}" -v g2="${T[gran2]}" -v k1="${T[mcaskin1]}" -v ge1="${T[grannoerrno1]}" \
     -v bm="${B[mca]}" -v bp="${B[mcaplastic]}" -v bf="${B[mcafracture]}" 'function verdict(ok) { return ok ? "met" : "NOT met" }
   BEGIN {
     printf "\nTargets, from the numbers above:\n\n"
     printf "- Per element-step against gran/hooke/history (1 rank): MCA elastic at least 1.0x: %.3fx, %s; elastic-plastic at least 0.7x: %.3fx, %s; with fracture, contacts and welding at least 0.5x: %.3fx, %s.\n", g1/m1, verdict(g1/m1 >= 1.0), g1/p1, verdict(g1/p1 >= 0.7), g1/f1, verdict(g1/f1 >= 0.5)
+    printf "- For reference, against gran/hooke/history built with -fno-math-errno (1 rank), which runs %.2fx as fast as LAMMPS'"'"' own build of it: elastic %.3fx, elastic-plastic %.3fx, with fracture %.3fx.\n", g1/ge1, ge1/m1, ge1/p1, ge1/f1
     printf "- Memory per element not above the 1338 bytes of the issue'"'"'s starting point: elastic %d, elastic-plastic %d, with fracture %d, %s.\n", bm, bp, bf, verdict(bm <= 1338 && bp <= 1338 && bf <= 1338)
     printf "- Speed of a bonded scene independent of the skin: LAMMPS'"'"' default skin (0.001 m) within 10%% of neighbor 1e-5 bin (1 rank): %.2fx, %s.\n", m1/k1, verdict(k1 <= 1.1 * m1)
     slow1 = f1 > p1 ? f1 : p1; slow1 = slow1 > m1 ? slow1 : m1
@@ -174,6 +186,18 @@ awk -v n="$natoms" -v s="$STEPS" \
     printf "  In the same runs gran/hooke/history, whose parallel overhead is one exchange of forces, reached %.0f%%;\n", 100*eg
     printf "  relative to it (which takes out the machine'"'"'s own loss when both cores work): %.0f%%, %.0f%%, %.0f%%.\n", 100*e1/eg, 100*e2/eg, 100*e3/eg
   }' >>"$out"
+# what the fracture scene does: its bond counts over one run
+{
+  echo
+  echo "Bonds of the fracture scene in one run (1 rank; \`compute mca/bonds\`: intact bonds, bonds"
+  echo "broken so far, unbonded pairs in contact):"
+  echo
+  echo "| step | intact | broken | contacts |"
+  echo "|---|---|---|---|"
+  (cd bench && "$MCA_BUILD_DIR/lmp" -in in.bench -var style mcafracture -var n "$N" -var steps "$STEPS" \
+     -log none -echo none 2>&1) | awk '/^ +Step/ {on = 1; next} /^Loop time/ {on = 0}
+       on && NF == 6 {printf "| %d | %d | %d | %d |\n", $1, $4, $5, $6}'
+} >>"$out"
 cat >>"$out" <<'TEXT'
 
 This machine is a virtual one with 2 cores whose speed changes from run to run (up to 20% for
@@ -196,10 +220,17 @@ What MCA does per step (where the time goes: doc/profile.md, `bash scripts/profi
 - With fracture, contacts and welding: the corrected averaged stresses go to the ghosts, and a
   fourth pass checks every bond on both sides (eqs. 11-12) before its forces are applied; broken
   bonds are contacts with Coulomb friction and may weld again. The strength is set so that most
-  bonds break and weld again during the run (the counts are in the thermo output).
+  bonds break and contacts weld again during the run (the counts above).
 - A purely elastic scene compiles none of the plastic, fracture or contact code into its loop
   (template parameters of the force loop), and contact detection of unbonded pairs runs only in
   scenes that can have contacts.
+
+Compiler flags: LAMMPS and the plugin are built with LAMMPS' CMake Release flags (-O3, the
+baseline x86-64 instruction set). gran/hooke/history owes a good part of its speed to how the
+compiler treats its square root: built with -fno-math-errno (the row above, LAMMPS' own source
+compiled as a plugin) it runs faster by the factor given with the targets, where pair_style mca
+did not change (interleaved runs with and without the flag), so a LAMMPS built with that flag
+sees the MCA ratios of that line.
 
 Comparable packings: gran/hooke/history, hertz/material and bpm/rotational see the same 12
 neighbours per element; peri/lps gets a horizon of 1.05 d, so its family is the same 12

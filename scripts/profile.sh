@@ -130,7 +130,10 @@ What the first profile of this kind showed, and what changed (the speeds are in 
   them sums nothing in that pass, and output evaluates the averaged stress when asked, as in
   elastic scenes (about 10% of the elastic-plastic step). The elements' returns (M, the scale of
   the mean, the mean) are one record per atom, one cache line of the partner instead of three.
-- `-fno-math-errno`: the square roots need no error branch.
+- `-fno-math-errno` spared the square roots their error branch while the loops took several per
+  bond; with the one of the strain-trace pass left it no longer changed the speed (interleaved
+  runs), and the plugin is built with LAMMPS' own flags (doc/benchmarks.md: gran/hooke/history
+  does gain from it).
 - The pair records moved from `FixNeighHistory` (14 doubles per pair of the neighbor list, in
   pages reached through per-atom pointers) to fix MCA/PAIRS: one array of the records in atom
   order, each pair once, with the partners' local indices beside it, compacted at a
@@ -214,7 +217,18 @@ geometry from the record alone (bitwise the same results), the time step over r 
 the rotation term with the spin's factors combined and q = r/2 for equal radii (all three
 together within the spread of the runs), the strain-trace shares without their division for
 equal radii and moduli (half the pair's area times the change of its length to each side), and
-the averaged stress divided by V as one reciprocal and six products.
+the averaged stress divided by V as one reciprocal and six products. Later still, each slower:
+the inverse length of a bond from its last step's by two Newton steps (no square root in the
+strain-trace pass, no division in the force pass) 16% slower, the chains of dependent operations
+being longer; the inverse length left in the record by the strain-trace pass (13 values) 2%; the
+rotation's projection taken from the unscaled pair vector, so that it waits for no 1/r, 2-4%.
+Reassociation (`-fassociative-math -fno-signed-zeros -fno-trapping-math`) made the elastic step
+3% faster, but gran/hooke/history 1.6% faster too, and it changes every result at round-off; the
+rate-and-state friction code out of line (it sits in the contact branch of the trial pass)
+changed nothing. Leaving parts out of the elastic force pass (wrong physics, for the timing
+only) showed what they cost: forming the force and torque and adding them to both elements 21%
+of the step (of it the partner's force and torque 8%, the torques of both 9%: each load, addition
+and store counts), the turn of the stored tangential stress 10%, the stored work 4.5%.
 
 So the loop is bound by the number of instructions the core retires, not by memory traffic or
 the divider: the annotations above put nearly all of each pass's samples on scalar arithmetic
