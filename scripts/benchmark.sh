@@ -36,7 +36,7 @@ run_once() {    # style ranks [threads] -> "loop_time|pair/bond/comm/neigh split
   rm -f "$log"
 }
 
-STYLES="mca mcaskin mcaplastic mcafracture gran grannoerrno hertz bpm peri"
+STYLES="mca mcaskin mcageneral mcaplastic mcafracture gran grannoerrno hertz bpm peri"
 
 memory_mb() {    # style n -> LAMMPS' per-rank memory estimate at setup (1 rank, no steps)
   (cd bench && "$MCA_BUILD_DIR/lmp" -in in.bench -var style "$1" -var n "$2" -var steps 0 \
@@ -77,6 +77,7 @@ name() {
   case $1 in
     mca) echo "pair_style mca (elastic)";;
     mcaskin) echo "pair_style mca (elastic, skin 0.001 m = 1 diameter, LAMMPS' si default)";;
+    mcageneral) echo "pair_style mca (elastic, one element smaller by 1e-12: general forms)";;
     mcaplastic) echo "pair_style mca (elastic-plastic, yielding)";;
     mcafracture) echo "pair_style mca (elastic-plastic, fracture, contacts, welding)";;
     gran) echo "pair_style gran/hooke/history";;
@@ -223,7 +224,10 @@ What MCA does per step (where the time goes: doc/profile.md, `bash scripts/profi
   bonds break and contacts weld again during the run (the counts above).
 - A purely elastic scene compiles none of the plastic, fracture or contact code into its loop
   (template parameters of the force loop), and contact detection of unbonded pairs runs only in
-  scenes that can have contacts.
+  scenes that can have contacts. The benchmark's elements are alike (one radius, one material):
+  the passes take the symmetric forms of the kernels (q = r/2 on both sides; doc/pair_style_mca.md,
+  "Like elements"). A packing of several radii or materials runs the general forms: the row
+  "general forms" is the elastic scene with one element smaller by 1e-12 of its diameter.
 
 Compiler flags: LAMMPS and the plugin are built with LAMMPS' CMake Release flags (-O3, the
 baseline x86-64 instruction set). gran/hooke/history owes a good part of its speed to how the

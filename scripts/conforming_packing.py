@@ -27,6 +27,7 @@ the tolerance that bonds every edge of the triangulation (pair_style mca toleran
 neighbor skin that tolerance needs. Needs Debian's gmsh, python3-numpy, python3-scipy and
 python3-matplotlib."""
 import os
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -37,7 +38,21 @@ LINE, TRIANGLE, TETRAHEDRON = 1, 2, 4
 RELAX_STEPS = 300
 
 
+def ensure_gmsh():
+    """Installs Debian's gmsh when it is missing, as the repository's scripts install what they need."""
+    if shutil.which("gmsh"):
+        return
+    print("conforming_packing: installing gmsh (apt-get install gmsh)", file=sys.stderr)
+    sudo = [] if os.geteuid() == 0 else ["sudo"]
+    env = dict(os.environ, DEBIAN_FRONTEND="noninteractive")
+    for cmd in (["apt-get", "update", "-qq"], ["apt-get", "install", "-y", "-qq", "gmsh"]):
+        if subprocess.run(sudo + cmd, env=env, stdout=subprocess.DEVNULL).returncode != 0:
+            sys.exit("conforming_packing: gmsh is not installed, and apt-get could not install it "
+                     "(Debian: apt-get install gmsh)")
+
+
 def mesh(geo, size, setnumbers):
+    ensure_gmsh()
     with tempfile.TemporaryDirectory() as tmp:
         msh = os.path.join(tmp, "body.msh")
         # -3 meshes the volumes if there are any, else the surfaces

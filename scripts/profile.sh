@@ -225,7 +225,13 @@ rotation's projection taken from the unscaled pair vector, so that it waits for 
 Reassociation (`-fassociative-math -fno-signed-zeros -fno-trapping-math`) made the elastic step
 3% faster, but gran/hooke/history 1.6% faster too, and it changes every result at round-off; the
 rate-and-state friction code out of line (it sits in the contact branch of the trial pass)
-changed nothing. Leaving parts out of the elastic force pass (wrong physics, for the timing
+changed nothing. What did pay: the passes compiled for scenes whose elements are all alike
+(one radius, one material; the benchmark's): q = r/2 on both sides, the splits without their
+division, the rotation term from the sum of the spins, the strain-trace shares half the area
+times the change of length, and one torque product for both elements, about 40 operations and
+two divisions less per bond: the elastic step 12% faster, the elastic-plastic one 10%, the
+fracture one 3% (interleaved runs); packings of several radii or materials keep the general
+forms. Leaving parts out of the elastic force pass (wrong physics, for the timing
 only) showed what they cost: forming the force and torque and adding them to both elements 21%
 of the step (of it the partner's force and torque 8%, the torques of both 9%: each load, addition
 and store counts), the turn of the stored tangential stress 10%, the stored work 4.5%.

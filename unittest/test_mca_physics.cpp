@@ -15,6 +15,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <random>
@@ -282,6 +283,56 @@ TEST(PairStep, TranslationAndRotationAddNoStressAStretchAddsTheSplit)
     EXPECT_NEAR(hs[H_SIGMA], 2 * G * dr / (2 * R + dr), 1e-9 * hs[H_SIGMA]);
     EXPECT_NEAR(hs[H_WORK], 0.5 * hs[H_SIGMA] * dr * hs[H_AREA], 1e-6 * hs[H_WORK]);
   }
+}
+
+TEST(PairStep, LikeElementsTakeTheSymmetricFormsToRoundOff)
+{
+  // two elements of one radius and one material, a general motion (stretch, shear, both spins,
+  // mean-stress terms): the forms for like elements (alike) give what the general ones give
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const double G = 8e10, R = 5e-4, dt = 1e-7, M = 2.7e11;
+  for (int n = 0; n < 50; n++) {
+    double h[2][H_SIZE] = {};
+    h[0][H_STATE] = BONDED;
+    h[0][H_AREA] = 4 * R * R;
+    h[0][H_ROLD] = 2 * R;
+    h[0][H_DOLD] = 2 * R;
+    h[0][H_SIGMA] = 1e6 * u(rng);
+    h[0][H_TAU + 1] = 1e6 * u(rng);
+    h[0][H_TAU + 2] = 1e6 * u(rng);
+    std::copy(h[0], h[0] + H_SIZE, h[1]);
+    const double xi[3] = {0, 0, 0},
+                 xj[3] = {2 * R * (1 + 1e-4 * u(rng)), 1e-4 * R * u(rng), 1e-4 * R * u(rng)};
+    const double wi[3] = {1e3 * u(rng), 1e3 * u(rng), 1e3 * u(rng)};
+    const double wj[3] = {1e3 * u(rng), 1e3 * u(rng), 1e3 * u(rng)};
+    const double dmi = 1e3 * u(rng), dmj = 1e3 * u(rng);
+    double share[2][2], force[2][4][3] = {}, F[3];
+    for (const bool alike : {false, true}) {
+      PairGeometry g(xi, xj);
+      g.finish(R, R, alike);
+      EXPECT_NEAR(g.qi, g.qj, 1e-15 * R);
+      strain_trace_shares(h[alike], g.rsq, g.r, R, R, M, M, share[alike][0], share[alike][1], 0.0,
+                          alike);
+      PairStep step;
+      advance_pair(h[alike], g, {G, dmi, wi}, {G, dmj, wj}, dt, step, nullptr, alike);
+      double *f[2] = {force[alike][0], force[alike][1]}, *t[2] = {force[alike][2], force[alike][3]};
+      add_pair_force({f, t, nullptr, 2}, 0, 1, g, h[alike][H_AREA], h[alike][H_SIGMA],
+                     &h[alike][H_TAU], F, nullptr, alike);
+    }
+    for (int k = 0; k < 2; k++)
+      EXPECT_NEAR(share[1][k], share[0][k], 1e-12 * std::fabs(share[0][k]));
+    for (int k = 0; k < H_BOND_SIZE; k++)
+      EXPECT_NEAR(h[1][k], h[0][k], 1e-12 * (std::fabs(h[0][k]) + 1e-3 * R)) << "record " << k;
+    for (int side = 0; side < 4; side++)
+      for (int k = 0; k < 3; k++)
+        EXPECT_NEAR(force[1][side][k], force[0][side][k], 1e-12 * 1e6 * 4 * R * R)
+            << "force/torque " << side << " " << k;
+  }
+  double kt_general, kt_alike;
+  EXPECT_NEAR(split_alike_increment(1e-9, G, 1.0 / (2 * R), 3.0, 5.0, kt_alike),
+              split_pair_increment(1e-9, G, R, 3.0, G, R, 5.0, kt_general), 1e-12 * 1e3);
+  EXPECT_NEAR(kt_alike, kt_general, 1e-15 * kt_general);
 }
 
 // A surface bond acts at a contact point offset by e from its axis: turning the elements relative

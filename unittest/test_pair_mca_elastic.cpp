@@ -845,3 +845,21 @@ TEST(PairMCABonds, UnlikeElementsConserveMomentumAndAngularMomentum)
     std::printf("unlike elements: |dL|/|L| %.2e, vcm/vrms %.2e\n",
                 std::fabs(L1[2] - L0[2]) / Lscale, vcm / vrms);
 }
+
+TEST(PairMCAKernels, ElementsAlikeTakeTheSymmetricFormsToRoundOff)
+{
+  // a block of one radius and one material runs the passes compiled for like elements; one
+  // element's diameter changed by 1e-12 of it puts the whole scene on the general forms: the same
+  // trajectory to round-off, elastic, elastic-plastic, and with fracture, friction and welding
+  for (const char *material : {"m", "p", "f"}) {
+    std::map<long, std::vector<double>> state[2];
+    for (int general = 0; general < 2; general++) {
+      Lammps L;
+      perturbed_block(L, "on", material);
+      if (general) L.cmd("set atom 1 diameter $(2*radius[1]*(1-1e-12):%.17g)");
+      L.cmd("run 200 post no");
+      state[general] = trajectory_state(L.lmp());
+    }
+    expect_same_trajectory(state[0], state[1], 1e-9, material);
+  }
+}

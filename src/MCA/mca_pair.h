@@ -70,6 +70,12 @@ inline bool interacts(const double *h)
 // A pair as it is now: the minimum-image vector d from i to j and its square; then (finish())
 // its length r, 1/r, direction n and the distances qi, qj from the centres to the interaction
 // surface (the radical plane, qi + qj = r).
+//
+// The kernels below take `alike`: the two elements are alike, of one radius and one material
+// (shear modulus, mean-stress coefficient, p-wave modulus). Then qi = qj = r/2, and the splits,
+// the strain-trace shares and the torques take their symmetric forms, which need a good part
+// fewer operations; the passes are compiled with it for scenes whose elements are all alike
+// (PairMCA::elements_alike()), where the general forms give the same to round-off.
 struct PairGeometry {
   double d[3], rsq, r, rinv, n[3], qi, qj;
   MCA_HOT PairGeometry(const double *xi, const double *xj)
@@ -77,14 +83,17 @@ struct PairGeometry {
     for (int k = 0; k < 3; k++) d[k] = xj[k] - xi[k];
     rsq = dot3(d, d);
   }
-  MCA_HOT void finish(double Ri, double Rj) { finish(Ri, Rj, std::sqrt(rsq)); }
+  MCA_HOT void finish(double Ri, double Rj, bool alike = false)
+  {
+    finish(Ri, Rj, std::sqrt(rsq), alike);
+  }
   // with the length sqrt(rsq) known already
-  MCA_HOT void finish(double Ri, double Rj, double length)
+  MCA_HOT void finish(double Ri, double Rj, double length, bool alike = false)
   {
     r = length;
     rinv = 1.0 / r;
     for (int k = 0; k < 3; k++) n[k] = d[k] * rinv;
-    qi = surface_distance(r, rinv, Ri, Rj);
+    qi = alike ? 0.5 * r : surface_distance(r, rinv, Ri, Rj);
     qj = r - qi;
   }
 };
@@ -92,12 +101,12 @@ struct PairGeometry {
 // The geometry of a pair, with the length of this step that the strain-trace pass left in a bond
 // when it ran (length_known).
 MCA_HOT void finish_geometry(PairGeometry &g, const double *h, double Ri, double Rj,
-                             bool length_known)
+                             bool length_known, bool alike = false)
 {
   if (length_known && h[H_STATE] == BONDED)
-    g.finish(Ri, Rj, h[H_LENGTH_NOW]);
+    g.finish(Ri, Rj, h[H_LENGTH_NOW], alike);
   else
-    g.finish(Ri, Rj);
+    g.finish(Ri, Rj, alike);
 }
 
 // The two elements' shares of the pair's contribution S dq to their strain traces over the step
@@ -109,9 +118,13 @@ MCA_HOT void finish_geometry(PairGeometry &g, const double *h, double Ri, double
 // change of the length (offset_motion()), as in its stresses.
 MCA_HOT void strain_trace_shares(const double *h, double rsq, double r, double Ri, double Rj,
                                  double Mi, double Mj, double &share_i, double &share_j,
-                                 double dr_offset = 0.0)
+                                 double dr_offset = 0.0, bool alike = false)
 {
   const double dr = r - h[H_ROLD] + dr_offset;
+  if (alike) {
+    share_i = share_j = 0.5 * h[H_AREA] * dr;
+    return;
+  }
   const double qi2r = rsq + Ri * Ri - Rj * Rj;
   const double ci = qi2r * Mj, cj = (2.0 * rsq - qi2r) * Mi;
   const double w = h[H_AREA] * dr / (ci + cj);
@@ -152,14 +165,16 @@ struct PairStep {
 // the bond's contact point from the pair axis (surface bonds, else nullptr): the relative
 // rotation of the elements moves it (offset_motion()), and e turns with the pair.
 MCA_HOT void advance_pair(double *h, const PairGeometry &g, const PairSide &si, const PairSide &sj,
-                          double dt_turn, PairStep &step, double *offset = nullptr)
+                          double dt_turn, PairStep &step, double *offset = nullptr,
+                          bool alike = false)
 {
   const double *d = g.d, *n = g.n;
   double *dold = &h[H_DOLD];
   const double rold = h[H_ROLD];
   double rot[3], du[3], dmid[3], rxn[3];
   for (int k = 0; k < 3; k++) {
-    rot[k] = (g.qi * si.omega[k] + g.qj * sj.omega[k]) * dt_turn * g.rinv;
+    rot[k] = alike ? (si.omega[k] + sj.omega[k]) * (0.5 * dt_turn)
+                   : (g.qi * si.omega[k] + g.qj * sj.omega[k]) * dt_turn * g.rinv;
     dmid[k] = 0.5 * (d[k] + dold[k]);
   }
   cross3(rot, dmid, rxn);
@@ -183,8 +198,10 @@ MCA_HOT void advance_pair(double *h, const PairGeometry &g, const PairSide &si, 
 
   step.sigma_old = h[H_SIGMA];
   for (int k = 0; k < 3; k++) step.tau_mid[k] = tau[k];
-  h[H_SIGMA] +=
-      split_pair_increment(step.dr, si.G, g.qi, si.a_dmean, sj.G, g.qj, sj.a_dmean, step.stiffness);
+  h[H_SIGMA] += alike
+      ? split_alike_increment(step.dr, si.G, g.rinv, si.a_dmean, sj.a_dmean, step.stiffness)
+      : split_pair_increment(step.dr, si.G, g.qi, si.a_dmean, sj.G, g.qj, sj.a_dmean,
+                             step.stiffness);
   for (int k = 0; k < 3; k++) {
     tau[k] += step.stiffness * step.dut[k];
     step.tau_mid[k] = 0.5 * (step.tau_mid[k] + tau[k]);
@@ -222,7 +239,7 @@ struct Accumulators {
 // at the contact point offset by offset (nullptr: on the pair axis); F: the force on i.
 MCA_HOT void add_pair_force(const Accumulators &acc, int i, int j, const PairGeometry &g, double S,
                             double sigma, const double *tau, double *F,
-                            const double *offset = nullptr)
+                            const double *offset = nullptr, bool alike = false)
 {
   double Ft[3], t[3];
   for (int k = 0; k < 3; k++) {
@@ -230,13 +247,15 @@ MCA_HOT void add_pair_force(const Accumulators &acc, int i, int j, const PairGeo
     F[k] = S * sigma * g.n[k] + Ft[k];
   }
   cross3(g.n, Ft, t);
+  // alike: qj = qi exactly (r - r/2), and both torques are one product
+  const double qj = alike ? g.qi : g.qj;
   for (int k = 0; k < 3; k++) {
     acc.f[i][k] += F[k];
     acc.torque[i][k] += g.qi * t[k];
   }
   for (int k = 0; k < 3; k++) {
     acc.f[j][k] -= F[k];
-    acc.torque[j][k] += g.qj * t[k];
+    acc.torque[j][k] += qj * t[k];
   }
   if (!offset) return;
   double te[3];
@@ -271,11 +290,12 @@ MCA_HOT void add_weighted_pair_stress(const Accumulators &acc, int i, int j, dou
   for (int k = 0; k < 6; k++) sj[k] += wj * t6[k];
 }
 
-// A pair's contribution q S sym(n (x) T) to the stress sums (4) of both elements.
+// A pair's contribution q S sym(n (x) T) to the stress sums (4) of both elements (alike: one
+// weight, qj = qi).
 MCA_HOT void add_pair_stress(const Accumulators &acc, int i, int j, const PairGeometry &g, double S,
-                             double sigma, const double *tau)
+                             double sigma, const double *tau, bool alike = false)
 {
-  add_weighted_pair_stress(acc, i, j, g.qi, g.qj, g.n, S, sigma, tau);
+  add_weighted_pair_stress(acc, i, j, g.qi, alike ? g.qi : g.qj, g.n, S, sigma, tau);
 }
 
 }    // namespace MCA

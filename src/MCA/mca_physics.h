@@ -63,6 +63,16 @@ inline double split_pair_increment(double dr, double Gi, double qi, double ai_dm
   return (2.0 * Gi * Gj * dr + Gj * qi * ai_dmi + Gi * qj * aj_dmj) * inv;
 }
 
+// The same for two like elements (one shear modulus G, one coefficient a, one radius: qi = qj =
+// r/2): the stiffness 2G/r and the increment 2G dr/r + (a dmi + a dmj)/2, without the division
+// (rinv: 1/r, which the force loop has at hand).
+inline double split_alike_increment(double dr, double G, double rinv, double ai_dmi, double aj_dmj,
+                                    double &shear_stiffness)
+{
+  shear_stiffness = 2.0 * G * rinv;
+  return shear_stiffness * dr + 0.5 * (ai_dmi + aj_dmj);
+}
+
 inline double dot3(const double *a, const double *b)
 {
   return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];

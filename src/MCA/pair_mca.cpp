@@ -35,6 +35,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <map>
 #include <unordered_map>
 
@@ -283,6 +284,13 @@ void PairMCA::coeff(int narg, char **arg)
   any_plastic = 0;
   for (int t = 1; t <= ntypes; t++)
     if (type_material[t] >= 0 && library.materials[type_material[t]].plastic()) any_plastic = 1;
+  moduli_alike = true;
+  for (int t = 1, first = 0; t <= ntypes; t++) {
+    if (type_material[t] < 0) continue;
+    if (!first) first = t;
+    moduli_alike = moduli_alike && type_G[t] == type_G[first] && type_a[t] == type_a[first] &&
+        type_pmod[t] == type_pmod[first];
+  }
   type_stride = ntypes + 1;
   side_criterion.assign(type_stride * type_stride, FractureCriterion{});
   pair_friction.assign(type_stride * type_stride, FrictionLaw{});
@@ -1324,7 +1332,7 @@ bool PairMCA::lengths_known() const
 // Each pair's share of its elements' strain traces over the step, summed into atom_work (bonds
 // and contacts carry the strain); with OFFSETS, with the motion of the surface bonds' contact
 // points by the elements' relative rotation.
-template <int OFFSETS> void PairMCA::strain_trace_pass()
+template <int OFFSETS, int ALIKE> void PairMCA::strain_trace_pass()
 {
   double **x = atom->x;
   double **omega = atom->omega;
@@ -1347,7 +1355,7 @@ template <int OFFSETS> void PairMCA::strain_trace_pass()
             dr_offset = dot3(moved, g.d) / r;
           }
           strain_trace_shares(h, g.rsq, r, radius[i], radius[j], type_pmod[type[i]],
-                              type_pmod[type[j]], share_i, share_j, dr_offset);
+                              type_pmod[type[j]], share_i, share_j, dr_offset, ALIKE);
           trace[i] += share_i;
           trace[j] += share_j;
         });
@@ -1355,7 +1363,7 @@ template <int OFFSETS> void PairMCA::strain_trace_pass()
       SUMS_TRACE);
 }
 
-void PairMCA::mean_stress_increments()
+template <int ALIKE> void PairMCA::mean_stress_increments()
 {
   const int nlocal = atom->nlocal;
   double *dmean = avec->dmean;
@@ -1373,9 +1381,9 @@ void PairMCA::mean_stress_increments()
       std::fill(work + first, work + last, 0.0);
     });
     if (surface_offsets)
-      strain_trace_pass<1>();
+      strain_trace_pass<1, ALIKE>();
     else
-      strain_trace_pass<0>();
+      strain_trace_pass<0, ALIKE>();
     commflag = COMM_SCALAR;
     comm->reverse_comm(this);
     const double *volume = avec->volume;
@@ -1427,42 +1435,66 @@ void PairMCA::compute(int eflag, int vflag)
   }
 
   begin_force_sums(eflag, vflag);
-  mean_stress_increments();
-
-  // the averaged stress enters the dynamics only with the lagged coupling or plasticity;
-  // otherwise it is evaluated when asked for (compute mca/atom), and the elastic loop does not
-  // pay for it. Plasticity splits the loop: trial stresses, radial return, corrected forces.
-  // Fracture adds a pass after the averaged stress is known: the criteria (11) of every bond
-  // need the averaged stress of both elements, and the forces follow the breaking.
-  if (coupling == LAGGED) remember_means();
-  if (any_plastic || any_fracture) {
-    if (any_contact)
-      eval_offsets<1, 1, 1>(eflag);
-    else
-      eval_offsets<1, 1, 0>(eflag);
-    if (any_plastic) {
-      plastic_return();
-      apply_corrected_forces(!any_fracture);
-    }
-    if (any_fracture) break_bonds_and_apply_forces();
-  } else if (coupling == LAGGED) {
-    if (any_contact)
-      eval_offsets<1, 0, 1>(eflag);
-    else
-      eval_offsets<1, 0, 0>(eflag);
-  } else {
-    if (any_contact)
-      eval_offsets<0, 0, 1>(eflag);
-    else
-      eval_offsets<0, 0, 0>(eflag);
-  }
-
+  if (elements_alike())
+    force_passes<1>(eflag);
+  else
+    force_passes<0>(eflag);
   end_force_sums(eflag, vflag);
   if (any_fracture || any_forming) sum_bond_events();
   if (!force->newton_pair) reverse_ghost_forces();
   // a force that is not a number would only show as nan in the thermo output: at the setup of a
   // run and at every energy evaluation, stop instead, naming an element
   if (update->setupflag || eflag_global) check_finite_forces();
+}
+
+// The passes of a force evaluation. The averaged stress enters the dynamics only with the lagged
+// coupling or plasticity; otherwise it is evaluated when asked for (compute mca/atom), and the
+// elastic loop does not pay for it. Plasticity splits the loop: trial stresses, radial return,
+// corrected forces. Fracture adds a pass after the averaged stress is known: the criteria (11) of
+// every bond need the averaged stress of both elements, and the forces follow the breaking.
+template <int ALIKE> void PairMCA::force_passes(int eflag)
+{
+  mean_stress_increments<ALIKE>();
+  if (coupling == LAGGED) remember_means();
+  if (any_plastic || any_fracture) {
+    if (any_contact)
+      eval_offsets<1, 1, 1, ALIKE>(eflag);
+    else
+      eval_offsets<1, 1, 0, ALIKE>(eflag);
+    if (any_plastic) {
+      plastic_return();
+      apply_corrected_forces<ALIKE>(!any_fracture);
+    }
+    if (any_fracture) break_bonds_and_apply_forces<ALIKE>();
+  } else if (coupling == LAGGED) {
+    if (any_contact)
+      eval_offsets<1, 0, 1, ALIKE>(eflag);
+    else
+      eval_offsets<1, 0, 0, ALIKE>(eflag);
+  } else {
+    if (any_contact)
+      eval_offsets<0, 0, 1, ALIKE>(eflag);
+    else
+      eval_offsets<0, 0, 0, ALIKE>(eflag);
+  }
+}
+
+// Whether every interacting element has the radius and the material of every other (then the
+// passes take the symmetric forms of the kernels): the moduli from pair_coeff, the radii of
+// this step (a command or fix may change them); collective.
+bool PairMCA::elements_alike() const
+{
+  if (!moduli_alike) return false;
+  const double *radius = atom->radius;
+  const int *type = atom->type;
+  double range[2] = {-std::numeric_limits<double>::max(), -std::numeric_limits<double>::max()};
+  for (int i = 0; i < atom->nlocal; i++)
+    if (type_material[type[i]] >= 0) {
+      range[0] = std::max(range[0], -radius[i]);
+      range[1] = std::max(range[1], radius[i]);
+    }
+  MPI_Allreduce(MPI_IN_PLACE, range, 2, MPI_DOUBLE, MPI_MAX, world);
+  return -range[0] == range[1];
 }
 
 // the smallest of the ranks' atom IDs (MAXTAGINT: none); collective
@@ -1517,7 +1549,7 @@ void PairMCA::check_finite_forces()
 
 // STRESS: sum the averaged stress; TRIAL: stresses only, the forces follow the return and the
 // criteria; CONTACTS: unbonded pairs interact
-template <int STRESS, int TRIAL, int CONTACTS, int OFFSETS> void PairMCA::eval(int eflag)
+template <int STRESS, int TRIAL, int CONTACTS, int OFFSETS, int ALIKE> void PairMCA::eval(int eflag)
 {
   double **x = atom->x;
   double **omega = atom->omega;
@@ -1549,14 +1581,14 @@ template <int STRESS, int TRIAL, int CONTACTS, int OFFSETS> void PairMCA::eval(i
           PairGeometry g(x[i], x[j]);
           // geometry of the minimum-image vector, so that affine box deformation and periodic
           // images are seen as the pair's own deformation
-          finish_geometry(g, h, radius[i], radius[j], lengths_known);
+          finish_geometry(g, h, radius[i], radius[j], lengths_known, ALIKE);
           if (CONTACTS && h[H_STATE] == SEPARATED &&
               !close_if_touching(h, g, pair_friction[type_index(itype, jtype)]))
             return;
           PairStep step;
           advance_pair(h, g, {type_G[itype], type_a[itype] * dmean[i], omega[i]},
                        {type_G[jtype], type_a[jtype] * dmean[j], omega[j]}, dt_turn, step,
-                       OFFSETS ? offset_of(h) : nullptr);
+                       OFFSETS ? offset_of(h) : nullptr, ALIKE);
           if (CONTACTS && h[H_STATE] == CONTACT) {
             const int t = type_index(itype, jtype);
             const ContactEvent event = update_contact(h, g.r, step.stiffness, dt, moving,
@@ -1573,8 +1605,8 @@ template <int STRESS, int TRIAL, int CONTACTS, int OFFSETS> void PairMCA::eval(i
             add_bond_work(h, step);
           }
           if (eflag) tally_energy(sink, i, j, h[H_WORK]);
-          if (STRESS) add_pair_stress(sink.acc, i, j, g, h[H_AREA], h[H_SIGMA], &h[H_TAU]);
-          if (!TRIAL) apply_pair_force(sink, i, j, g, h, OFFSETS ? offset_of(h) : nullptr);
+          if (STRESS) add_pair_stress(sink.acc, i, j, g, h[H_AREA], h[H_SIGMA], &h[H_TAU], ALIKE);
+          if (!TRIAL) apply_pair_force(sink, i, j, g, h, OFFSETS ? offset_of(h) : nullptr, ALIKE);
         });
       },
       sums);
@@ -1609,10 +1641,10 @@ inline void PairMCA::tally_energy(const PassSink &sink, int i, int j, double wor
 
 // force and torque of a pair on both elements (3), and the virial (half to each element)
 inline void PairMCA::apply_pair_force(const PassSink &sink, int i, int j, const PairGeometry &g,
-                                      const double *h, const double *offset) const
+                                      const double *h, const double *offset, bool alike) const
 {
   double F[3];
-  add_pair_force(sink.acc, i, j, g, h[H_AREA], h[H_SIGMA], &h[H_TAU], F, offset);
+  add_pair_force(sink.acc, i, j, g, h[H_AREA], h[H_SIGMA], &h[H_TAU], F, offset, alike);
   if (!vflag_either) return;
   // F acts on i, and d points from i to j
   const double v[6] = {-g.d[0] * F[0], -g.d[1] * F[1], -g.d[2] * F[2],
@@ -1632,7 +1664,7 @@ inline void PairMCA::apply_pair_force(const PassSink &sink, int i, int j, const 
    forces of all bonds and contacts.
 ------------------------------------------------------------------------- */
 
-void PairMCA::break_bonds_and_apply_forces()
+template <int ALIKE> void PairMCA::break_bonds_and_apply_forces()
 {
   commflag = COMM_AVERAGED;
   comm->forward_comm(this);
@@ -1650,7 +1682,7 @@ void PairMCA::break_bonds_and_apply_forces()
       [=](int first, int last, const PassSink &sink) {
         for_each_interacting(first, last, [=](int i, int j, double *h) {
           PairGeometry g(x[i], x[j]);
-          finish_geometry(g, h, radius[i], radius[j], lengths_known);
+          finish_geometry(g, h, radius[i], radius[j], lengths_known, ALIKE);
           if (h[H_STATE] == BONDED) {
             const FractureCriterion &ci = side_criterion[type_index(type[i], type[j])];
             const FractureCriterion &cj = side_criterion[type_index(type[j], type[i])];
@@ -1664,7 +1696,7 @@ void PairMCA::break_bonds_and_apply_forces()
               if (h[H_STATE] == SEPARATED) return;
             }
           }
-          apply_pair_force(sink, i, j, g, h, offset_of(h));
+          apply_pair_force(sink, i, j, g, h, offset_of(h), ALIKE);
         });
       },
       SUMS_EVENTS);
@@ -1822,7 +1854,7 @@ void PairMCA::plastic_return(int first, int last)
 // the lagged coupling); the corrected pairs add their change, weighted by q/V, to the trial
 // pass's averaged stress, so pairs of two elastic elements cost nothing here unless the forces
 // are applied. Output evaluates it from the pair stresses when asked (update_averaged_stress()).
-void PairMCA::apply_corrected_forces(bool forces)
+template <int ALIKE> void PairMCA::apply_corrected_forces(bool forces)
 {
   double **x = atom->x;
   double *radius = atom->radius;
@@ -1844,7 +1876,7 @@ void PairMCA::apply_corrected_forces(bool forces)
           const bool corrected = ri.scale < 1.0 || rj.scale < 1.0;
           if (!corrected && !forces) return;
           PairGeometry g(x[i], x[j]);
-          finish_geometry(g, h, radius[i], radius[j], lengths_known);
+          finish_geometry(g, h, radius[i], radius[j], lengths_known, ALIKE);
           if (corrected) {
             double *tau = &h[H_TAU];
             const double sigma_trial = h[H_SIGMA], tau_trial[3] = {tau[0], tau[1], tau[2]};
@@ -1858,7 +1890,7 @@ void PairMCA::apply_corrected_forces(bool forces)
                                        h[H_SIGMA] - sigma_trial, dtau);
             }
           }
-          if (forces) apply_pair_force(sink, i, j, g, h, offset_of(h));
+          if (forces) apply_pair_force(sink, i, j, g, h, offset_of(h), ALIKE);
         });
       },
       sums ? SUMS_STRESS : 0);

@@ -288,28 +288,33 @@ class PairMCA : public Pair {
   void sum_bond_events();
   void reverse_ghost_forces();
   void check_finite_forces();
-  void mean_stress_increments();
+  template <int ALIKE> void mean_stress_increments();
   // whether the strain-trace pass of mean_stress_increments() ran in this step, leaving the bonds'
   // lengths in their records (H_LENGTH_NOW) for the passes after it
   bool lengths_known() const;
-  template <int STRESS, int TRIAL, int CONTACTS, int OFFSETS> void eval(int eflag);
+  // ALIKE (the passes below): every interacting element has one radius and one material
+  // (elements_alike()), so every pair takes the symmetric forms of the kernels (mca_pair.h)
+  template <int ALIKE> void force_passes(int eflag);
+  bool elements_alike() const;
+  bool moduli_alike = false;    // all materials of the types have the moduli the pair kernels use
+  template <int STRESS, int TRIAL, int CONTACTS, int OFFSETS, int ALIKE> void eval(int eflag);
   // eval() compiled with or without the surface bonds' offsets (a scene without free surfaces
   // does not pay for them)
-  template <int STRESS, int TRIAL, int CONTACTS> void eval_offsets(int eflag)
+  template <int STRESS, int TRIAL, int CONTACTS, int ALIKE> void eval_offsets(int eflag)
   {
     if (surface_offsets)
-      eval<STRESS, TRIAL, CONTACTS, 1>(eflag);
+      eval<STRESS, TRIAL, CONTACTS, 1, ALIKE>(eflag);
     else
-      eval<STRESS, TRIAL, CONTACTS, 0>(eflag);
+      eval<STRESS, TRIAL, CONTACTS, 0, ALIKE>(eflag);
   }
-  template <int OFFSETS> void strain_trace_pass();
+  template <int OFFSETS, int ALIKE> void strain_trace_pass();
   // centre distance, relative to the radius, below which two elements count as coincident
   static constexpr double COINCIDENT = 1e-6;
   [[noreturn]] void coincident_error(int i, int j) const;
   void tally_energy(const PassSink &sink, int i, int j, double work) const;
   void apply_pair_force(const PassSink &sink, int i, int j, const MCA::PairGeometry &g,
-                        const double *h, const double *offset) const;
-  void break_bonds_and_apply_forces();
+                        const double *h, const double *offset, bool alike = false) const;
+  template <int ALIKE> void break_bonds_and_apply_forces();
   void break_bond(const PassSink &sink, int i, int j, double *h, const MCA::PairGeometry &g,
                   int criterion, int mode) const;
   void record_broken_bond(BrokenBonds &broken, int i, int j, const double *h,
@@ -318,7 +323,7 @@ class PairMCA : public Pair {
   void set_lagged_mean_increments();
   void plastic_return();
   void plastic_return(int first, int last);
-  void apply_corrected_forces(bool forces);
+  template <int ALIKE> void apply_corrected_forces(bool forces);
   void zero_stress_sums(int from = 0);
   void reverse_stress_sums();
   void finish_averaged_stress();
