@@ -210,7 +210,7 @@ speed-up above 2 comes from the caches: each rank's half of the bond history fit
 What MCA does per step (where the time goes: doc/profile.md, `bash scripts/profile.sh`):
 - Elastic: two passes over the bonds, because eq. 6 needs the mean-stress increment of both
   elements of a pair in the same step: first the strain trace of each element (one square root
-  and one division per bond), a reverse and a forward communication of one value per element;
+  per bond, and a division for unlike elements), a reverse and a forward communication of one value per element;
   then the stresses (the 2x2 splits of eqs. 7-8, the stored tangential stress turned with the
   pair), forces and torques. The averaged stress (eq. 4) is not formed in the loop: it is
   evaluated when `compute mca/atom` asks for it.

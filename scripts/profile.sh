@@ -52,12 +52,13 @@ annotate_pass() {    # data file, pattern of the pass's symbol
            if ($0 ~ /(div|sqrt)[sp]d/) { d += p; nd++ }
            if ($0 ~ /(add|sub|mul)[sp]d/) { f += p; nf++ }
            if ($0 ~ /mov(sd|apd|upd|q) /) { m += p; nm++; if ($0 ~ /%rsp/) { sp += p; nsp++ } } }
-         END { printf "%d instructions: %d scalar additions, subtractions and multiplications holding %.0f%% of its samples, %d divisions and square roots %.1f%%, %d moves %.0f%% (%d of them to or from the stack, %.0f%%)", n, nf, 100 * f / t, nd, 100 * d / t, nm, 100 * m / t, nsp, 100 * sp / t }'
+         END { if (n == 0) { print "profile.sh: no annotated instructions of the pass" > "/dev/stderr"; exit 1 }
+               printf "%d instructions: %d scalar additions, subtractions and multiplications holding %.0f%% of its samples, %d divisions and square roots %.1f%%, %d moves %.0f%% (%d of them to or from the stack, %.0f%%)", n, nf, 100 * f / t, nd, 100 * d / t, nm, 100 * m / t, nsp, 100 * sp / t }'
 }
-annotation=$(annotate_pass "$data/mca.data" 'eval<0, 0, 0, 0>')
+annotation=$(annotate_pass "$data/mca.data" 'eval<0, 0, 0, 0, 1>')
 annotation_trial=""
 if [ -f "$data/mcaplastic.data" ]; then
-  annotation_trial=$(annotate_pass "$data/mcaplastic.data" 'eval<1, 1, 0, 0>')
+  annotation_trial=$(annotate_pass "$data/mcaplastic.data" 'eval<1, 1, 0, 0, 1>')
 fi
 rm -rf "$data"
 # the elastic loop over packings from cache-sized to memory-sized: 4000, 32000, 108000 elements
@@ -188,10 +189,10 @@ over the neighbours' bonds that the pass before completes (doc/benchmarks.md).
 
 Where the elastic step's time goes now, and what bounds it. Per bond and step the strain-trace
 pass reads the area and last length of the record (16 bytes of its 96) and both positions, and
-takes a square root and a division; the force pass reads and writes the whole record (96 bytes),
-reads both positions and angular velocities, writes both forces and torques, and takes three
-divisions (1/r, the rotation of the stored shear stress, the 2x2 split; the length comes from
-the first pass). At 6
+takes a square root (and a division, unless the elements are alike); the force pass reads and
+writes the whole record (96 bytes), reads both positions and angular velocities, writes both
+forces and torques, and takes two divisions (1/r, the rotation of the stored shear stress; the
+2x2 split of unlike elements a third; the length comes from the first pass). At 6
 records per element that is the record traffic per element-step given above, a small part of
 what one core's memory moves.
 The build targets baseline x86-64 (SSE2: no FMA, no AVX, as LAMMPS' own is built), and the
