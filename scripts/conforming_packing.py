@@ -25,7 +25,7 @@ Writes OUT.data in the data-file format of atom_style mca (type 1, volume 0: the
 the cells and bonds at the first run; any mass: it sets density times cell volume), and prints
 the tolerance that bonds every edge of the triangulation (pair_style mca tolerance) and the
 neighbor skin that tolerance needs. Needs Debian's gmsh, python3-numpy, python3-scipy and
-python3-matplotlib."""
+python3-matplotlib (gmsh and scipy installed with apt-get when missing)."""
 import os
 import shutil
 import subprocess
@@ -38,21 +38,26 @@ LINE, TRIANGLE, TETRAHEDRON = 1, 2, 4
 RELAX_STEPS = 300
 
 
-def ensure_gmsh():
-    """Installs Debian's gmsh when it is missing, as the repository's scripts install what they need."""
-    if shutil.which("gmsh"):
+def install_missing_packages():
+    """Installs Debian's gmsh and python3-scipy when they are missing, as the repository's scripts
+    install what they need (numpy and matplotlib come with scripts/lammps.sh)."""
+    missing = [] if shutil.which("gmsh") else ["gmsh"]
+    try:
+        import scipy.spatial  # noqa: F401
+    except ImportError:
+        missing.append("python3-scipy")
+    if not missing:
         return
-    print("conforming_packing: installing gmsh (apt-get install gmsh)", file=sys.stderr)
+    print(f"conforming_packing: installing {' '.join(missing)} (apt-get)", file=sys.stderr)
     sudo = [] if os.geteuid() == 0 else ["sudo"]
     env = dict(os.environ, DEBIAN_FRONTEND="noninteractive")
-    for cmd in (["apt-get", "update", "-qq"], ["apt-get", "install", "-y", "-qq", "gmsh"]):
+    for cmd in (["apt-get", "update", "-qq"], ["apt-get", "install", "-y", "-qq"] + missing):
         if subprocess.run(sudo + cmd, env=env, stdout=subprocess.DEVNULL).returncode != 0:
-            sys.exit("conforming_packing: gmsh is not installed, and apt-get could not install it "
-                     "(Debian: apt-get install gmsh)")
+            sys.exit(f"conforming_packing: apt-get could not install {' '.join(missing)} "
+                     f"(Debian: apt-get install {' '.join(missing)})")
 
 
 def mesh(geo, size, setnumbers):
-    ensure_gmsh()
     with tempfile.TemporaryDirectory() as tmp:
         msh = os.path.join(tmp, "body.msh")
         # -3 meshes the volumes if there are any, else the surfaces
@@ -227,6 +232,7 @@ def main(argv):
         sys.exit(f"conforming_packing: no file {geo}")
     if not size > 0:
         sys.exit(f"conforming_packing: the element size must be positive, not {argv[2]}")
+    install_missing_packages()
     try:
         import matplotlib.tri  # noqa: F401
         import scipy.spatial  # noqa: F401
