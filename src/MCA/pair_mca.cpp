@@ -34,6 +34,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <limits>
 #include <map>
@@ -285,8 +286,12 @@ void PairMCA::coeff(int narg, char **arg)
   for (int t = 1; t <= ntypes; t++)
     if (type_material[t] >= 0 && library.materials[type_material[t]].plastic()) any_plastic = 1;
   moduli_alike = true;
+  every_type_interacts = true;
   for (int t = 1, first = 0; t <= ntypes; t++) {
-    if (type_material[t] < 0) continue;
+    if (type_material[t] < 0) {
+      every_type_interacts = false;
+      continue;
+    }
     if (!first) first = t;
     moduli_alike = moduli_alike && type_G[t] == type_G[first] && type_a[t] == type_a[first] &&
         type_pmod[t] == type_pmod[first];
@@ -1479,6 +1484,21 @@ template <int ALIKE> void PairMCA::force_passes(int eflag)
   }
 }
 
+// Whether the n values v are value, bit for bit. It runs every step, in the serial part of a
+// threaded step: integer operations, which the compiler vectorises, unlike comparisons of doubles
+// or a running minimum and maximum (a radius of -0 against 0 takes the general forms).
+static bool all_bitwise_equal(const double *v, int n, double value)
+{
+  uint64_t bits, differ = 0;
+  std::memcpy(&bits, &value, sizeof bits);
+  for (int i = 0; i < n; i++) {
+    uint64_t vi;
+    std::memcpy(&vi, &v[i], sizeof vi);
+    differ |= vi ^ bits;
+  }
+  return differ == 0;
+}
+
 // Whether every interacting element has the radius and the material of every other (then the
 // passes take the symmetric forms of the kernels): the moduli from pair_coeff, the radii of
 // this step (a command or fix may change them); collective.
@@ -1487,12 +1507,23 @@ bool PairMCA::elements_alike() const
   if (!moduli_alike) return false;
   const double *radius = atom->radius;
   const int *type = atom->type;
-  double range[2] = {-std::numeric_limits<double>::max(), -std::numeric_limits<double>::max()};
-  for (int i = 0; i < atom->nlocal; i++)
-    if (type_material[type[i]] >= 0) {
-      range[0] = std::max(range[0], -radius[i]);
-      range[1] = std::max(range[1], radius[i]);
-    }
+  const int nlocal = atom->nlocal;
+  int first = 0;
+  while (first < nlocal && !has_material(type[first])) first++;
+  // (-smallest, largest) radius of all ranks' interacting elements; a rank with several radii
+  // holds (max, max), which no pair (-r, r) matches
+  constexpr double most = std::numeric_limits<double>::max();
+  double range[2] = {-most, -most};
+  if (first < nlocal) {
+    const double r0 = radius[first];
+    bool several = false;
+    if (every_type_interacts)
+      several = !all_bitwise_equal(radius + first, nlocal - first, r0);
+    else
+      for (int i = first; i < nlocal; i++) several |= has_material(type[i]) && radius[i] != r0;
+    range[0] = several ? most : -r0;
+    range[1] = several ? most : r0;
+  }
   MPI_Allreduce(MPI_IN_PLACE, range, 2, MPI_DOUBLE, MPI_MAX, world);
   return -range[0] == range[1];
 }

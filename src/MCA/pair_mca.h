@@ -297,6 +297,7 @@ class PairMCA : public Pair {
   template <int ALIKE> void force_passes(int eflag);
   bool elements_alike() const;
   bool moduli_alike = false;    // all materials of the types have the moduli the pair kernels use
+  bool every_type_interacts = false;    // no type is NULL in pair_coeff
   template <int STRESS, int TRIAL, int CONTACTS, int OFFSETS, int ALIKE> void eval(int eflag);
   // eval() compiled with or without the surface bonds' offsets (a scene without free surfaces
   // does not pay for them)
