@@ -887,6 +887,56 @@ TEST(Fracture, SideFailsExactlyWhereTheFailureRatioReachesOne)
   EXPECT_TRUE(side_fails(criteria[2], sbar0, 0.0, n0, 2e7, zero));
 }
 
+TEST(Fracture, BothSidesAtOnceAreEachSideBitForBit)
+{
+  // bond_fails() takes the invariants of both sides in the two lanes of vector registers: the
+  // same bits as one side at a time, and the same answer as side_fails() on either side, for
+  // every pair of criteria, with stresses near the strengths
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  FractureCriterion criteria[4];
+  criteria[1].kind = FractureCriterion::MISES;
+  criteria[1].tensile = 1e8;
+  criteria[2].kind = FractureCriterion::DRUCKER;
+  criteria[2].tensile = 3e7;
+  criteria[2].compressive = 1e8;
+  criteria[3].kind = FractureCriterion::NORMAL;
+  criteria[3].tensile = 3e7;
+  criteria[3].shear = 4e7;
+  int fails = 0, holds = 0;
+  for (int trial = 0; trial < 2000; trial++) {
+    double si[6], sj[6], n[3], tau[3];
+    for (double &v : si) v = 5e7 * u(rng);
+    for (double &v : sj) v = 5e7 * u(rng);
+    for (double &v : n) v = u(rng);
+    const double len = std::sqrt(dot3(n, n));
+    for (double &v : n) v /= len;
+    for (double &v : tau) v = 3e7 * u(rng);
+    const double tn = dot3(tau, n);
+    for (int k = 0; k < 3; k++) tau[k] -= tn * n[k];
+    const double sigma = 5e7 * u(rng);
+    const double si_sint2 = stress_intensity_squared(si), sj_sint2 = stress_intensity_squared(sj);
+    double sint2[2], trace[2], one_sint2[2], one_trace[2];
+    pair_frame_invariants_of_sides(si, sj, si_sint2, sj_sint2, n, sigma, tau, sint2, trace);
+    pair_frame_invariants(si, si_sint2, n, sigma, tau, one_sint2[0], one_trace[0]);
+    pair_frame_invariants(sj, sj_sint2, n, sigma, tau, one_sint2[1], one_trace[1]);
+    for (int side = 0; side < 2; side++) {
+      EXPECT_EQ(sint2[side], one_sint2[side]);
+      EXPECT_EQ(trace[side], one_trace[side]);
+    }
+    for (const FractureCriterion &ci : criteria)
+      for (const FractureCriterion &cj : criteria) {
+        const bool either = side_fails(ci, si, si_sint2, n, sigma, tau) ||
+            side_fails(cj, sj, sj_sint2, n, sigma, tau);
+        EXPECT_EQ(bond_fails(ci, cj, si, sj, si_sint2, sj_sint2, n, sigma, tau), either)
+            << ci.kind << " " << cj.kind;
+        (either ? fails : holds)++;
+      }
+  }
+  EXPECT_GT(fails, 1000);
+  EXPECT_GT(holds, 1000);
+}
+
 TEST(Friction, CoulombAndDieterichLaws)
 {
   FrictionLaw coulomb;

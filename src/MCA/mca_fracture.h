@@ -51,6 +51,8 @@ struct FractureCriterion {
   double tensile = 0.0;        // MISES: sigma_c; DRUCKER: sigma_t; NORMAL: sigma_n
   double compressive = 0.0;    // DRUCKER: sigma_c
   double shear = 0.0;          // NORMAL: tau_s
+  // MISES and DRUCKER read the invariants of the pair-frame stress (pair_frame_invariants())
+  bool needs_invariants() const { return kind == MISES || kind == DRUCKER; }
 };
 
 // How a bond failed, for crack pictures: TENSILE if the pair's normal stress was at least its
@@ -104,23 +106,74 @@ inline void pair_frame_invariants(const double *sbar, double sbar_sint2, const d
       1.5 * (nsn * nsn + sigma * sigma + 2.0 * dot3(tau, tau)) - u * trs - 0.5 * u * u;
 }
 
+// pair_frame_invariants() of both sides of a pair at once, bit for bit the same: the two
+// elements' averaged stresses si, sj in the two lanes of vector registers (GCC and Clang vector
+// extensions; two calls elsewhere). Every bond takes both sides every step, and most hold.
+inline void pair_frame_invariants_of_sides(const double *si, const double *sj, double si_sint2,
+                                           double sj_sint2, const double *n, double sigma,
+                                           const double *tau, double *sint2, double *trace)
+{
+#if defined(__GNUC__)
+  typedef double Sides __attribute__((vector_size(2 * sizeof(double))));
+  const Sides s[6] = {{si[0], sj[0]}, {si[1], sj[1]}, {si[2], sj[2]},
+                      {si[3], sj[3]}, {si[4], sj[4]}, {si[5], sj[5]}};
+  const Sides sn[3] = {s[0] * n[0] + s[3] * n[1] + s[4] * n[2],
+                       s[3] * n[0] + s[1] * n[1] + s[5] * n[2],
+                       s[4] * n[0] + s[5] * n[1] + s[2] * n[2]};
+  const Sides nsn = n[0] * sn[0] + n[1] * sn[1] + n[2] * sn[2];
+  const Sides trs = s[0] + s[1] + s[2];
+  const Sides u = sigma - nsn;
+  const Sides own = {si_sint2, sj_sint2};
+  const Sides t = trs + u;
+  const Sides q = own - 3.0 * (sn[0] * sn[0] + sn[1] * sn[1] + sn[2] * sn[2]) +
+      1.5 * (nsn * nsn + sigma * sigma + 2.0 * dot3(tau, tau)) - u * trs - 0.5 * u * u;
+  for (int side = 0; side < 2; side++) {
+    sint2[side] = q[side];
+    trace[side] = t[side];
+  }
+#else
+  pair_frame_invariants(si, si_sint2, n, sigma, tau, sint2[0], trace[0]);
+  pair_frame_invariants(sj, sj_sint2, n, sigma, tau, sint2[1], trace[1]);
+#endif
+}
+
 // Whether one side of a pair fails, failure_ratio() >= 1, decided without its square root and
 // division (every bond asks it on both sides every step; most do not fail): the criteria
-// compare squares, of pair_frame_invariants(); sbar_sint2: stress_intensity_squared(sbar).
-inline bool side_fails(const FractureCriterion &c, const double *sbar, double sbar_sint2,
-                       const double *n, double sigma, const double *tau)
+// compare squares of the invariants sint2, I1 of pair_frame_invariants(); NORMAL needs none.
+inline bool fails_by_invariants(const FractureCriterion &c, double sint2, double I1, double sigma,
+                                const double *tau)
 {
   if (c.kind == FractureCriterion::NONE) return false;
   if (c.kind == FractureCriterion::NORMAL)
     return sigma >= c.tensile || dot3(tau, tau) >= c.shear * c.shear;
-  double sint2, I1;
-  pair_frame_invariants(sbar, sbar_sint2, n, sigma, tau, sint2, I1);
   const double st = c.tensile;
   if (c.kind == FractureCriterion::MISES) return sint2 >= st * st;
   // (sc + st) sint >= 2 sc st - (sc - st) I1
   const double sc = c.compressive;
   const double rhs = 2.0 * sc * st - (sc - st) * I1;
   return rhs <= 0.0 || (sc + st) * (sc + st) * sint2 >= rhs * rhs;
+}
+
+// fails_by_invariants() of one side; sbar_sint2: stress_intensity_squared(sbar)
+inline bool side_fails(const FractureCriterion &c, const double *sbar, double sbar_sint2,
+                       const double *n, double sigma, const double *tau)
+{
+  double sint2 = 0.0, I1 = 0.0;
+  if (c.needs_invariants()) pair_frame_invariants(sbar, sbar_sint2, n, sigma, tau, sint2, I1);
+  return fails_by_invariants(c, sint2, I1, sigma, tau);
+}
+
+// Whether a bond fails on either side: ci, cj the criteria of the sides of elements i and j,
+// si, sj their averaged stresses, si_sint2, sj_sint2 their stress_intensity_squared().
+inline bool bond_fails(const FractureCriterion &ci, const FractureCriterion &cj, const double *si,
+                       const double *sj, double si_sint2, double sj_sint2, const double *n,
+                       double sigma, const double *tau)
+{
+  double sint2[2] = {0.0, 0.0}, I1[2] = {0.0, 0.0};
+  if (ci.needs_invariants() || cj.needs_invariants())
+    pair_frame_invariants_of_sides(si, sj, si_sint2, sj_sint2, n, sigma, tau, sint2, I1);
+  return fails_by_invariants(ci, sint2[0], I1[0], sigma, tau) ||
+      fails_by_invariants(cj, sint2[1], I1[1], sigma, tau);
 }
 
 // Friction of unbonded pairs in contact, |tau| <= mu |sigma|.

@@ -1717,8 +1717,8 @@ template <int ALIKE> void PairMCA::break_bonds_and_apply_forces()
           if (h[H_STATE] == BONDED) {
             const FractureCriterion &ci = side_criterion[type_index(type[i], type[j])];
             const FractureCriterion &cj = side_criterion[type_index(type[j], type[i])];
-            if (side_fails(ci, stress[i], sint2[i], g.n, h[H_SIGMA], &h[H_TAU]) ||
-                side_fails(cj, stress[j], sint2[j], g.n, h[H_SIGMA], &h[H_TAU])) {
+            if (bond_fails(ci, cj, stress[i], stress[j], sint2[i], sint2[j], g.n, h[H_SIGMA],
+                           &h[H_TAU])) {
               // the side further beyond its strength breaks it
               const double fi = failure_ratio(ci, stress[i], g.n, h[H_SIGMA], &h[H_TAU]);
               const double fj = failure_ratio(cj, stress[j], g.n, h[H_SIGMA], &h[H_TAU]);
