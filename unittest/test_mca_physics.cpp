@@ -211,6 +211,24 @@ TEST(Physics, StressIntensityOfUniaxialAndShear)
   EXPECT_DOUBLE_EQ(stress_intensity(shear), std::sqrt(3.0));
 }
 
+TEST(Physics, ScaledSumsInVectorRegistersAreThePlainSumsBitForBit)
+{
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int trial = 0; trial < 100; trial++) {
+    double a[6], b[6], plain[6];
+    for (int k = 0; k < 6; k++) a[k] = plain[k] = 1e8 * u(rng);
+    for (double &v : b) v = u(rng);
+    const double w = 1e-3 * u(rng);
+    add_scaled<6>(a, w, b);
+    for (int k = 0; k < 6; k++) plain[k] += w * b[k];
+    for (int k = 0; k < 6; k++) EXPECT_EQ(a[k], plain[k]);
+    add_scaled<3>(a, w, b);
+    for (int k = 0; k < 3; k++) plain[k] += w * b[k];
+    for (int k = 0; k < 6; k++) EXPECT_EQ(a[k], plain[k]);    // the last three untouched
+  }
+}
+
 TEST(Physics, AveragedStressOfFccShellIsIsotropic)
 {
   // (1/V) sum q S n n over the 12 fcc neighbours with V = d^3/sqrt2, S = d^2/(2 sqrt2), q = d/2
