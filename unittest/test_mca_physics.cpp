@@ -211,7 +211,7 @@ TEST(Physics, StressIntensityOfUniaxialAndShear)
   EXPECT_DOUBLE_EQ(stress_intensity(shear), std::sqrt(3.0));
 }
 
-TEST(Physics, ScaledSumsInVectorRegistersAreThePlainSumsBitForBit)
+TEST(Physics, TensorSumsInVectorRegistersAreThePlainSumsBitForBit)
 {
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -220,12 +220,9 @@ TEST(Physics, ScaledSumsInVectorRegistersAreThePlainSumsBitForBit)
     for (int k = 0; k < 6; k++) a[k] = plain[k] = 1e8 * u(rng);
     for (double &v : b) v = u(rng);
     const double w = 1e-3 * u(rng);
-    add_scaled<6>(a, w, b);
+    add_scaled_tensor(a, w, b);
     for (int k = 0; k < 6; k++) plain[k] += w * b[k];
     for (int k = 0; k < 6; k++) EXPECT_EQ(a[k], plain[k]);
-    add_scaled<3>(a, w, b);
-    for (int k = 0; k < 3; k++) plain[k] += w * b[k];
-    for (int k = 0; k < 6; k++) EXPECT_EQ(a[k], plain[k]);    // the last three untouched
   }
 }
 

@@ -284,8 +284,8 @@ MCA_HOT void add_weighted_pair_stress(const Accumulators &acc, int i, int j, dou
 {
   double t6[6];
   pair_stress_tensor(S, n, sigma, tau, t6);
-  add_scaled<6>(acc.stress_sum[i], wi, t6);
-  add_scaled<6>(acc.stress_sum[j], wj, t6);
+  add_scaled_tensor(acc.stress_sum[i], wi, t6);
+  add_scaled_tensor(acc.stress_sum[j], wj, t6);
 }
 
 // A pair's contribution q S sym(n (x) T) to the stress sums (4) of both elements (alike: one

@@ -104,24 +104,23 @@ inline void rotate_with_pair(const double *a, double la, const double *b, double
   for (int k = 0; k < 3; k++) v[k] += f * (s * bv[k] - s * s * v[k]);
 }
 
-// a[k] += w b[k], k < n, two components at a time in vector registers (GCC and Clang vector
-// extensions), bit for bit the plain loop: the compiler keeps the sums into the elements' rows
-// (forces, torques, stress sums) of the pair loops scalar by itself. n = 3: vectors, 6: symmetric
-// tensors in Voigt order.
-template <int n> inline void add_scaled(double *a, double w, const double *b)
+// a[k] += w b[k] for the six components of a symmetric tensor (Voigt order), two at a time in
+// vector registers (GCC and Clang vector extensions), bit for bit the plain loop: the compiler
+// keeps the stress sums of the pair loops scalar by itself. (The same for the forces and torques,
+// three components, made the elastic step faster but the elastic-plastic one slower.)
+inline void add_scaled_tensor(double *a, double w, const double *b)
 {
 #if defined(__GNUC__)
   typedef double Two __attribute__((vector_size(2 * sizeof(double))));
-  for (int k = 0; k + 1 < n; k += 2) {
+  for (int k = 0; k < 6; k += 2) {
     Two ak, bk;
     __builtin_memcpy(&ak, a + k, sizeof ak);
     __builtin_memcpy(&bk, b + k, sizeof bk);
     ak += w * bk;
     __builtin_memcpy(a + k, &ak, sizeof ak);
   }
-  if (n % 2) a[n - 1] += w * b[n - 1];
 #else
-  for (int k = 0; k < n; k++) a[k] += w * b[k];
+  for (int k = 0; k < 6; k++) a[k] += w * b[k];
 #endif
 }
 
