@@ -165,6 +165,13 @@ done
      function verdict(ok) { return ok ? "met" : "NOT met" } BEGIN {
       printf "\nTarget: at least 1.8x from 1 to 2 threads: elastic %.3fx, %s; elastic-plastic %.3fx, %s; with fracture %.3fx, %s (gran/hooke/history/omp: %.3fx).\n",
         ratio(m), verdict(ratio(m) >= 1.8), ratio(p), verdict(ratio(p) >= 1.8), ratio(f), verdict(ratio(f) >= 1.8), ratio(g) }'
+  # what the rest of the step leaves to the pair style: its own time exactly halved by 2 threads
+  bound() { awk -v a="${TO[${1}1x1]}" -v b="${TO[${1}1x2]}" -v pa="${TP[${1}1x1]}" -v pb="${TP[${1}1x2]}" \
+    'BEGIN {printf "%.2fx", a / (pa / 2 + b - pb)}'; }
+  echo
+  echo "With the rest of the step as it ran on 2 threads and the pair style's own time exactly halved,"
+  echo "1 -> 2 threads would give: elastic $(bound mca), elastic-plastic $(bound mcaplastic), with"
+  echo "fracture $(bound mcafracture); gran/hooke/history/omp $(bound gran)."
 } >>"$out"
 # the issue's targets, checked on the numbers above
 awk -v n="$natoms" -v s="$STEPS" \

@@ -184,6 +184,27 @@ What the first profile of this kind showed, and what changed (the speeds are in 
   rows that have pairs without a record (found at each reneighboring), so a bonded scene with
   contacts enabled (the fracture scene before its bonds break) scans none. Bitwise the same
   results; a serial part less in the OpenMP runs.
+- The compiler vectorises none of the pair loops by itself (the annotations: no packed
+  arithmetic). Where a bond does the same work twice, the two now go into the two lanes of the
+  SSE2 registers, written with GCC's vector extensions, bit for bit the scalar results (tests):
+  the fracture criteria of both sides (`bond_fails()`, `pair_frame_invariants_of_sides()`),
+  about 5% off the fracture step, the same bond counts; the stress sums of the trial and
+  correction passes two components at a time (`add_scaled_tensor()`), 3% off the elastic-plastic
+  step and 1.4% off the fracture one (interleaved runs). The same for the forces and torques
+  (three components) made the elastic step 2% faster but the elastic-plastic one 1-3% and the
+  fracture one 1% slower, and was not kept.
+- `elements_alike()` scans the radii every step, in the serial part of a threaded step: it now
+  compares their bits with the first radius, a loop the compiler vectorises, instead of keeping
+  a running minimum and maximum (1.4% of the elastic step on 1 thread, 2% on 2).
+- Tried and not kept (interleaved runs): the trial pass of a fracture scene applying the forces
+  and the passes after it only the changes of the corrected and the broken pairs, so that the
+  criteria pass skips contacts (3.5% slower); open pairs far apart skipped before the square root
+  of their length (a third of the fracture scene's records at its end; no change); prefetching
+  the partners' positions, spins, forces and torques 8 records ahead (4% slower at 108000
+  elements); the record's values reordered so that the strain-trace pass reads one cache line
+  per record (no change at 108000 elements); LAMMPS' atom sorting in bins of 3 and 6 lattice
+  constants (`atom_modify sort`: both MCA and gran/hooke/history slower at 108000 elements than
+  in the lattice order of create_atoms).
 The two passes of the elastic step and the four of the fracture step remain: each needs a sum
 over the neighbours' bonds that the pass before completes (doc/benchmarks.md).
 
@@ -242,7 +263,8 @@ the divider: the annotations above put nearly all of each pass's samples on scal
 and on moves (the loads and stores of records, atoms and sums, and the register copies that SSE2's
 two-operand instructions need; a few are spilled registers). What would go further is less
 arithmetic per bond (a different formulation of the kinematics) or fewer instructions per
-operation: AVX's three-operand forms and FMA, which LAMMPS' own baseline build does not use
+operation: the two lanes of SSE2 where a bond does the same work twice (above), AVX's
+three-operand forms and FMA, which LAMMPS' own baseline build does not use
 either, which is why a build for this machine's instruction set (`-march=native`) speeds
 gran/hooke/history at least as much as MCA (tried in interleaved runs, LAMMPS and the plugin
 built alike). In the OpenMP runs the pair style's own communications (four per step
@@ -255,7 +277,7 @@ swap, about a thousand ghosts each here, too little work for threads to pay. Thr
 Every pass of `PairMCA` is one loop over the pair iterator (`for_each_pair`,
 `for_each_interacting`) whose body calls the kernels with plain arrays: `PairGeometry`,
 `advance_pair`, `add_bond_work`, `strain_trace_shares` (mca_pair.h), the contact life cycle
-(mca_contact.h), `side_fails`, `failure_ratio`, `correct_pair_stress`, `radial_return` and the
+(mca_contact.h), `bond_fails`, `failure_ratio`, `correct_pair_stress`, `radial_return` and the
 friction laws. They touch no LAMMPS object and allocate nothing; the results go through `Accumulators` (forces,
 torques, stress sums), and events (a broken or welded bond) are returned, not counted inside.
 Each pass hands its loop to `run_pass()` with a sink for what it sums over pairs (forces,
