@@ -735,6 +735,22 @@ void random_pair(std::mt19937 &rng, double *n, double *tau, double scale)
   for (int k = 0; k < 3; k++) tau[k] -= tn * n[k];
 }
 
+// one criterion of each kind: MISES at 1e8, DRUCKER at 1e7 in tension and 1e8 in compression,
+// NORMAL at 2e7 normal and 5e7 tangential stress
+std::array<FractureCriterion, 3> criteria_of_each_kind()
+{
+  std::array<FractureCriterion, 3> criteria;
+  criteria[0].kind = FractureCriterion::MISES;
+  criteria[0].tensile = 1e8;
+  criteria[1].kind = FractureCriterion::DRUCKER;
+  criteria[1].tensile = 1e7;
+  criteria[1].compressive = 1e8;
+  criteria[2].kind = FractureCriterion::NORMAL;
+  criteria[2].tensile = 2e7;
+  criteria[2].shear = 5e7;
+  return criteria;
+}
+
 }    // namespace
 
 TEST(Fracture, PairFrameStressIsEq12InThePairFrame)
@@ -858,15 +874,7 @@ TEST(Fracture, SideFailsExactlyWhereTheFailureRatioReachesOne)
   // and pair stresses
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  FractureCriterion criteria[3];
-  criteria[0].kind = FractureCriterion::MISES;
-  criteria[0].tensile = 1e8;
-  criteria[1].kind = FractureCriterion::DRUCKER;
-  criteria[1].tensile = 1e7;
-  criteria[1].compressive = 1e8;
-  criteria[2].kind = FractureCriterion::NORMAL;
-  criteria[2].tensile = 2e7;
-  criteria[2].shear = 5e7;
+  const std::array<FractureCriterion, 3> criteria = criteria_of_each_kind();
   int fails = 0, holds = 0;
   for (int trial = 0; trial < 2000; trial++) {
     double sbar[6], n[3], tau[3];
@@ -909,26 +917,14 @@ TEST(Fracture, BothSidesAtOnceAreEachSideBitForBit)
   // every pair of criteria, with stresses near the strengths
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  FractureCriterion criteria[4];
-  criteria[1].kind = FractureCriterion::MISES;
-  criteria[1].tensile = 1e8;
-  criteria[2].kind = FractureCriterion::DRUCKER;
-  criteria[2].tensile = 3e7;
-  criteria[2].compressive = 1e8;
-  criteria[3].kind = FractureCriterion::NORMAL;
-  criteria[3].tensile = 3e7;
-  criteria[3].shear = 4e7;
+  const std::array<FractureCriterion, 3> kinds = criteria_of_each_kind();
+  const FractureCriterion criteria[4] = {FractureCriterion{}, kinds[0], kinds[1], kinds[2]};
   int fails = 0, holds = 0;
   for (int trial = 0; trial < 2000; trial++) {
     double si[6], sj[6], n[3], tau[3];
     for (double &v : si) v = 5e7 * u(rng);
     for (double &v : sj) v = 5e7 * u(rng);
-    for (double &v : n) v = u(rng);
-    const double len = std::sqrt(dot3(n, n));
-    for (double &v : n) v /= len;
-    for (double &v : tau) v = 3e7 * u(rng);
-    const double tn = dot3(tau, n);
-    for (int k = 0; k < 3; k++) tau[k] -= tn * n[k];
+    random_pair(rng, n, tau, 2e7);
     const double sigma = 5e7 * u(rng);
     const double si_sint2 = stress_intensity_squared(si), sj_sint2 = stress_intensity_squared(sj);
     double sint2[2], trace[2], one_sint2[2], one_trace[2];
