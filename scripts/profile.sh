@@ -186,7 +186,8 @@ What the first profile of this kind showed, and what changed (the speeds are in 
   results; a serial part less in the OpenMP runs.
 - The compiler vectorises none of the pair loops by itself (the annotations: no packed
   arithmetic). Where a bond does the same work twice, the two now go into the two lanes of the
-  SSE2 registers, written with GCC's vector extensions, bit for bit the scalar results (tests):
+  SSE2 registers, written with GCC's vector extensions, bit for bit the scalar results (tests;
+  to round-off in a build that contracts into FMA, which the baseline build does not):
   the fracture criteria of both sides (`bond_fails()`, `pair_frame_invariants_of_sides()`),
   about 5% off the fracture step, the same bond counts; the stress sums of the trial and
   correction passes two components at a time (`add_scaled_tensor()`), 3% off the elastic-plastic

@@ -211,7 +211,8 @@ TEST(Physics, StressIntensityOfUniaxialAndShear)
   EXPECT_DOUBLE_EQ(stress_intensity(shear), std::sqrt(3.0));
 }
 
-TEST(Physics, TensorSumsInVectorRegistersAreThePlainSumsBitForBit)
+// (bit for bit in LAMMPS' baseline build; a build that contracts into FMA may round otherwise)
+TEST(Physics, TensorSumsInVectorRegistersAreThePlainSums)
 {
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -222,7 +223,7 @@ TEST(Physics, TensorSumsInVectorRegistersAreThePlainSumsBitForBit)
     const double w = 1e-3 * u(rng);
     add_scaled_tensor(a, w, b);
     for (int k = 0; k < 6; k++) plain[k] += w * b[k];
-    for (int k = 0; k < 6; k++) EXPECT_EQ(a[k], plain[k]);
+    for (int k = 0; k < 6; k++) EXPECT_DOUBLE_EQ(a[k], plain[k]);
   }
 }
 
@@ -910,11 +911,12 @@ TEST(Fracture, SideFailsExactlyWhereTheFailureRatioReachesOne)
   EXPECT_TRUE(side_fails(criteria[2], sbar0, 0.0, n0, 2e7, zero));
 }
 
-TEST(Fracture, BothSidesAtOnceAreEachSideBitForBit)
+TEST(Fracture, BothSidesAtOnceAreEachSideAtATime)
 {
-  // bond_fails() takes the invariants of both sides in the two lanes of vector registers: the
-  // same bits as one side at a time, and the same answer as side_fails() on either side, for
-  // every pair of criteria, with stresses near the strengths
+  // bond_fails() takes the invariants of both sides in the two lanes of vector registers: those
+  // of one side at a time (bit for bit in LAMMPS' baseline build; to round-off where the build
+  // contracts into FMA), and the same answer as side_fails() on either side, for every pair of
+  // criteria, with stresses near the strengths
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   const std::array<FractureCriterion, 3> kinds = criteria_of_each_kind();
@@ -931,9 +933,10 @@ TEST(Fracture, BothSidesAtOnceAreEachSideBitForBit)
     pair_frame_invariants_of_sides(si, sj, si_sint2, sj_sint2, n, sigma, tau, sint2, trace);
     pair_frame_invariants(si, si_sint2, n, sigma, tau, one_sint2[0], one_trace[0]);
     pair_frame_invariants(sj, sj_sint2, n, sigma, tau, one_sint2[1], one_trace[1]);
+    // round-off of the terms, of the order of the stresses squared (5e7^2)
     for (int side = 0; side < 2; side++) {
-      EXPECT_EQ(sint2[side], one_sint2[side]);
-      EXPECT_EQ(trace[side], one_trace[side]);
+      EXPECT_NEAR(sint2[side], one_sint2[side], 1e-13 * 2.5e15);
+      EXPECT_NEAR(trace[side], one_trace[side], 1e-13 * 5e7);
     }
     for (const FractureCriterion &ci : criteria)
       for (const FractureCriterion &cj : criteria) {

@@ -106,9 +106,10 @@ inline void pair_frame_invariants(const double *sbar, double sbar_sint2, const d
       1.5 * (nsn * nsn + sigma * sigma + 2.0 * dot3(tau, tau)) - u * trs - 0.5 * u * u;
 }
 
-// pair_frame_invariants() of both sides of a pair at once, bit for bit the same: the two
-// elements' averaged stresses si, sj in the two lanes of vector registers (GCC and Clang vector
-// extensions; two calls elsewhere). Every bond takes both sides every step, and most hold.
+// pair_frame_invariants() of both sides of a pair at once: the two elements' averaged stresses
+// si, sj in the two lanes of vector registers (GCC and Clang vector extensions; two calls
+// elsewhere). Bit for bit the same in a build without FMA contraction (LAMMPS' baseline x86-64
+// build), to round-off in one with it. Every bond takes both sides every step, and most hold.
 inline void pair_frame_invariants_of_sides(const double *si, const double *sj, double si_sint2,
                                            double sj_sint2, const double *n, double sigma,
                                            const double *tau, double *sint2, double *trace)
