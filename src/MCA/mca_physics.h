@@ -106,8 +106,9 @@ inline void rotate_with_pair(const double *a, double la, const double *b, double
 
 // a[k] += w b[k] for the six components of a symmetric tensor (Voigt order), two at a time in
 // vector registers (GCC and Clang vector extensions), the plain loop's result (bit for bit
-// without FMA contraction): the compiler keeps the stress sums of the pair loops scalar by itself. (The same for the forces and torques,
-// three components, made the elastic step faster but the elastic-plastic one slower.)
+// without FMA contraction): the compiler keeps the stress sums of the pair loops scalar by
+// itself. (The same for the forces and torques, three components, made the elastic step faster
+// but the elastic-plastic one slower.)
 inline void add_scaled_tensor(double *a, double w, const double *b)
 {
 #if defined(__GNUC__)
