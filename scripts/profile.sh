@@ -194,6 +194,10 @@ What the first profile of this kind showed, and what changed (the speeds are in 
   step and 1.4% off the fracture one (interleaved runs). The same for the forces and torques
   (three components) made the elastic step 2% faster but the elastic-plastic one 1-3% and the
   fracture one 1% slower, and was not kept.
+- The passes after the trial pass (the plastic correction, the fracture criteria) take each
+  pair's length from its record, where `advance_pair()` left it (`finish_advanced_geometry()`),
+  instead of a square root for every contact: bitwise the same results, the elastic-plastic step
+  1-2% faster, the fracture one within the spread (interleaved runs).
 - `elements_alike()` scans the radii every step, in the serial part of a threaded step: it now
   compares their bits with the first radius, a loop the compiler vectorises, instead of keeping
   a running minimum and maximum (1.4% of the elastic step on 1 thread, 2% on 2).

@@ -301,6 +301,44 @@ TEST(PairStep, TranslationAndRotationAddNoStressAStretchAddsTheSplit)
   }
 }
 
+TEST(PairStep, PassesAfterTheStepTakeItsGeometryFromTheRecord)
+{
+  // after advance_pair() the record holds the pair's length of the step: the later passes'
+  // geometry from it is bit for bit the geometry from the positions; a contact that was not
+  // advanced (contacts not interacting in the scene) takes its length anew
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const double still[3] = {0, 0, 0}, Ri = 0.5e-3, Rj = 0.6e-3;
+  for (int trial = 0; trial < 100; trial++) {
+    double h[H_SIZE] = {};
+    h[H_STATE] = trial % 2 ? BONDED : CONTACT;
+    h[H_AREA] = 1e-6;
+    const double xi[3] = {u(rng), u(rng), u(rng)};
+    const double xj[3] = {xi[0] + 1e-3 * (1 + 0.01 * u(rng)), xi[1] + 1e-5 * u(rng),
+                          xi[2] + 1e-5 * u(rng)};
+    for (int k = 0; k < 3; k++) h[H_DOLD + k] = xj[k] - xi[k];
+    h[H_ROLD] = std::sqrt(dot3(&h[H_DOLD], &h[H_DOLD]));
+    const double xj_now[3] = {xj[0] + 1e-7 * u(rng), xj[1] + 1e-7 * u(rng), xj[2]};
+    PairGeometry g(xi, xj_now);
+    g.finish(Ri, Rj);
+    PairStep step;
+    advance_pair(h, g, {8e10, 0.0, still}, {7e10, 0.0, still}, 1e-8, step);
+    for (const bool all_advanced : {true, false}) {
+      PairGeometry later(xi, xj_now);
+      finish_advanced_geometry(later, h, Ri, Rj, all_advanced);
+      EXPECT_EQ(later.r, g.r);
+      EXPECT_EQ(later.qi, g.qi);
+      for (int k = 0; k < 3; k++) EXPECT_EQ(later.n[k], g.n[k]);
+    }
+    // a contact the step did not advance: its record's length is an older one
+    h[H_STATE] = CONTACT;
+    h[H_ROLD] = 2.0 * g.r;
+    PairGeometry unadvanced(xi, xj_now);
+    finish_advanced_geometry(unadvanced, h, Ri, Rj, false);
+    EXPECT_EQ(unadvanced.r, g.r);
+  }
+}
+
 TEST(PairStep, LikeElementsTakeTheSymmetricFormsToRoundOff)
 {
   // two elements of one radius and one material, a general motion (stretch, shear, both spins,

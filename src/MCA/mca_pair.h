@@ -109,6 +109,18 @@ MCA_HOT void finish_geometry(PairGeometry &g, const double *h, double Ri, double
     g.finish(Ri, Rj, alike);
 }
 
+// The geometry of a pair in a pass after the one that advanced it (advance_pair() leaves the
+// pair's length of the step in the record, H_ROLD): bonds always take their steps there, contacts
+// where they interact (all_advanced), and an unadvanced contact takes its length anew.
+MCA_HOT void finish_advanced_geometry(PairGeometry &g, const double *h, double Ri, double Rj,
+                                      bool all_advanced, bool alike = false)
+{
+  if (all_advanced || h[H_STATE] == BONDED)
+    g.finish(Ri, Rj, h[H_ROLD], alike);
+  else
+    g.finish(Ri, Rj, alike);
+}
+
 // The two elements' shares of the pair's contribution S dq to their strain traces over the step
 // (the kinematic coupling of doc/formalism.md): each side takes its share of the change dr of
 // the pair length as a spring of length q and p-wave modulus M in series with the other, q_i/r

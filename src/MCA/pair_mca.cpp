@@ -1703,7 +1703,7 @@ template <int ALIKE> void PairMCA::break_bonds_and_apply_forces()
   double *radius = atom->radius;
   double **stress = avec->stress;
   int *type = atom->type;
-  const bool lengths_known = this->lengths_known();
+  const bool all_advanced = any_contact;
   // each element's squared stress intensity, the part of the criteria that is its own
   double *sint2 = atom_work;
   for_atoms(0, atom->nlocal + atom->nghost, [=](int first, int last) {
@@ -1713,7 +1713,7 @@ template <int ALIKE> void PairMCA::break_bonds_and_apply_forces()
       [=](int first, int last, const PassSink &sink) {
         for_each_interacting(first, last, [=](int i, int j, double *h) {
           PairGeometry g(x[i], x[j]);
-          finish_geometry(g, h, radius[i], radius[j], lengths_known, ALIKE);
+          finish_advanced_geometry(g, h, radius[i], radius[j], all_advanced, ALIKE);
           if (h[H_STATE] == BONDED) {
             const FractureCriterion &ci = side_criterion[type_index(type[i], type[j])];
             const FractureCriterion &cj = side_criterion[type_index(type[j], type[i])];
@@ -1889,7 +1889,7 @@ template <int ALIKE> void PairMCA::apply_corrected_forces(bool forces)
 {
   double **x = atom->x;
   double *radius = atom->radius;
-  const bool lengths_known = this->lengths_known();
+  const bool all_advanced = any_contact;
   const bool sums = !forces || coupling == LAGGED;
   double *inverse_volume = atom_work;
   if (sums) {
@@ -1907,7 +1907,7 @@ template <int ALIKE> void PairMCA::apply_corrected_forces(bool forces)
           const bool corrected = ri.scale < 1.0 || rj.scale < 1.0;
           if (!corrected && !forces) return;
           PairGeometry g(x[i], x[j]);
-          finish_geometry(g, h, radius[i], radius[j], lengths_known, ALIKE);
+          finish_advanced_geometry(g, h, radius[i], radius[j], all_advanced, ALIKE);
           if (corrected) {
             double *tau = &h[H_TAU];
             const double sigma_trial = h[H_SIGMA], tau_trial[3] = {tau[0], tau[1], tau[2]};
