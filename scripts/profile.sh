@@ -50,10 +50,11 @@ annotate_pass() {    # data file, pattern of the pass's symbol
   perf annotate -i "$1" --stdio -s "$symbol" 2>/dev/null |
     awk '/^ +[0-9.]+ +:/ { p = $1; n++; t += p
            if ($0 ~ /(div|sqrt)[sp]d/) { d += p; nd++ }
-           if ($0 ~ /(add|sub|mul)[sp]d/) { f += p; nf++ }
+           if ($0 ~ /(add|sub|mul)sd/) { f += p; nf++ }
+           if ($0 ~ /(add|sub|mul)pd/) { fp += p; nfp++ }
            if ($0 ~ /mov(sd|apd|upd|q) /) { m += p; nm++; if ($0 ~ /%rsp/) { sp += p; nsp++ } } }
          END { if (n == 0) { print "profile.sh: no annotated instructions of the pass" > "/dev/stderr"; exit 1 }
-               printf "%d instructions: %d scalar additions, subtractions and multiplications holding %.0f%% of its samples, %d divisions and square roots %.1f%%, %d moves %.0f%% (%d of them to or from the stack, %.0f%%)", n, nf, 100 * f / t, nd, 100 * d / t, nm, 100 * m / t, nsp, 100 * sp / t }'
+               printf "%d instructions: %d scalar additions, subtractions and multiplications holding %.0f%% of its samples, %d packed ones (two lanes) %.0f%%, %d divisions and square roots %.1f%%, %d moves %.0f%% (%d of them to or from the stack, %.0f%%)", n, nf, 100 * f / t, nfp, 100 * fp / t, nd, 100 * d / t, nm, 100 * m / t, nsp, 100 * sp / t }'
 }
 annotation=$(annotate_pass "$data/mca.data" 'eval<0, 0, 0, 0, 1>')
 annotation_trial=""
