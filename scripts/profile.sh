@@ -122,7 +122,7 @@ What the first profile of this kind showed, and what changed (the speeds are in 
   the mode is now asked only of the bonds that break.
 - The criteria took a square root and a division on both sides of every bond (the instructions
   waiting on them held 17% and 13% of the fracture pass's samples), and formed the pair-frame
-  tensor to take its intensity: they now compare squares of its invariants (`side_fails()`,
+  tensor to take its intensity: they now compare squares of its invariants (`fails_by_invariants()`,
   `pair_frame_invariants()`), and the ratios are taken only for the bonds that break, to pick the
   side that breaks them (7% off the fracture step for the squares, 7% more for the invariants,
   in interleaved runs; the same bond counts and energies).

@@ -774,6 +774,16 @@ void random_pair(std::mt19937 &rng, double *n, double *tau, double scale)
   for (int k = 0; k < 3; k++) tau[k] -= tn * n[k];
 }
 
+// whether one side of a pair fails, from its own invariants: what bond_fails() decides for both
+// sides at once; sbar_sint2: stress_intensity_squared(sbar)
+bool side_fails(const FractureCriterion &c, const double *sbar, double sbar_sint2, const double *n,
+                double sigma, const double *tau)
+{
+  double sint2 = 0.0, I1 = 0.0;
+  if (c.needs_invariants()) pair_frame_invariants(sbar, sbar_sint2, n, sigma, tau, sint2, I1);
+  return fails_by_invariants(c, sint2, I1, sigma, tau);
+}
+
 // one criterion of each kind: MISES at 1e8, DRUCKER at 1e7 in tension and 1e8 in compression,
 // NORMAL at 2e7 normal and 5e7 tangential stress
 std::array<FractureCriterion, 3> criteria_of_each_kind()
@@ -907,7 +917,8 @@ TEST(Fracture, CriteriaOfASingleBond)
 
 TEST(Fracture, SideFailsExactlyWhereTheFailureRatioReachesOne)
 {
-  // side_fails() decides from the invariants of the frame tensor, without forming it and without
+  // fails_by_invariants() decides from the invariants of the frame tensor (side_fails(): one
+  // side, pair_frame_invariants() and fails_by_invariants()), without forming it and without
   // the square root and division of failure_ratio(): the same answer on both sides of every
   // criterion's surface, here 1e-9 inside and outside it, over random averaged stresses, normals
   // and pair stresses

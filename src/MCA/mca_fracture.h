@@ -155,15 +155,6 @@ inline bool fails_by_invariants(const FractureCriterion &c, double sint2, double
   return rhs <= 0.0 || (sc + st) * (sc + st) * sint2 >= rhs * rhs;
 }
 
-// fails_by_invariants() of one side; sbar_sint2: stress_intensity_squared(sbar)
-inline bool side_fails(const FractureCriterion &c, const double *sbar, double sbar_sint2,
-                       const double *n, double sigma, const double *tau)
-{
-  double sint2 = 0.0, I1 = 0.0;
-  if (c.needs_invariants()) pair_frame_invariants(sbar, sbar_sint2, n, sigma, tau, sint2, I1);
-  return fails_by_invariants(c, sint2, I1, sigma, tau);
-}
-
 // Whether a bond fails on either side: ci, cj the criteria of the sides of elements i and j,
 // si, sj their averaged stresses, si_sint2, sj_sint2 their stress_intensity_squared().
 inline bool bond_fails(const FractureCriterion &ci, const FractureCriterion &cj, const double *si,
