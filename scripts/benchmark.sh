@@ -85,6 +85,7 @@ name() {
     hertz) echo "pair_style granular hertz/material mindlin";;
     bpm) echo "bond_style bpm/rotational";;
     peri) echo "pair_style peri/lps (12-neighbour family)";;
+    zero) echo "pair_style zero (no interaction: LAMMPS' own part of the step alone)";;
   esac
 }
 small=$((4 * 12 * 12 * 12))
@@ -128,7 +129,7 @@ done
 } >>"$out"
 # OpenMP threads against MPI ranks: 1 rank x 1 thread, 1 rank x 2 threads, 2 ranks x 1 thread
 REPEATS_OMP=${REPEATS_OMP:-9}
-OMP_STYLES="mca mcaplastic mcafracture gran"
+OMP_STYLES="mca mcaplastic mcafracture gran zero"
 declare -A TO TP
 for rep in $(seq "$REPEATS_OMP"); do
   for style in $OMP_STYLES; do
@@ -157,7 +158,8 @@ done
   for style in $OMP_STYLES; do
     awk -v a="${TO[${style}1x1]}" -v b="${TO[${style}1x2]}" -v c="${TO[${style}2x1]}" -v name="$(name $style)" \
         -v pa="${TP[${style}1x1]}" -v pb="${TP[${style}1x2]}" \
-      'BEGIN {printf "| %s | %.3f | %.3f | %.2f | %.3f -> %.3f, %.2f | %.3f -> %.3f | %.3f | %.2f |\n", name, a, b, a/b, pa, pb, pa/pb, a-pa, b-pb, c, a/c}'
+      'BEGIN {own = pa > 0.001 ? sprintf("%.3f -> %.3f, %.2f", pa, pb, pa/pb) : "-"
+        printf "| %s | %.3f | %.3f | %.2f | %s | %.3f -> %.3f | %.3f | %.2f |\n", name, a, b, a/b, own, a-pa, b-pb, c, a/c}'
   done
   awk -v m="${TO[mca1x1]}/${TO[mca1x2]}" -v p="${TO[mcaplastic1x1]}/${TO[mcaplastic1x2]}" \
       -v f="${TO[mcafracture1x1]}/${TO[mcafracture1x2]}" -v g="${TO[gran1x1]}/${TO[gran1x2]}" \
@@ -172,6 +174,10 @@ done
   echo "With the rest of the step as it ran on 2 threads and the pair style's own time exactly halved,"
   echo "1 -> 2 threads would give: elastic $(bound mca), elastic-plastic $(bound mcaplastic), with"
   echo "fracture $(bound mcafracture); gran/hooke/history/omp $(bound gran)."
+  awk -v a="${TO[zero1x1]}" -v b="${TO[zero1x2]}" 'BEGIN {
+    printf "\nLAMMPS'"'"' own part of the step by itself (pair_style zero: fix nve/sphere/omp, fix OMP'"'"'s clearing\n"
+    printf "of the per-thread arrays, communication, the neighbor check) takes %.3f s on 1 thread and %.3f s\n", a, b
+    printf "on 2 (%.2fx): on this machine it %s with a second thread. scripts/profile.sh shows why.\n", a / b, (b > a ? "gets slower" : "gets faster") }'
 } >>"$out"
 # the issue's targets, checked on the numbers above
 awk -v n="$natoms" -v s="$STEPS" \

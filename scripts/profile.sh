@@ -108,6 +108,64 @@ print('%.1f' % (2 * a.nbytes / best / 1e9))")
     printf "The elastic step moves some %.1f kB of pair records per element; at the 32000-element rate above that is %.1f GB/s.\n", b / 1000, b * r / 1e9}'
 
 } >>"$out"
+# two OpenMP threads: each thread's seconds in the parts of the step, from perf's samples of
+# each thread (thread 0 is the process's first thread, thread 1 the other one that runs passes);
+# perf samples the time steps only: the input switches it on after the setup run (run 0)
+threads=$(mktemp -d)
+frequency=4000
+mkfifo "$threads/control" "$threads/ack"
+printf 'include in.bench\nshell echo enable > %s\nrun %d pre no\nshell echo disable > %s\n' \
+  "$threads/control" "$STEPS" "$threads/control" >"$threads/in.loop"
+(cd bench && LAMMPS_PLUGIN_PATH="$MCA_BUILD_DIR" perf record -q -F "$frequency" -D -1 \
+   --control="fifo:$threads/control,$threads/ack" -o "$threads/perf.data" "$LAMMPS_BUILD/lmp" \
+   -in "$threads/in.loop" -var style mca -var n "$N" -var steps 0 -log none -echo none \
+   -sf omp -pk omp 2 >/dev/null 2>&1)
+{
+  echo
+  echo "## Two OpenMP threads: where each thread's time goes"
+  echo
+  echo "\`perf record\` of the time steps of the elastic scene above with \`-sf omp -pk omp 2\` ($STEPS"
+  echo "steps after the setup, 1 rank), each thread's samples in the parts of the step, as seconds:"
+  echo
+  echo "| part of the step | thread 0 (s) | thread 1 (s) |"
+  echo "|---|---|---|"
+  perf report -i "$threads/perf.data" -n --no-children --sort pid,dso,sym --stdio 2>/dev/null |
+    awk -v hz="$frequency" '
+      /^ +[0-9.]+%/ {
+        split($3, t, ":"); tid = t[1] + 0; n = $2; line = $0
+        part = ""
+        if (line ~ /_Function_handler.*PairMCA/) part = "the pair style'"'"'s passes and per-atom loops (on both threads)"
+        else if (line ~ /PairMCA/) part = "the pair style'"'"'s communication, reductions and the rest of its compute()"
+        else if (line ~ /reduce_thr/) part = "LAMMPS'"'"' sum of the per-thread forces and torques"
+        else if (line ~ /FixNVESphereOMP::initial_integrate/) part = "fix nve/sphere/omp, first half-step"
+        else if (line ~ /FixNVESphereOMP::final_integrate/) part = "fix nve/sphere/omp, second half-step"
+        else if (line ~ /AtomVec::(pack|unpack)_(comm|reverse)/) part = "communication with the periodic images (serial)"
+        else if (line ~ /Neighbor::check_distance/) part = "the neighbor check of every position (serial)"
+        else if (line ~ /memset/) part = "fix OMP'"'"'s clearing of the per-thread forces and torques"
+        else if (line ~ /libgomp/) part = "waiting in libgomp (for the other thread, or between parallel regions)"
+        if (part == "") next
+        s[part, tid] += n; if (!(part in seen)) { seen[part] = 1; order[++parts] = part }
+        if (part ~ /passes/) passes[tid] += n
+        if (first == "" || tid < first) first = tid
+      }
+      END {
+        for (tid in passes) if (tid != first && (second == "" || passes[tid] > passes[second])) second = tid
+        for (k = 1; k <= parts; k++) {
+          printf "| %s | %.3f | %.3f |\n", order[k], s[order[k], first] / hz, s[order[k], second] / hz
+          if (order[k] ~ /nve/) { nve0 += s[order[k], first]; nve1 += s[order[k], second] }
+        }
+        printf "\nBoth threads integrate the same number of elements (fix nve/sphere/omp splits them in two\n"
+        printf "halves), and thread 1 takes %.1fx as long as thread 0 for its half. ", nve1 / nve0
+      }'
+  echo "Its rows of the"
+  echo "positions, forces and torques were last written or read by thread 0: fix OMP clears each"
+  echo "thread's copy of the forces and torques before the pair style runs, and thread 0's copy is"
+  echo "\`atom->f\` and \`atom->torque\` themselves, all rows of them; the neighbor check and the"
+  echo "communication read the positions on thread 0 alone. So every step those rows move between"
+  echo "the two cores' caches and back. This is LAMMPS' own part of the step: pair_style zero in"
+  echo "doc/benchmarks.md runs slower on 2 threads than on 1."
+} >>"$out"
+rm -rf "$threads"
 cat >>"$out" <<'TEXT'
 
 What the first profile of this kind showed, and what changed (the speeds are in doc/benchmarks.md):
