@@ -268,7 +268,10 @@ What the first profile of this kind showed, and what changed (the speeds are in 
   elements); the record's values reordered so that the strain-trace pass reads one cache line
   per record (no change at 108000 elements); LAMMPS' atom sorting in bins of 3 and 6 lattice
   constants (`atom_modify sort`: both MCA and gran/hooke/history slower at 108000 elements than
-  in the lattice order of create_atoms).
+  in the lattice order of create_atoms); on 2 threads, each thread adding up the threads' copies
+  of the sums for the rows of its own elements, which its pass left in its core's cache, instead
+  of one half of the rows each (bitwise the same results, 0-1.4% faster, within the spread: the
+  thread whose elements' rows the copies hold then does most of the adding).
 The two passes of the elastic step and the four of the fracture step remain: each needs a sum
 over the neighbours' bonds that the pass before completes (doc/benchmarks.md).
 
