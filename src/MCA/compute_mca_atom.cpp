@@ -10,9 +10,9 @@
 #include "atom.h"
 #include "atom_vec_mca.h"
 #include "error.h"
+#include "fix_mca_pairs.h"
 #include "force.h"
 #include "memory.h"
-#include "pair_mca.h"
 #include "update.h"
 
 #include "mca_physics.h"
@@ -39,7 +39,7 @@ static const std::map<std::string, ComputeMCAAtom::Quantity> KEYWORDS = {
 
 ComputeMCAAtom::ComputeMCAAtom(LAMMPS *lmp, int narg, char **arg) :
     Compute(lmp, narg, arg), nmax(0), vector(nullptr), array(nullptr), bonds(nullptr),
-    resid(nullptr), avec(nullptr), pair(nullptr)
+    resid(nullptr), avec(nullptr), pair(nullptr), store(nullptr)
 {
   if (narg < 4) error->all(FLERR, "Illegal compute mca/atom command: no quantity given");
   for (int iarg = 3; iarg < narg; iarg++) {
@@ -63,8 +63,9 @@ void ComputeMCAAtom::init()
 {
   avec = dynamic_cast<AtomVecMCA *>(atom->style_match("mca"));
   if (!avec) error->all(FLERR, "Compute mca/atom requires atom style mca");
-  pair = dynamic_cast<PairMCA *>(force->pair_match("^mca", 0));
+  pair = MCA::find_interaction(force);
   if (!pair) error->all(FLERR, "Compute mca/atom requires pair style mca");
+  store = FixMCAPairs::instance(lmp);
 }
 
 void ComputeMCAAtom::compute_peratom()
@@ -94,7 +95,7 @@ void ComputeMCAAtom::compute_peratom()
     need_stress |= (q <= N1Z || q == ENERGY);
     need_violations |= (q == YVIOL);
   }
-  if (need_bonds) pair->bonds_per_atom(bonds);
+  if (need_bonds) store->count_bonds(bonds);
   if (need_stress) pair->update_averaged_stress();
   if (need_resid) pair->fabric_residual(resid);
   // collective, before the loop over the owned atoms
@@ -102,6 +103,7 @@ void ComputeMCAAtom::compute_peratom()
 
   const int nlocal = atom->nlocal;
   const int *mask = atom->mask, *type = atom->type;
+  const MCA::TypeTable &types = pair->types();
   for (int i = 0; i < nlocal; i++) {
     const double *s = avec->stress[i];
     double principal[3] = {0.0, 0.0, 0.0}, direction[3] = {0.0, 0.0, 0.0};
@@ -144,9 +146,8 @@ void ComputeMCAAtom::compute_peratom()
             v = bonds[i];
             break;
           case ENERGY:
-            v = pair->has_material(type[i]) ? avec->volume[i] *
-                    MCA::elastic_energy_density(s, pair->shear_modulus(type[i]),
-                                                pair->bulk_modulus(type[i]))
+            v = types.has_material(type[i]) ? avec->volume[i] *
+                    MCA::elastic_energy_density(s, types.G[type[i]], types.K[type[i]])
                                             : 0.0;
             break;
           case EPL:

@@ -16,6 +16,8 @@ ComputeStyle(mca/atom,ComputeMCAAtom);
 
 #include "compute.h"
 
+#include "mca_interaction.h"
+
 #include <vector>
 
 namespace LAMMPS_NS {
@@ -64,7 +66,8 @@ class ComputeMCAAtom : public Compute {
   int nmax;
   double *vector, **array, *bonds, *resid;
   class AtomVecMCA *avec;
-  class PairMCA *pair;
+  MCA::Interaction *pair;
+  class FixMCAPairs *store;
 };
 
 }    // namespace LAMMPS_NS

@@ -8,14 +8,15 @@
 #include "compute_mca_bonds.h"
 
 #include "error.h"
+#include "fix_mca_pairs.h"
 #include "force.h"
-#include "pair_mca.h"
+#include "mca_interaction.h"
 #include "update.h"
 
 using namespace LAMMPS_NS;
 
 ComputeMCABonds::ComputeMCABonds(LAMMPS *lmp, int narg, char **arg) :
-    Compute(lmp, narg, arg), pair(nullptr)
+    Compute(lmp, narg, arg), store(nullptr)
 {
   if (narg != 3) error->all(FLERR, "Illegal compute mca/bonds command: it takes no arguments");
   vector_flag = 1;
@@ -31,12 +32,12 @@ ComputeMCABonds::~ComputeMCABonds()
 
 void ComputeMCABonds::init()
 {
-  pair = dynamic_cast<PairMCA *>(force->pair_match("^mca", 0));
-  if (!pair) error->all(FLERR, "Compute mca/bonds requires pair style mca");
+  if (!MCA::find_interaction(force)) error->all(FLERR, "Compute mca/bonds requires pair style mca");
+  store = FixMCAPairs::instance(lmp);
 }
 
 void ComputeMCABonds::compute_vector()
 {
   invoked_vector = update->ntimestep;
-  pair->global_bond_counts(vector);
+  store->bond_totals(vector);
 }

@@ -28,7 +28,7 @@ class ComputeMCABonds : public Compute {
   void compute_vector() override;
 
  private:
-  class PairMCA *pair;
+  class FixMCAPairs *store;
 };
 
 }    // namespace LAMMPS_NS

@@ -2,31 +2,40 @@
    MCA package for LAMMPS. Copyright (c) 2026 the MCA for LAMMPS developers.
    SPDX-License-Identifier: GPL-2.0-only (see LICENSE)
 
-   fix MCA/PAIRS: the persistent pair records of pair_style mca
+   fix MCA/PAIRS: the persistent pair records of pair_style mca and their life cycle
 ------------------------------------------------------------------------- */
 
 #include "fix_mca_pairs.h"
 
 #include "atom.h"
-#include "atom_vec_mca.h"
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
-#include "force.h"
 #include "memory.h"
 #include "modify.h"
-#include "pair_mca.h"
+#include "neighbor.h"
 #include "tokenizer.h"
-
-#include "mca_pair.h"
+#include "update.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
+#include <unordered_map>
 
 using namespace LAMMPS_NS;
+using namespace MCA;
 
 static constexpr const char *SECTION = "MCA Pairs";
 static constexpr const char *HEADER = "mca pairs";
+// A per-atom field of atom_style mca, by name: the atom style makes this fix, so this fix does not
+// include the atom style's header. The address changes when the arrays grow.
+static double *mca_field(Atom *atom, const char *name)
+{
+  for (const auto &p : atom->peratom)
+    if (p.name == name) return *static_cast<double **>(p.address);
+  return nullptr;
+}
+
 // a record goes into a data file as two lines: read_data reads lines of at most 256 characters
 static constexpr int FIRST_LINE_VALUES = 7;
 
@@ -51,8 +60,10 @@ FixMCAPairs *FixMCAPairs::instance(LAMMPS *lmp)
 
 FixMCAPairs::FixMCAPairs(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), first(nullptr), count(nullptr), bonds_expected(nullptr),
-    known_tag(nullptr), stride(MCA::H_SIZE), rearranged(false), layout_changes(0), nmax_atoms(0),
-    nrecords_total(0), data_section_read(false), data_records_total(0), unbonded_from_data(0)
+    known_tag(nullptr), stride(H_SIZE), rearranged(false), layout_changes(0), nmax_atoms(0),
+    nrecords_total(0), natoms_checked(-1), data_section_read(false), data_records_total(0),
+    unbonded_from_data(0), commflag(COMM_KNOWN_TAGS), pair_cutoff(0.0), logged_ghost_cutoff(0.0),
+    error_step(-1), error_element(0)
 {
   if (narg != 3) error->all(FLERR, "Illegal fix MCA/PAIRS command: it takes no arguments");
   restart_peratom = 1;
@@ -61,6 +72,7 @@ FixMCAPairs::FixMCAPairs(LAMMPS *lmp, int narg, char **arg) :
   wd_header = wd_section = 0;
   maxexchange_dynamic = 1;
   comm_forward = 1;
+  comm_reverse = 1;
   grow_arrays(atom->nmax);
   update_maxexchange();
   atom->add_callback(Atom::GROW);
@@ -112,13 +124,13 @@ void FixMCAPairs::set_arrays(int i)
   auto stored = data_records.find(i);
   if (stored != data_records.end()) {
     const std::vector<double> &values = stored->second;
-    for (size_t m = 0; m < values.size(); m += 1 + MCA::H_SIZE)
+    for (size_t m = 0; m < values.size(); m += 1 + H_SIZE)
       add_file_record(i, (tagint) ubuf(values[m]).i, &values[m + 1]);
     data_records.erase(stored);
   }
-  auto avec = dynamic_cast<AtomVecMCA *>(atom->style_match("mca"));
-  if (!data_section_read && avec && avec->volume[i] > 0.0) {
-    avec->volume[i] = avec->trace_scale[i] = 0.0;
+  double *volume = mca_field(atom, "mca_volume");
+  if (!data_section_read && volume && volume[i] > 0.0) {
+    volume[i] = mca_field(atom, "mca_trace_scale")[i] = 0.0;
     unbonded_from_data++;
   }
   if (i == atom->nlocal - 1) data_section_read = false;
@@ -160,15 +172,15 @@ double *FixMCAPairs::add_record(int i, tagint partner, int partner_local)
 
 void FixMCAPairs::add_file_record(int i, tagint partner, const double *file_values)
 {
-  double values[MCA::H_SIZE];
-  std::copy(file_values, file_values + MCA::H_SIZE, values);
-  MCA::swap_file_order(values);
-  const double *e = &values[MCA::H_OFFSET];
+  double values[H_SIZE];
+  std::copy(file_values, file_values + H_SIZE, values);
+  swap_file_order(values);
+  const double *e = &values[H_OFFSET];
   int needed = 0;
-  if (values[MCA::H_STATE] != MCA::BONDED)
-    needed = values[MCA::H_THETA] != 0.0 ? MCA::H_STATEFUL_CONTACT_SIZE : MCA::H_CONTACT_SIZE;
+  if (values[H_STATE] != BONDED)
+    needed = values[H_THETA] != 0.0 ? H_STATEFUL_CONTACT_SIZE : H_CONTACT_SIZE;
   else if (e[0] != 0.0 || e[1] != 0.0 || e[2] != 0.0)
-    needed = MCA::H_SIZE;
+    needed = H_SIZE;
   if (needed > stride) set_record_size(needed);
   std::copy(values, values + stride, add_record(i, partner, -1));
 }
@@ -197,6 +209,41 @@ void FixMCAPairs::remove_record(int i, int k)
     std::copy(record(last), record(last) + stride, record(k));
   }
   count[i]--;
+}
+
+double *FixMCAPairs::find_record(int i, int j)
+{
+  for (int k = first[i]; k < first[i] + count[i]; k++)
+    if (partner_index[k] == j) return record(k);
+  return nullptr;
+}
+
+bool FixMCAPairs::owns_pair(tagint ti, tagint tj, const double *d)
+{
+  if (ti != tj) return ti < tj;
+  if (d[0] != 0.0) return d[0] > 0.0;
+  if (d[1] != 0.0) return d[1] > 0.0;
+  return d[2] > 0.0;
+}
+
+// The records keep the values their scene reads: less memory, and less for every pass to move.
+// Bonds without offsets read H_BOND_SIZE, contacts H_CONTACT_SIZE (H_STATEFUL_CONTACT_SIZE with
+// a friction law that has a state), bonds with offsets H_SIZE.
+void FixMCAPairs::fit_record_size(bool contacts, bool friction_state)
+{
+  int kinds[2] = {0, 0};    // unbonded records, bonds with an offset
+  const bool wide = stride == H_SIZE;
+  for (int i = 0; i < atom->nlocal; i++)
+    for (int k = first[i]; k < first[i] + count[i]; k++) {
+      const double *h = record(k);
+      if (h[H_STATE] != BONDED)
+        kinds[0] = 1;
+      else if (wide && dot3(&h[H_OFFSET], &h[H_OFFSET]) > 0.0)
+        kinds[1] = 1;
+    }
+  MPI_Allreduce(MPI_IN_PLACE, kinds, 2, MPI_INT, MPI_MAX, world);
+  const int contact_size = friction_state ? H_STATEFUL_CONTACT_SIZE : H_CONTACT_SIZE;
+  set_record_size(kinds[1] ? H_SIZE : contacts || kinds[0] ? contact_size : H_BOND_SIZE);
 }
 
 void FixMCAPairs::compact_if_fragmented()
@@ -262,7 +309,7 @@ bigint FixMCAPairs::total_records()
 
 int FixMCAPairs::pack_records(int i, double *buf, bool file)
 {
-  const int values = file ? MCA::H_SIZE : stride;
+  const int values = file ? H_SIZE : stride;
   int m = 0;
   buf[m++] = count[i];
   buf[m++] = bonds_expected[i];
@@ -270,7 +317,7 @@ int FixMCAPairs::pack_records(int i, double *buf, bool file)
   for (int k = first[i]; k < first[i] + count[i]; k++) {
     buf[m++] = ubuf(partner_tag[k]).d;
     for (int v = 0; v < values; v++) buf[m + v] = v < stride ? record(k)[v] : 0.0;
-    if (file) MCA::swap_file_order(buf + m);
+    if (file) swap_file_order(buf + m);
     m += values;
   }
   return m;
@@ -287,7 +334,7 @@ int FixMCAPairs::unpack_records(int nlocal, const double *buf, bool file)
     const tagint partner = (tagint) ubuf(buf[m++]).i;
     if (file) {
       add_file_record(nlocal, partner, buf + m);
-      m += MCA::H_SIZE;
+      m += H_SIZE;
     } else {
       std::copy(buf + m, buf + m + stride, add_record(nlocal, partner, -1));
       m += stride;
@@ -321,34 +368,30 @@ void FixMCAPairs::unpack_restart(int nlocal, int nth)
   for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
   const double *block = &extra[nlocal][m];
   // a version with records of another size wrote this file
-  if (static_cast<int>(block[0]) != 4 + static_cast<int>(block[1]) * (MCA::H_SIZE + 1))
+  if (static_cast<int>(block[0]) != 4 + static_cast<int>(block[1]) * (H_SIZE + 1))
     error->one(FLERR,
                "Fix MCA/PAIRS: the restart file holds pair records of another size than this "
                "version's {} values: continue it with the version that wrote it",
-               (int) MCA::H_SIZE);
+               (int) H_SIZE);
   unpack_records(nlocal, block + 1, true);
 }
 
 int FixMCAPairs::size_restart(int i)
 {
-  return 4 + count[i] * (MCA::H_SIZE + 1);
+  return 4 + count[i] * (H_SIZE + 1);
 }
 
 int FixMCAPairs::maxsize_restart()
 {
   int most = max_count();
   MPI_Allreduce(MPI_IN_PLACE, &most, 1, MPI_INT, MPI_MAX, world);
-  return 4 + most * (MCA::H_SIZE + 1);
+  return 4 + most * (H_SIZE + 1);
 }
 
 /* ----------------------------------------------------------------------
-   renumbered elements: the ghosts' known IDs, and records handed to the ranks of their elements
+   communication: the ghosts' known IDs (forward), records handed to the ranks of their
+   elements and the ghosts' bond counts (reverse)
 ------------------------------------------------------------------------- */
-
-void FixMCAPairs::send_known_tags()
-{
-  comm->forward_comm(this);
-}
 
 int FixMCAPairs::pack_forward_comm(int n, int *list, double *buf, int, int *)
 {
@@ -364,6 +407,7 @@ void FixMCAPairs::unpack_forward_comm(int n, int first_ghost, double *buf)
 void FixMCAPairs::hand_over()
 {
   handed_over.resize(atom->nlocal + atom->nghost);
+  commflag = COMM_HAND_OVER;
   comm->reverse_comm_variable(this);
   for (int i = 0; i < atom->nlocal; i++) {
     const std::vector<double> &values = handed_over[i];
@@ -388,6 +432,10 @@ int FixMCAPairs::pack_reverse_comm(int n, int first_ghost, double *buf)
 {
   int m = 0;
   for (int i = first_ghost; i < first_ghost + n; i++) {
+    if (commflag == COMM_BOND_COUNT) {
+      buf[m++] = bond_count[i];
+      continue;
+    }
     buf[m++] = (double) handed_over[i].size();
     for (double v : handed_over[i]) buf[m++] = v;
     handed_over[i].clear();
@@ -399,11 +447,353 @@ void FixMCAPairs::unpack_reverse_comm(int n, int *list, double *buf)
 {
   int m = 0;
   for (int ii = 0; ii < n; ii++) {
+    if (commflag == COMM_BOND_COUNT) {
+      bond_count[list[ii]] += buf[m++];
+      continue;
+    }
     const int size = (int) buf[m++];
     std::vector<double> &to = handed_over[list[ii]];
     to.insert(to.end(), buf + m, buf + m + size);
     m += size;
   }
+}
+
+/* ----------------------------------------------------------------------
+   the life cycle at a reneighboring
+------------------------------------------------------------------------- */
+
+bool FixMCAPairs::refresh(const Rules &rules)
+{
+  compact();
+  lost_partner.assign(atom->nlocal, 0);
+  const bool check = update->setupflag || atom->natoms != natoms_checked;
+  if (check) follow_renumbered_ids();
+  resolve_partners(rules, check);
+  // partners gone during a run (fix evaporate, atoms lost through a boundary) or beyond the ghosts
+  int missing = !missing_records.empty();
+  MPI_Allreduce(MPI_IN_PLACE, &missing, 1, MPI_INT, MPI_MAX, world);
+  if (!check && !missing) return false;
+  const bigint unbonded = update->setupflag ? take_unbonded_from_data() : 0;
+  if (unbonded > 0 && comm->me == 0)
+    utils::logmesg(lmp,
+                   "pair mca: {} elements come from a data file without the MCA Pairs "
+                   "section: they bond afresh\n",
+                   unbonded);
+  find_removed_partners();
+  return true;
+}
+
+void FixMCAPairs::remember_bonds()
+{
+  count_bonds(bonds_expected);
+  natoms_checked = atom->natoms;
+  for (int i = 0; i < atom->nlocal; i++) known_tag[i] = ubuf(atom->tag[i]).d;
+}
+
+void FixMCAPairs::note_bond_events(int i, int broken, int formed)
+{
+  if (bonds_expected[i] >= 0.0) bonds_expected[i] += formed - broken;
+}
+
+void FixMCAPairs::count_bonds(double *bonds)
+{
+  const int nlocal = atom->nlocal;
+  bond_count.assign(nlocal + atom->nghost, 0.0);
+  for_each_pair(0, nlocal, [&](int i, int j, const double *h) {
+    if (h[H_STATE] != BONDED) return;
+    bond_count[i] += 1.0;
+    bond_count[j] += 1.0;
+  });
+  commflag = COMM_BOND_COUNT;
+  comm->reverse_comm(this);
+  std::copy(bond_count.begin(), bond_count.begin() + nlocal, bonds);
+  std::vector<double>().swap(bond_count);
+}
+
+void FixMCAPairs::bond_totals(double *totals)
+{
+  double local[3] = {0.0, 0.0, 0.0};
+  for (int i = 0; i < atom->nlocal; i++)
+    for (int k = first[i]; k < first[i] + count[i]; k++) {
+      const double state = record(k)[H_STATE];
+      if (state == BONDED)
+        local[0] += 1.0;
+      else if (state == CONTACT)
+        local[2] += 1.0;
+    }
+  if (const double *damage = mca_field(atom, "mca_damage"))
+    for (int i = 0; i < atom->nlocal; i++) local[1] += 0.5 * damage[i];
+  MPI_Allreduce(local, totals, 3, MPI_DOUBLE, MPI_SUM, world);
+}
+
+// delete_atoms compress yes numbers the atoms anew: each record finds its partner by the
+// partner's former ID, takes its new one, and goes to the partner if that has now the smaller ID
+void FixMCAPairs::follow_renumbered_ids()
+{
+  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
+  tagint *tag = atom->tag;
+  double **x = atom->x;
+  int renumbered = 0;
+  for (int i = 0; i < nlocal; i++) {
+    const tagint known = (tagint) ubuf(known_tag[i]).i;
+    if (known != 0 && known != tag[i]) renumbered = 1;
+  }
+  MPI_Allreduce(MPI_IN_PLACE, &renumbered, 1, MPI_INT, MPI_MAX, world);
+  if (!renumbered) return;
+  commflag = COMM_KNOWN_TAGS;
+  comm->forward_comm(this);
+  std::unordered_multimap<tagint, int> by_known_id;
+  for (int m = 0; m < nall; m++) by_known_id.emplace((tagint) ubuf(known_tag[m]).i, m);
+  handed_over.assign(nall, {});
+  for (int i = 0; i < nlocal; i++) {
+    int k = first[i];
+    while (k < first[i] + count[i]) {
+      double *h = record(k);
+      int j = -1;
+      double best = 0.0;
+      const auto range = by_known_id.equal_range(partner_tag[k]);
+      for (auto m = range.first; m != range.second; ++m) {
+        const double dev = image_deviation(i, m->second, &h[H_DOLD]);
+        if (j < 0 || dev < best) {
+          j = m->second;
+          best = dev;
+        }
+      }
+      if (j < 0) {    // removed as well; its former ID may now be another atom's
+        if (h[H_STATE] == BONDED) lost_partner[i]++;
+        remove_record(i, k);
+        continue;
+      }
+      partner_tag[k] = tag[j];
+      const PairGeometry g(x[i], x[j]);
+      if (owns_pair(tag[i], tag[j], g.d)) {
+        k++;
+        continue;
+      }
+      // the pair seen from j: its vectors change sign
+      std::vector<double> &to = handed_over[j];
+      to.push_back(ubuf(tag[i]).d);
+      for (int v = 0; v < stride; v++) {
+        const bool vector = (v >= H_DOLD && v < H_DOLD + 3) || (v >= H_TAU && v < H_TAU + 3);
+        to.push_back(vector ? -h[v] : h[v]);
+      }
+      remove_record(i, k);
+    }
+  }
+  hand_over();
+  if (comm->me == 0)
+    utils::logmesg(lmp,
+                   "pair mca: the atoms have new IDs (delete_atoms compress yes): the pair "
+                   "records follow them\n");
+}
+
+// how far atom m is from where the pair vector d_old of a record of i puts its partner
+double FixMCAPairs::image_deviation(int i, int m, const double *d_old) const
+{
+  double dev = 0.0;
+  for (int c = 0; c < 3; c++) {
+    const double e = atom->x[m][c] - atom->x[i][c] - d_old[c];
+    dev += e * e;
+  }
+  return dev;
+}
+
+// The image of each record's partner: of the atoms with the partner's ID (periodic images), the
+// one at the pair vector of the last step. Records of partners that are not there go to
+// missing_records for find_removed_partners(); check: also drop records of types that do not
+// interact. Open pairs beyond the cutoff are forgotten, as a neighbor list would.
+void FixMCAPairs::resolve_partners(const Rules &rules, bool check)
+{
+  double **x = atom->x;
+  const int *type = atom->type;
+  missing_records.clear();
+  for (int i = 0; i < atom->nlocal; i++) {
+    int k = first[i];
+    while (k < first[i] + count[i]) {
+      double *h = record(k);
+      const double *d_old = &h[H_DOLD];
+      int j = -1;
+      double best = 0.0;
+      for (int m = atom->map(partner_tag[k]); m >= 0; m = atom->sametag[m]) {
+        const double dev = image_deviation(i, m, d_old);
+        if (j < 0 || dev < best) {
+          j = m;
+          best = dev;
+        }
+      }
+      bool drop = false;
+      if (j < 0) {
+        missing_records.push_back({i, k});
+      } else if (check && !rules.interacting(type[i], type[j])) {
+        drop = true;
+      } else if (h[H_STATE] == SEPARATED) {
+        const PairGeometry g(x[i], x[j]);
+        drop = g.rsq > rules.cutsq[type[i]][type[j]];
+      }
+      if (drop) {
+        if (h[H_STATE] == BONDED) lost_partner[i]++;
+        remove_record(i, k);
+        continue;
+      }
+      partner_index[k] = j;
+      k++;
+    }
+  }
+  layout_changes++;
+}
+
+// Partners not found among the ghosts: removed atoms, or partners beyond the ghost cutoff (an
+// error). Bonded elements that lost partners, on either side of the pair, open their cells.
+void FixMCAPairs::find_removed_partners()
+{
+  const int nlocal = atom->nlocal;
+  // which of the missing partners exist anywhere
+  std::vector<tagint> wanted;
+  for (const auto &m : missing_records) wanted.push_back(partner_tag[m.second]);
+  int nwanted = (int) wanted.size(), nprocs = comm->nprocs;
+  std::vector<int> counts(nprocs), displs(nprocs, 0);
+  MPI_Allgather(&nwanted, 1, MPI_INT, counts.data(), 1, MPI_INT, world);
+  for (int p = 1; p < nprocs; p++) displs[p] = displs[p - 1] + counts[p - 1];
+  const int ntotal = displs[nprocs - 1] + counts[nprocs - 1];
+  if (ntotal > 0) {
+    std::vector<tagint> all(ntotal);
+    MPI_Allgatherv(wanted.data(), nwanted, MPI_LMP_TAGINT, all.data(), counts.data(), displs.data(),
+                   MPI_LMP_TAGINT, world);
+    std::vector<int> exists(ntotal, 0);
+    for (int m = 0; m < ntotal; m++) {
+      const int local = atom->map(all[m]);
+      exists[m] = local >= 0 && local < nlocal;
+    }
+    MPI_Allreduce(MPI_IN_PLACE, exists.data(), ntotal, MPI_INT, MPI_MAX, world);
+    // a partner that exists elsewhere is too far for the ghosts: an error on all ranks
+    std::string message;
+    for (int n = 0; n < nwanted && message.empty(); n++) {
+      if (!exists[displs[comm->me] + n]) continue;
+      const int i = missing_records[n].first, k = missing_records[n].second;
+      message = fmt::format(
+          "Pair style mca: the pair of elements {} and {} reaches beyond the ghost atoms of "
+          "this rank ({:.6g} long at the last step): an element was moved far from its bonded "
+          "partner (displace_atoms, set), or the communication cutoff {:.6g} is too short "
+          "(comm_modify cutoff)",
+          atom->tag[i], partner_tag[k], record(k)[H_ROLD], comm->get_comm_cutoff());
+    }
+    int first_rank = message.empty() ? nprocs : comm->me;
+    MPI_Allreduce(MPI_IN_PLACE, &first_rank, 1, MPI_INT, MPI_MIN, world);
+    if (first_rank < nprocs) {
+      int len = (int) message.size();
+      MPI_Bcast(&len, 1, MPI_INT, first_rank, world);
+      message.resize(len);
+      MPI_Bcast(&message[0], len, MPI_CHAR, first_rank, world);
+      error->all(FLERR, message);
+    }
+    // records are removed from the back, so that the indices of the others stay valid
+    for (int n = nwanted - 1; n >= 0; n--) {
+      const int i = missing_records[n].first, k = missing_records[n].second;
+      if (record(k)[H_STATE] == BONDED) lost_partner[i]++;
+      remove_record(i, k);
+    }
+  }
+  missing_records.clear();
+  // the other side: an element whose bond count fell without a broken bond lost a partner
+  // whose record went with it
+  std::vector<double> bonds(nlocal);
+  count_bonds(bonds.data());
+  double *volume = mca_field(atom, "mca_volume");
+  bigint nlost = 0, ncells = 0;
+  for (int i = 0; i < nlocal; i++) {
+    if (bonds_expected[i] >= 0.0 && bonds[i] < bonds_expected[i])
+      lost_partner[i] = std::max(lost_partner[i], 1);
+    if (!lost_partner[i]) continue;
+    nlost += (bigint) std::lround(std::max(0.0, bonds_expected[i] - bonds[i]));
+    ncells++;
+    volume[i] = 0.0;
+  }
+  bigint sums[2] = {nlost, ncells};
+  MPI_Allreduce(MPI_IN_PLACE, sums, 2, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (sums[1] > 0 && comm->me == 0)
+    utils::logmesg(lmp,
+                   "pair mca: {} bonds to removed elements; the cells of {} elements that "
+                   "lost partners are closed anew\n",
+                   sums[0], sums[1]);
+}
+
+/* ----------------------------------------------------------------------
+   the ghost cutoff, and errors one rank finds
+------------------------------------------------------------------------- */
+
+// The partner of a record must be a ghost on the rank of the record: the ghosts reach at least
+// the longest pair plus the skin (as PERI sizes them by its bonds). Returns whether the cutoff
+// grew. Collective: it also reports a deferred error.
+bool FixMCAPairs::grow_ghost_cutoff()
+{
+  double longest[2] = {0.0, error_step >= 0 ? 1.0 : 0.0};
+  for (int i = 0; i < atom->nlocal; i++)
+    for (int k = first[i]; k < first[i] + count[i]; k++)
+      if (interacts(record(k))) longest[0] = std::max(longest[0], record(k)[H_ROLD]);
+  MPI_Allreduce(MPI_IN_PLACE, longest, 2, MPI_DOUBLE, MPI_MAX, world);
+  if (longest[1] > 0.0) report_deferred_error();
+  const double needed = longest[0] + neighbor->skin;
+  if (longest[0] <= pair_cutoff || needed <= comm->cutghostuser) return false;
+  comm->cutghostuser = needed;
+  // a bond stretched by a few percent is no news, nor is a cutoff that creeps up run by run
+  if (longest[0] > 1.05 * pair_cutoff && needed > 1.05 * logged_ghost_cutoff) {
+    if (comm->me == 0)
+      utils::logmesg(lmp, "pair mca: communication cutoff {:.6g} (longest pair {:.6g} plus skin)\n",
+                     needed, longest[0]);
+    logged_ghost_cutoff = needed;
+  }
+  return true;
+}
+
+void FixMCAPairs::set_ghost_cutoff(double pair_cut)
+{
+  pair_cutoff = pair_cut;
+  grow_ghost_cutoff();
+}
+
+// Between two reneighborings a pair grows by at most the skin (each atom moves at most half
+// of it): a cutoff of the longest pair plus the skin, set before the atoms migrate, keeps every
+// partner a ghost until the next one. LAMMPS sets up the ghost exchange and the bins again only
+// when the box changes; this does both when the cutoff grows.
+void FixMCAPairs::pre_exchange()
+{
+  if (!grow_ghost_cutoff()) return;
+  comm->setup();
+  if (neighbor->style) neighbor->setup_bins();
+}
+
+void FixMCAPairs::post_run()
+{
+  int pending = error_step >= 0;
+  MPI_Allreduce(MPI_IN_PLACE, &pending, 1, MPI_INT, MPI_MAX, world);
+  if (pending) report_deferred_error();
+}
+
+void FixMCAPairs::defer_error(tagint element, const std::string &message)
+{
+  if (error_step >= 0) return;
+  error_step = update->ntimestep;
+  error_element = element;
+  error_message = message;
+}
+
+void FixMCAPairs::report_deferred_error()
+{
+  // the earliest step, then the smallest atom ID of that step
+  bigint step = error_step >= 0 ? error_step : MAXBIGINT;
+  MPI_Allreduce(MPI_IN_PLACE, &step, 1, MPI_LMP_BIGINT, MPI_MIN, world);
+  if (step == MAXBIGINT) return;
+  tagint element = error_step == step ? error_element : MAXTAGINT;
+  MPI_Allreduce(MPI_IN_PLACE, &element, 1, MPI_LMP_TAGINT, MPI_MIN, world);
+  int rank = error_step == step && error_element == element ? comm->me : comm->nprocs;
+  MPI_Allreduce(MPI_IN_PLACE, &rank, 1, MPI_INT, MPI_MIN, world);
+  std::string message = error_message;
+  int len = (int) message.size();
+  MPI_Bcast(&len, 1, MPI_INT, rank, world);
+  message.resize(len);
+  MPI_Bcast(&message[0], len, MPI_CHAR, rank, world);
+  error_step = -1;
+  error->all(FLERR, message);
 }
 
 double FixMCAPairs::memory_usage()
@@ -422,13 +812,7 @@ double FixMCAPairs::memory_usage()
 
 int FixMCAPairs::setmask()
 {
-  return FixConst::PRE_EXCHANGE;
-}
-
-// at a reneighboring, before the atoms migrate: the ghosts must reach every record's partner
-void FixMCAPairs::pre_exchange()
-{
-  if (auto *pair = dynamic_cast<PairMCA *>(force->pair_match("^mca", 0))) pair->grow_ghost_cutoff();
+  return FixConst::PRE_EXCHANGE | FixConst::POST_RUN;
 }
 
 // write_data calls init() on all ranks before it writes the header on rank 0 alone
@@ -460,7 +844,7 @@ void FixMCAPairs::write_data_section_size(int, int &nx, int &ny)
                "pair records do not know yet: give 'run 0' before write_data");
   nx = 0;
   for (int i = 0; i < atom->nlocal; i++) nx += count[i];
-  ny = 2 + MCA::H_SIZE;
+  ny = 2 + H_SIZE;
 }
 
 void FixMCAPairs::write_data_section_pack(int, double **buf)
@@ -470,8 +854,8 @@ void FixMCAPairs::write_data_section_pack(int, double **buf)
     for (int k = first[i]; k < first[i] + count[i]; k++, row++) {
       buf[row][0] = ubuf(atom->tag[i]).d;
       buf[row][1] = ubuf(partner_tag[k]).d;
-      for (int v = 0; v < MCA::H_SIZE; v++) buf[row][2 + v] = v < stride ? record(k)[v] : 0.0;
-      MCA::swap_file_order(&buf[row][2]);
+      for (int v = 0; v < H_SIZE; v++) buf[row][2 + v] = v < stride ? record(k)[v] : 0.0;
+      swap_file_order(&buf[row][2]);
     }
 }
 
@@ -484,7 +868,7 @@ void FixMCAPairs::write_data_section(int, FILE *fp, int n, double **buf, int)
 {
   for (int row = 0; row < n; row++) {
     utils::print(fp, "{} {}", ubuf(buf[row][0]).i, ubuf(buf[row][1]).i);
-    for (int v = 0; v < MCA::H_SIZE; v++) {
+    for (int v = 0; v < H_SIZE; v++) {
       utils::print(fp, " {}", buf[row][2 + v]);
       if (v == FIRST_LINE_VALUES - 1) utils::print(fp, "\n");
     }
@@ -527,16 +911,16 @@ void FixMCAPairs::read_data_section(char *, int n, char *buf, tagint id_offset)
       pair_text += buf;
       try {
         ValueTokenizer words(utils::trim_comment(pair_text));
-        if (words.count() != (size_t) (2 + MCA::H_SIZE))
+        if (words.count() != (size_t) (2 + H_SIZE))
           error->all(FLERR, "Section {} of the data file: expected {} values per pair, got {}",
-                     SECTION, 2 + MCA::H_SIZE, words.count());
+                     SECTION, 2 + H_SIZE, words.count());
         const tagint id1 = words.next_tagint() + id_offset;
         const tagint id2 = words.next_tagint() + id_offset;
         const int owner = atom->map(id1);
         if (owner >= 0 && owner < atom->nlocal) {
           std::vector<double> &stored = data_records[owner];
           stored.push_back(ubuf(id2).d);
-          for (int v = 0; v < MCA::H_SIZE; v++) stored.push_back(words.next_double());
+          for (int v = 0; v < H_SIZE; v++) stored.push_back(words.next_double());
         }
       } catch (TokenizerException &e) {
         error->all(FLERR, "Section {} of the data file: {} in '{}'", SECTION, e.what(), pair_text);

@@ -2,7 +2,7 @@
    MCA package for LAMMPS. Copyright (c) 2026 the MCA for LAMMPS developers.
    SPDX-License-Identifier: GPL-2.0-only (see LICENSE)
 
-   the persistent pair records of pair_style mca
+   fix MCA/PAIRS: the persistent pair records of pair_style mca and their life cycle
 ------------------------------------------------------------------------- */
 
 #ifdef FIX_CLASS
@@ -16,17 +16,26 @@ FixStyle(MCA/PAIRS,FixMCAPairs);
 
 #include "fix.h"
 
+#include "mca_pair.h"
+
+#include <functional>
 #include <map>
+#include <string>
 #include <vector>
 
 namespace LAMMPS_NS {
 
 // The records (mca_pair.h) of the bonds and contacts of pair_style mca, kept with the elements
-// as fix peri/neigh and the BPM styles keep theirs: each pair once, on the element with the
-// smaller atom ID, with the partner's ID. They move with their element between ranks, go
+// as fix peri/neigh and the BPM styles keep theirs: each pair once, on the element that owns it
+// (owns_pair()), with the partner's atom ID. They move with their element between ranks, go
 // through restart files and, as section "MCA Pairs", through write_data and read_data (fix
 // MCA_PAIRS "mca pairs" "MCA Pairs"). The records of the owned elements lie in one array in the
 // order of the atoms, element i's from first[i] on: the pair loops read them in sequence.
+//
+// The fix owns their life cycle: at a reneighboring (refresh()) it finds each record's partner
+// among the local atoms, follows renumbered atom IDs, drops the records of removed partners and
+// opens the cells of the elements that lost bonded partners (volume 0: the pair style bonds them
+// anew); before atoms migrate it widens the ghost cutoff to the longest pair.
 class FixMCAPairs : public Fix {
  public:
   static constexpr const char *ID = "MCA_PAIRS";
@@ -38,6 +47,7 @@ class FixMCAPairs : public Fix {
   int setmask() override;
   void init() override;
   void pre_exchange() override;
+  void post_run() override;
 
   void grow_arrays(int) override;
   void copy_arrays(int, int, int) override;
@@ -64,8 +74,88 @@ class FixMCAPairs : public Fix {
   void write_data_section_keyword(int, FILE *) override;
   void write_data_section(int, FILE *, int, double **, int) override;
 
-  // per owned element: its records are k = first[i] .. first[i] + count[i] - 1, with the
-  // partner's atom ID partner_tag[k] and its local index partner_index[k] (resolve())
+  // ---- the records
+
+  // visit(i, j, h) for every record h of the owned elements i in [first_atom, last_atom) with
+  // its partner j (owned or ghost, valid after refresh()), in record order
+  template <class Visit> MCA_LOOP void for_each_pair(int first_atom, int last_atom, Visit &&visit)
+  {
+    const int *partner = partner_index.data();
+    double *values = records.data();
+    const size_t size = stride;
+    for (int i = first_atom; i < last_atom; i++) {
+      const int end = first[i] + count[i];
+      for (int k = first[i]; k < end; k++) visit(i, partner[k], &values[size * k]);
+    }
+  }
+  int records_of(int i) const { return count[i]; }
+  // partner's local index of each record of element i: partners_of(i)[0 .. records_of(i) - 1]
+  const int *partners_of(int i) const { return partner_index.data() + first[i]; }
+  // the record of owned element i for its local partner j, or nullptr
+  double *find_record(int i, int j);
+  // a new record of owned element i (all zero); moves i's records to the end of the array
+  double *add_record(int i, tagint partner, int partner_local);
+  // stores the records of the owned elements in atom order, without gaps, if they are not
+  void compact();
+  // compact() when moved records leave more than a quarter of the array unused (new contacts
+  // move their element's records to the end, and a bonded scene may not reneighbor for long)
+  void compact_if_fragmented();
+  // whether the record of the pair i-j (d: from i to j) belongs to i: the smaller atom ID, and
+  // of an element and its own periodic image the image ahead
+  static bool owns_pair(tagint ti, tagint tj, const double *d);
+
+  // values held per record (mca_pair.h): H_SIZE with surface bonds' offsets, else with contacts
+  // H_STATEFUL_CONTACT_SIZE if a friction law has a state and H_CONTACT_SIZE if not, else
+  // H_BOND_SIZE; restart and data files always hold H_SIZE
+  int record_size() const { return stride; }
+  bool has_offsets() const { return stride == MCA::H_SIZE; }
+  // the surface bonds now made get offsets: every record takes all values
+  void hold_offsets() { set_record_size(MCA::H_SIZE); }
+  // the values this scene's records need (collective): with contacts (unbonded pairs interact),
+  // with a friction law that has a state; offsets if some bond has one
+  void fit_record_size(bool contacts, bool friction_state);
+  // counts the changes of the records' layout (records added, removed or moved, partners
+  // resolved anew, elements moved): what is derived from the layout is valid while it stays
+  bigint layout_version() const { return layout_changes; }
+
+  // ---- the life cycle
+
+  // what decides which records stay: whether two types interact, and the squared cutoff of an
+  // unbonded pair of two types (a separated pair beyond it is forgotten, as a neighbor list would)
+  struct Rules {
+    std::function<bool(int itype, int jtype)> interacting;
+    double **cutsq;
+  };
+  // At a reneighboring: the records in atom order, each with the local index of its partner. At
+  // the setup of a run, or when atoms were lost, the partners are checked: the records of
+  // removed partners (delete_atoms, fix evaporate, atoms lost through a boundary, elements
+  // retyped to a NULL material) are dropped, and elements that lost bonded partners get their
+  // cell opened (volume 0), so that they bond like new elements. Returns whether the partners
+  // were checked: then remember_bonds() follows the bonding. Collective.
+  bool refresh(const Rules &rules);
+  // after the bonding of a checked refresh(): the bonds each element has now (collective)
+  void remember_bonds();
+  // bonds broken and formed in a step by owned element i
+  void note_bond_events(int i, int broken, int formed);
+  // intact bonds per owned element, both sides counted (collective)
+  void count_bonds(double *bonds);
+  // intact bonds, broken bonds (half the elements' damage) and contacts, over all ranks
+  void bond_totals(double *totals);
+
+  // ---- the ghost cutoff, and errors found by one rank
+
+  // the longest pair an element has at the start (pair_style mca init): the ghosts must reach
+  // every record's partner; pair_cut: the pair style's own cutoff (collective)
+  void set_ghost_cutoff(double pair_cut);
+  // An error about element `element` found by this rank in a step (say, an unstable step):
+  // reported with message by every rank at the next reneighboring, before atoms migrate, or at
+  // the end of the run, whichever comes first; of several, the one of the smallest atom ID of
+  // the earliest step. The pair loops then need no collective per step.
+  void defer_error(tagint element, const std::string &message);
+  // reports a deferred error now (collective)
+  void report_deferred_error();
+
+ private:
   int *first, *count;
   // bonds of each element, both sides, as counted when last checked, plus the bonds formed and
   // minus those broken since (-1: not known yet); a drop means partners were removed
@@ -76,40 +166,10 @@ class FixMCAPairs : public Fix {
   std::vector<double> records;
   std::vector<tagint> partner_tag;
   std::vector<int> partner_index;
-
   double *record(int k) { return &records[(size_t) k * stride]; }
-  // values held per record (mca_pair.h): H_SIZE with surface bonds, else with contacts
-  // H_STATEFUL_CONTACT_SIZE if a friction law has a state and H_CONTACT_SIZE if not, else
-  // H_BOND_SIZE (pair_style mca decides in init, and when surface bonds are made); restart and
-  // data files always hold H_SIZE
-  int record_size() const { return stride; }
-  void set_record_size(int values);
-  // a new record of owned element i (all zero); moves i's records to the end of the array
-  double *add_record(int i, tagint partner, int partner_local);
-  // removes record k of element i (the last one takes its place)
   void remove_record(int i, int k);
-  // stores the records of the owned elements in atom order, without gaps, if they are not
-  void compact();
-  // compact() when moved records leave more than a quarter of the array unused (new contacts
-  // move their element's records to the end, and a bonded scene may not reneighbor for long)
-  void compact_if_fragmented();
-  // elements read from a data file without the "MCA Pairs" section since the last call
-  bigint take_unbonded_from_data();
-  // the known IDs of the ghosts (forward communication)
-  void send_known_tags();
-  // records to hand to the elements of other ranks: per local index (owned or ghost) partner ID
-  // and record values, sent to the owners by hand_over(), which gives each owned element those
-  // that reached it
-  std::vector<std::vector<double>> handed_over;
-  void hand_over();
-  bigint total_records();
-  // counts the changes of the records' layout (records added, removed or moved, partners
-  // resolved anew, elements moved): what is derived from the layout is valid while it stays
-  bigint layout_version() const { return layout_changes; }
-  // the partners' local indices were set anew
-  void partners_resolved() { layout_changes++; }
+  void set_record_size(int values);
 
- private:
   int stride;
   bool rearranged;    // records moved, added or removed, or atoms moved, since compact()
   bigint layout_changes;
@@ -120,6 +180,7 @@ class FixMCAPairs : public Fix {
   }
   int nmax_atoms;
   bigint nrecords_total;    // over all ranks, at the last init()
+  bigint natoms_checked;    // number of atoms when the partners were last checked
   // records of the data file being read, by local index of their owner, until set_arrays()
   std::map<int, std::vector<double>> data_records;
   bool data_section_read;
@@ -132,6 +193,33 @@ class FixMCAPairs : public Fix {
   // file: all H_SIZE values in the order of files (restart), else the values the records hold
   int pack_records(int i, double *buf, bool file);
   int unpack_records(int nlocal, const double *buf, bool file);
+
+  // the life cycle's steps
+  std::vector<int> lost_partner;    // per owned element: bonded partners lost in refresh()
+  std::vector<std::pair<int, int>> missing_records;    // (element, record) without a partner here
+  void follow_renumbered_ids();
+  double image_deviation(int i, int m, const double *d_old) const;
+  void resolve_partners(const Rules &rules, bool check);
+  void find_removed_partners();
+  bigint take_unbonded_from_data();
+
+  // what a communication of the fix moves
+  enum { COMM_KNOWN_TAGS, COMM_HAND_OVER, COMM_BOND_COUNT } commflag;
+  // records to hand to the elements of other ranks: per local index (owned or ghost) partner ID
+  // and record values, sent to the owners by hand_over(), which gives each owned element those
+  // that reached it
+  std::vector<std::vector<double>> handed_over;
+  void hand_over();
+  std::vector<double> bond_count;    // count_bonds() while it communicates
+  bigint total_records();
+
+  double pair_cutoff;            // of pair_style mca, for the ghost cutoff
+  double logged_ghost_cutoff;    // the last communication cutoff the log reported
+  bool grow_ghost_cutoff();
+  // the deferred error of this rank: step, element, message (step -1: none)
+  bigint error_step;
+  tagint error_element;
+  std::string error_message;
 };
 
 }    // namespace LAMMPS_NS

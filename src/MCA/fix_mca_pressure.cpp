@@ -8,24 +8,32 @@
 #include "fix_mca_pressure.h"
 
 #include "atom.h"
+#include "atom_vec_mca.h"
 #include "comm.h"
+#include "domain.h"
 #include "error.h"
+#include "fix_mca_pairs.h"
 #include "force.h"
 #include "input.h"
 #include "memory.h"
 #include "modify.h"
-#include "pair_mca.h"
 #include "update.h"
 #include "variable.h"
 
+#include "mca_pair.h"
+#include "mca_physics.h"
+#include "mca_principal_stress.h"
+
+#include <cmath>
 #include <cstring>
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
+using namespace MCA;
 
 FixMCAPressure::FixMCAPressure(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), pair(nullptr), pressure(0.0), applied(0.0), pressure_ivar(-1), nmax(0),
-    side_sums(nullptr), stress_per_pressure(nullptr),
+    Fix(lmp, narg, arg), pair(nullptr), store(nullptr), avec(nullptr), pressure(0.0), applied(0.0),
+    pressure_ivar(-1), nmax(0), side_sums(nullptr), stress_per_pressure(nullptr),
     trace_per_pressure(nullptr), total_force{0.0, 0.0, 0.0}, total_force_all{0.0, 0.0, 0.0},
     total_known(false)
 {
@@ -48,6 +56,7 @@ FixMCAPressure::FixMCAPressure(LAMMPS *lmp, int narg, char **arg) :
   global_freq = 1;
   extvector = 1;
   restart_global = 1;
+  comm_reverse = 9;
 }
 
 FixMCAPressure::~FixMCAPressure()
@@ -64,8 +73,11 @@ int FixMCAPressure::setmask()
 
 void FixMCAPressure::init()
 {
-  pair = dynamic_cast<PairMCA *>(force->pair_match("^mca", 0));
+  pair = find_interaction(force);
   if (!pair) error->all(FLERR, "Fix mca/pressure requires pair style mca (or mca/omp)");
+  pair->add_surface_load(this);
+  store = FixMCAPairs::instance(lmp);
+  avec = dynamic_cast<AtomVecMCA *>(atom->style_match("mca"));
   if (!pressure_var.empty()) {
     pressure_ivar = input->variable->find(pressure_var.c_str());
     if (pressure_ivar < 0)
@@ -108,12 +120,85 @@ void FixMCAPressure::update_open_sides()
     memory->create(stress_per_pressure, nmax, 6, "mca/pressure:stress_per_pressure");
     memory->create(trace_per_pressure, nmax, "mca/pressure:trace_per_pressure");
   }
-  pair->sum_bonded_sides(groupbit, side_sums);
+  sum_bonded_sides();
   const int *mask = atom->mask;
   for (int i = 0; i < atom->nlocal; i++)
     if ((mask[i] & groupbit) &&
-        !pair->open_side_response(i, side_sums[i], stress_per_pressure[i], trace_per_pressure[i]))
+        !open_side_response(i, side_sums[i], stress_per_pressure[i], trace_per_pressure[i]))
       for (int k = 0; k < 3; k++) side_sums[i][k] = 0.0;    // no open side to push on
+}
+
+void FixMCAPressure::sum_bonded_sides()
+{
+  const int nall = atom->nlocal + atom->nghost;
+  for (int i = 0; i < nall; i++)
+    for (int k = 0; k < 9; k++) side_sums[i][k] = 0.0;
+  double **x = atom->x;
+  const double *radius = atom->radius;
+  const int *mask = atom->mask;
+  auto add_side = [](double *sum, const double *n, double S, double q) {
+    double t6[6];
+    const double zero[3] = {0.0, 0.0, 0.0};
+    pair_stress_tensor(S, n, 1.0, zero, t6);
+    for (int k = 0; k < 3; k++) sum[k] += S * n[k];
+    for (int k = 0; k < 6; k++) sum[3 + k] += q * t6[k];
+  };
+  store->for_each_pair(0, atom->nlocal, [&](int i, int j, const double *h) {
+    if (h[H_STATE] != BONDED || !((mask[i] | mask[j]) & groupbit)) return;
+    PairGeometry g(x[i], x[j]);
+    g.finish(radius[i], radius[j]);
+    if (mask[i] & groupbit) add_side(side_sums[i], g.n, h[H_AREA], g.qi);
+    if (mask[j] & groupbit) {
+      const double nj[3] = {-g.n[0], -g.n[1], -g.n[2]};
+      add_side(side_sums[j], nj, h[H_AREA], g.qj);
+    }
+  });
+  comm->reverse_comm(this);
+}
+
+int FixMCAPressure::pack_reverse_comm(int n, int first, double *buf)
+{
+  int m = 0;
+  for (int i = first; i < first + n; i++)
+    for (int k = 0; k < 9; k++) buf[m++] = side_sums[i][k];
+  return m;
+}
+
+void FixMCAPressure::unpack_reverse_comm(int n, int *list, double *buf)
+{
+  int m = 0;
+  for (int ii = 0; ii < n; ii++)
+    for (int k = 0; k < 9; k++) side_sums[list[ii]][k] += buf[m++];
+}
+
+bool FixMCAPressure::open_side_response(int i, const double *sums, double *stress_per_pressure,
+                                        double &trace_per_pressure) const
+{
+  const double V = avec->volume[i];
+  const int t = atom->type[i];
+  const TypeTable &types = pair->types();
+  for (int k = 0; k < 6; k++) stress_per_pressure[k] = 0.0;
+  trace_per_pressure = 0.0;
+  if (!types.has_material(t) || !(V > 0.0)) return false;
+  double fabric[6];
+  for (int k = 0; k < 6; k++) fabric[k] = sums[3 + k] / V;
+  const bool planar = domain->dimension == 2;
+  const int dims = planar ? 2 : 3;
+  // the bonded faces of a closed cell have no net area vector (to round-off); an open side has
+  // one of about 0.6 V/R (an fcc (100) face 0.71, a hexagonal edge 0.58). The fabric does not
+  // tell: the cells of an irregular packing deviate from I by up to 0.2 without an open side.
+  if (!(std::sqrt(dot3(sums, sums)) > OPEN_SIDE_AREA * V / atom->radius[i])) return false;
+  double ascending[3];
+  fabric_eigenvalues(fabric, planar, ascending);
+  for (int k = 0; k < 6; k++) {
+    // 2d: the in-plane stress only (szz is the element's own)
+    if (planar && (k == 2 || k == 4 || k == 5)) continue;
+    stress_per_pressure[k] = (k < 3 ? fabric[k] - 1.0 : fabric[k]);
+  }
+  const double s = pair->surface_trace_scaled() ? avec->trace_scale[i] : 1.0;
+  trace_per_pressure =
+      pressure_trace_coefficient(ascending, dims, s, types.lambda_in_plane[t], types.G[t]);
+  return true;
 }
 
 double FixMCAPressure::trace_increment(int i) const

@@ -16,6 +16,8 @@ FixStyle(mca/pressure,FixMCAPressure);
 
 #include "fix.h"
 
+#include "mca_interaction.h"
+
 #include <string>
 
 namespace LAMMPS_NS {
@@ -24,7 +26,7 @@ namespace LAMMPS_NS {
 // the force P sum_j S_ij n_ij on each (the open sides close the cell), and, for pair style mca,
 // the pressure's part of the element's averaged stress, -P (I - F) with F its bonds' fabric, and
 // of its kinematic strain trace, which fix addforce's forces lack (the loaded face has no bond).
-class FixMCAPressure : public Fix {
+class FixMCAPressure : public Fix, public MCA::SurfaceLoad {
  public:
   FixMCAPressure(class LAMMPS *, int, char **);
   ~FixMCAPressure() override;
@@ -38,15 +40,18 @@ class FixMCAPressure : public Fix {
   void write_restart(FILE *) override;
   void restart(char *) override;
   double memory_usage() override;
+  int pack_reverse_comm(int, int, double *) override;
+  void unpack_reverse_comm(int, int *, double *) override;
 
-  // for pair style mca, owned element i: the strain-trace increment of this step's pressure
-  // increment, and the pressure's part of the averaged stress (added to stress, Voigt)
-  double trace_increment(int i) const;
-  void add_averaged_stress(int i, double *stress) const;
-  void update_open_sides();
+  // MCA::SurfaceLoad
+  void update_open_sides() override;
+  double trace_increment(int i) const override;
+  void add_averaged_stress(int i, double *stress) const override;
 
  private:
-  class PairMCA *pair;
+  MCA::Interaction *pair;
+  class FixMCAPairs *store;
+  class AtomVecMCA *avec;
   double pressure;    // this step's pressure
   double applied;     // the pressure the elements carry from earlier steps
   std::string pressure_var;
@@ -59,6 +64,19 @@ class FixMCAPressure : public Fix {
   bool total_known;
 
   void evaluate_pressure();
+  // per element of the group, over its bonds in the current geometry (with the shares of
+  // records on other ranks): sum S n (the area vector of the bonded faces) and sum q S n n
+  // (Voigt), into side_sums (collective)
+  void sum_bonded_sides();
+  // what a pressure on the open sides of owned element i adds, from its sums: the averaged
+  // stress per unit pressure, -(I - F) (Voigt; F the fabric), and the strain trace per unit
+  // pressure increment (pressure_trace_coefficient()); false (and zeros) if its cell has no
+  // open side
+  bool open_side_response(int i, const double *sums, double *stress_per_pressure,
+                          double &trace_per_pressure) const;
+  // net area vector of an element's bonded faces, relative to V/R, above which it has an open
+  // side
+  static constexpr double OPEN_SIDE_AREA = 0.1;
 };
 
 }    // namespace LAMMPS_NS

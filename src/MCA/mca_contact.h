@@ -11,7 +11,7 @@
 #ifndef LMP_MCA_CONTACT_H
 #define LMP_MCA_CONTACT_H
 
-#include "mca_fracture.h"
+#include "mca_friction.h"
 #include "mca_pair.h"
 
 #include <algorithm>

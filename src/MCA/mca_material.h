@@ -24,6 +24,8 @@
 #define LMP_MCA_MATERIAL_H
 
 #include "mca_fracture.h"
+#include "mca_friction.h"
+#include "mca_hardening.h"
 
 #include <functional>
 #include <stdexcept>
@@ -31,17 +33,6 @@
 #include <vector>
 
 namespace MCA {
-
-// Yield stress as a function of the accumulated equivalent plastic strain.
-struct Hardening {
-  enum Law { PERFECT, LINEAR, LUDWIK, TABLE } law = PERFECT;
-  double yield0 = 0.0;                      // initial yield stress; 0: the material is elastic
-  double modulus = 0.0;                     // LINEAR: sigma_y = yield0 + modulus epl
-  double strength = 0.0, exponent = 1.0;    // LUDWIK: sigma_y = yield0 + strength epl^exponent
-  std::vector<double> strain, stress;       // TABLE: piecewise linear, constant past the end
-  double yield_stress(double epl) const;
-  double slope(double epl) const;    // d sigma_y / d epl
-};
 
 struct Material {
   std::string name;

@@ -9,7 +9,7 @@
 #ifndef LMP_MCA_PLASTICITY_H
 #define LMP_MCA_PLASTICITY_H
 
-#include "mca_material.h"
+#include "mca_hardening.h"
 
 #include <cmath>
 

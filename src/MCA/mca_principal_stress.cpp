@@ -25,3 +25,18 @@ void MCA::principal_stresses(const double *s, double *values, double *direction1
   if (n[largest] < 0.0) n = -n;
   for (int k = 0; k < 3; k++) direction1[k] = n[k];
 }
+
+void MCA::fabric_eigenvalues(const double *fabric, bool planar, double *ascending)
+{
+  if (planar) {
+    const double mean = 0.5 * (fabric[0] + fabric[1]);
+    const double radius =
+        std::sqrt(0.25 * (fabric[0] - fabric[1]) * (fabric[0] - fabric[1]) + fabric[3] * fabric[3]);
+    ascending[0] = mean - radius;
+    ascending[1] = mean + radius;
+    return;
+  }
+  double eigenvalues[3], direction[3];
+  principal_stresses(fabric, eigenvalues, direction);
+  for (int k = 0; k < 3; k++) ascending[k] = eigenvalues[2 - k];
+}

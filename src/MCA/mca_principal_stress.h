@@ -14,6 +14,9 @@ namespace MCA {
 // one of its directions is returned.
 void principal_stresses(const double *s, double *values, double *direction1);
 
+// The eigenvalues of a fabric (Voigt) in ascending order; planar: the two of its in-plane block.
+void fabric_eigenvalues(const double *fabric, bool planar, double *ascending);
+
 }    // namespace MCA
 
 #endif

@@ -15,7 +15,6 @@
 #include "domain.h"
 #include "error.h"
 #include "fix_mca_pairs.h"
-#include "fix_mca_pressure.h"
 #include "fix_store_local.h"
 #include "force.h"
 #include "memory.h"
@@ -29,7 +28,6 @@
 #include "mca_fracture.h"
 #include "mca_physics.h"
 #include "mca_plasticity.h"
-#include "mca_principal_stress.h"
 
 #include <algorithm>
 #include <atomic>
@@ -38,7 +36,6 @@
 #include <cstring>
 #include <limits>
 #include <map>
-#include <unordered_map>
 
 using namespace LAMMPS_NS;
 using namespace MCA;
@@ -57,15 +54,13 @@ static const char cite_mca[] =
 /* ---------------------------------------------------------------------- */
 
 PairMCA::PairMCA(LAMMPS *lmp) :
-    Pair(lmp), type_G(nullptr), type_K(nullptr), type_a(nullptr), type_rho(nullptr),
-    type_pmod(nullptr), type_Kmean(nullptr), type_lambda_zz(nullptr), type_bondable(nullptr),
-    any_fracture(0), any_contact(0), any_plastic(0), any_forming(0), any_friction_state(0),
-    type_stride(0), maxrad(nullptr), store(nullptr), list_bonding(nullptr), avec(nullptr),
-    stress_step(-1), violation_step(-1), natoms_checked(-1), nmax(0), atom_work(nullptr),
-    fabric_sums(nullptr), side_sums(nullptr), stress_sums_wanted(false), face_round_first(0),
-    commflag(COMM_DMEAN), bond_events(nullptr), fix_store_local(nullptr),
-    store_local_created(false), store_local_every(0), element_return(nullptr),
-    yield_violation(nullptr), violations_wanted(false), logged_ghost_cutoff(0.0)
+    Pair(lmp), any_contact(false), surface_offsets(false), maxrad(nullptr), store(nullptr),
+    bonding(lmp), list_bonding(nullptr), avec(nullptr), stress_step(-1), violation_step(-1),
+    nmax(0), strain_trace(nullptr), stress_sum(nullptr), inverse_volume(nullptr),
+    intensity_squared(nullptr), bond_events(nullptr), element_return(nullptr),
+    yield_violation(nullptr), violations_wanted(false), stress_sums_wanted(false),
+    fabric_sums(nullptr), commflag(COMM_DMEAN), fix_store_local(nullptr),
+    store_local_created(false), store_local_every(0), alike_radius(0.0)
 {
   if (lmp->citeme) lmp->citeme->add(cite_mca);
   single_enable = 0;
@@ -73,12 +68,10 @@ PairMCA::PairMCA(LAMMPS *lmp) :
   manybody_flag = 1;
   one_coeff = 1;
   finitecutflag = 1;
-  // the largest forward message: volume, new flag, offset, face count and a round of faces of
-  // a cell
-  comm_forward = 6 + 5 * FACES_PER_COMM;
+  // the largest forward message: the averaged stress
+  comm_forward = 6;
   comm_reverse = 6;
   set_defaults();
-  surface_offsets = false;
   store = FixMCAPairs::instance(lmp);
 }
 
@@ -89,14 +82,6 @@ PairMCA::~PairMCA()
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
-    memory->destroy(type_bondable);
-    delete[] type_G;
-    delete[] type_K;
-    delete[] type_a;
-    delete[] type_rho;
-    delete[] type_pmod;
-    delete[] type_Kmean;
-    delete[] type_lambda_zz;
     delete[] maxrad;
   }
   destroy_work_arrays();
@@ -122,16 +107,8 @@ void PairMCA::allocate()
   const int n = atom->ntypes + 1;
   memory->create(setflag, n, n, "pair:setflag");
   memory->create(cutsq, n, n, "pair:cutsq");
-  memory->create(type_bondable, n, n, "pair:type_bondable");
   for (int i = 0; i < n; i++)
-    for (int j = 0; j < n; j++) setflag[i][j] = type_bondable[i][j] = 0;
-  type_G = new double[n]();
-  type_K = new double[n]();
-  type_a = new double[n]();
-  type_rho = new double[n]();
-  type_pmod = new double[n]();
-  type_Kmean = new double[n]();
-  type_lambda_zz = new double[n]();
+    for (int j = 0; j < n; j++) setflag[i][j] = 0;
   maxrad = new double[n]();
 }
 
@@ -258,113 +235,33 @@ void PairMCA::coeff(int narg, char **arg)
     error->all(FLERR,
                "Incorrect args for pair_style mca coefficients: use pair_coeff * * FILE ...");
 
-  read_material_file(arg[2]);
-
-  type_material.assign(ntypes + 1, -1);
-  for (int t = 1; t <= ntypes; t++) {
-    const std::string name = arg[2 + t];
-    if (name == "NULL") continue;
-    const Material *m = library.find(name);
-    if (!m)
-      error->all(FLERR, "Material {} for atom type {} is not in material file {}", name, t, arg[2]);
-    type_material[t] = (int) (m - library.materials.data());
-    type_G[t] = m->G;
-    type_K[t] = m->K;
-    type_a[t] = mean_stress_coefficient(m->K, m->G);
-    type_rho[t] = m->density;
-    type_pmod[t] = m->p_modulus();
-    // 2d: the mean stress includes szz; plane strain keeps ezz = 0 (szz grows by lambda tr),
-    // plane stress keeps szz = 0 (ezz = -lambda/(lambda + 2G) tr). The coefficient a of (6)
-    // is the same in both (doc/formalism.md).
-    const double lambda = m->K - 2.0 * m->G / 3.0;
-    const bool planar = domain->dimension == 2;
-    type_Kmean[t] = (planar && plane == PLANE_STRESS) ? m->K * 2.0 * m->G / (lambda + 2.0 * m->G)
-                                                      : m->K;
-    type_lambda_zz[t] = (planar && plane == PLANE_STRAIN) ? lambda : 0.0;
+  std::vector<std::string> names(ntypes + 1);
+  for (int t = 1; t <= ntypes; t++) names[t] = arg[2 + t];
+  try {
+    table = build_type_table(read_material_file(arg[2]), names, domain->dimension,
+                             (MCA::Plane) plane, arg[2]);
+  } catch (MaterialError &e) {
+    error->all(FLERR, e.what());
   }
-  any_plastic = 0;
-  for (int t = 1; t <= ntypes; t++)
-    if (type_material[t] >= 0 && library.materials[type_material[t]].plastic()) any_plastic = 1;
-  moduli_alike = true;
-  every_type_interacts = true;
-  for (int t = 1, first = 0; t <= ntypes; t++) {
-    if (type_material[t] < 0) {
-      every_type_interacts = false;
-      continue;
-    }
-    if (!first) first = t;
-    moduli_alike = moduli_alike && type_G[t] == type_G[first] && type_a[t] == type_a[first] &&
-        type_pmod[t] == type_pmod[first];
-  }
-  type_stride = ntypes + 1;
-  side_criterion.assign(type_stride * type_stride, FractureCriterion{});
-  pair_friction.assign(type_stride * type_stride, FrictionLaw{});
-  pair_forming.assign(type_stride * type_stride, BondForming{});
-  any_fracture = any_forming = any_friction_state = 0;
-  int unbonded_physics = 0;
-  int count = 0;
+  // a NULL material does not interact: standalone its pairs are set (without interaction),
+  // under pair_style hybrid they are left to the other sub-styles
   for (int i = 1; i <= ntypes; i++)
-    for (int j = i; j <= ntypes; j++) {
-      // a NULL material does not interact: standalone its pairs are set (without interaction),
-      // under pair_style hybrid they are left to the other sub-styles
-      setflag[i][j] = force->pair == this ? 1 : 0;
-      if (type_material[i] < 0 || type_material[j] < 0) continue;
-      const auto &mi = library.materials[type_material[i]];
-      const auto &mj = library.materials[type_material[j]];
-      const Interface *f = library.find_interface(mi.name, mj.name);
-      type_bondable[i][j] = type_bondable[j][i] = f ? f->bonded : 1;
-      // strength: the interface's on both sides, else each side its own material's (11)
-      const bool f_fracture = f && f->fracture.kind != FractureCriterion::NONE;
-      side_criterion[type_index(i, j)] = f_fracture ? f->fracture : mi.fracture;
-      side_criterion[type_index(j, i)] = f_fracture ? f->fracture : mj.fracture;
-      // friction: the interface's, else the materials' (unlike Coulomb laws: the smaller mu)
-      FrictionLaw fr;
-      if (f && f->friction.kind != FrictionLaw::NONE)
-        fr = f->friction;
-      else if (&mi == &mj || mj.friction.kind == FrictionLaw::NONE)
-        fr = mi.friction;
-      else if (mi.friction.kind == FrictionLaw::NONE)
-        fr = mj.friction;
-      else if (mi.friction.kind == FrictionLaw::COULOMB && mj.friction.kind == FrictionLaw::COULOMB)
-        fr = mi.friction.mu <= mj.friction.mu ? mi.friction : mj.friction;
-      else
-        error->all(FLERR,
-                   "Materials {} and {} have different friction laws: give their interface "
-                   "a friction line in {}",
-                   mi.name, mj.name, arg[2]);
-      // welding: the interface's, else a material's with itself; unlike materials do not weld
-      BondForming bf;
-      if (f && f->forming.given)
-        bf = f->forming;
-      else if (&mi == &mj)
-        bf = mi.forming;
-      pair_friction[type_index(i, j)] = pair_friction[type_index(j, i)] = fr;
-      pair_forming[type_index(i, j)] = pair_forming[type_index(j, i)] = bf;
-      if (side_criterion[type_index(i, j)].kind != FractureCriterion::NONE ||
-          side_criterion[type_index(j, i)].kind != FractureCriterion::NONE)
-        any_fracture = 1;
-      if (fr.kind != FrictionLaw::NONE || bf.enabled || !type_bondable[i][j]) unbonded_physics = 1;
-      if (bf.enabled) any_forming = 1;
-      if (fr.has_state()) any_friction_state = 1;
-      setflag[i][j] = 1;
-      count++;
-    }
-  if (count == 0)
-    error->all(FLERR, "Incorrect args for pair_style mca coefficients: all types NULL");
+    for (int j = i; j <= ntypes; j++)
+      setflag[i][j] = force->pair == this || table.interacting(i, j) ? 1 : 0;
   // unbonded pairs interact (contact) only in scenes that can have them, so that a single
   // bonded body runs the bonded loop alone
-  if (contact_setting == CONTACT_OFF && any_fracture)
+  if (contact_setting == CONTACT_OFF && table.any_fracture)
     error->all(FLERR,
                "Pair style mca contact no: material file {} gives fracture criteria, whose "
                "broken bonds are contacts",
                arg[2]);
   any_contact = contact_setting == CONTACT_ON ||
-      (contact_setting == CONTACT_AUTO && (any_fracture || unbonded_physics));
+      (contact_setting == CONTACT_AUTO && (table.any_fracture || table.unbonded_physics));
 }
 
 // The material file is read on rank 0 with the hardening tables it names, and the texts are
 // broadcast; every rank parses the same texts.
-void PairMCA::read_material_file(const std::string &file)
+MaterialLibrary PairMCA::read_material_file(const std::string &file)
 {
   std::string text;
   if (comm->me == 0) {
@@ -422,7 +319,7 @@ void PairMCA::read_material_file(const std::string &file)
     pos = value_end;
   }
   try {
-    library = parse_materials(text, directory, [&](const std::string &path, std::string &table) {
+    return parse_materials(text, directory, [&](const std::string &path, std::string &table) {
       const auto t = tables.find(path);
       if (t == tables.end()) return false;
       table = t->second;
@@ -450,16 +347,16 @@ void PairMCA::init_style()
                "path of the elements; relax with run and a damping fix (fix viscous, fix "
                "damping/cundall) instead");
 
-  // the largest reverse message: the bonded sides of fix mca/pressure (9), or with newton off
-  // the ghosts' forces, torques, energy and virial (13)
-  comm_reverse = force->newton_pair ? 9 : 13;
-  pressure_fixes.clear();
-  for (Fix *fix : modify->get_fix_by_style("^mca/pressure"))
-    pressure_fixes.push_back(dynamic_cast<FixMCAPressure *>(fix));
+  // the largest reverse message: the stress sums (6), or with newton off the ghosts' forces,
+  // torques, energy and virial (13)
+  comm_reverse = force->newton_pair ? 6 : 13;
+  // the loads register again in their init(), which follows this one
+  surface_loads.clear();
   if (atom->map_style == Atom::MAP_NONE)
     error->all(FLERR, "Pair style mca requires an atom map: use atom_modify map yes");
   store = FixMCAPairs::instance(lmp);
-  fit_record_size();
+  store->fit_record_size(any_contact, table.any_friction_state);
+  surface_offsets = store->has_offsets();
 
   // the records hold the bonds; a list every step only finds the unbonded pairs that touch,
   // and holds each pair with a ghost on both ranks, so that the rank owning the pair's record
@@ -482,13 +379,15 @@ void PairMCA::init_style()
 
   // every MCA type must have a material; elements of NULL types do not interact
   for (int i = 0; i < atom->nlocal; i++)
-    if (type_material[atom->type[i]] >= 0 && atom->radius[i] <= 0.0)
+    if (table.has_material(atom->type[i]) && atom->radius[i] <= 0.0)
       error->one(FLERR, "Pair style mca requires atoms with a positive radius (atom {})",
                  atom->tag[i]);
 
   check_sizes();
   check_timestep();
-  set_ghost_cutoff();
+  double pair_cut = 0.0;
+  for (int t = 1; t <= ntypes; t++) pair_cut = std::max(pair_cut, 2.0 * maxrad[t]);
+  store->set_ghost_cutoff(pair_cut);
 
   fix_store_local = nullptr;
   if (!store_local_id.empty()) {
@@ -505,8 +404,8 @@ void PairMCA::init_style()
     fix_store_local->nvalues = nvalues;
   }
   if (comm->me == 0)
-    utils::logmesg(lmp, "pair mca: {}{}{}\n", any_plastic ? "plasticity, " : "",
-                   any_fracture ? "fracture, " : "",
+    utils::logmesg(lmp, "pair mca: {}{}{}\n", table.any_plastic ? "plasticity, " : "",
+                   table.any_fracture ? "fracture, " : "",
                    any_contact ? "contacts of unbonded pairs" : "bonded pairs only");
 }
 
@@ -516,45 +415,11 @@ void PairMCA::init_list(int id, NeighList *ptr)
   list_bonding = ptr;
 }
 
-// The partner of a record must be a ghost on the rank of the record: the ghosts reach at least
-// the longest pair plus the skin (as PERI sizes them by its bonds). Returns whether the cutoff
-// grew. Collective.
-bool PairMCA::set_ghost_cutoff()
-{
-  double longest = 0.0;
-  for (int i = 0; i < atom->nlocal; i++)
-    for (int k = store->first[i]; k < store->first[i] + store->count[i]; k++)
-      if (interacts(store->record(k))) longest = std::max(longest, store->record(k)[H_ROLD]);
-  MPI_Allreduce(MPI_IN_PLACE, &longest, 1, MPI_DOUBLE, MPI_MAX, world);
-  double pair_cut = 0.0;
-  for (int t = 1; t <= atom->ntypes; t++) pair_cut = std::max(pair_cut, 2.0 * maxrad[t]);
-  const double needed = longest + neighbor->skin;
-  if (longest <= pair_cut || needed <= comm->cutghostuser) return false;
-  comm->cutghostuser = needed;
-  // a bond stretched by a few percent is no news, nor is a cutoff that creeps up run by run
-  if (longest > 1.05 * pair_cut && needed > 1.05 * logged_ghost_cutoff) {
-    if (comm->me == 0)
-      utils::logmesg(lmp, "pair mca: communication cutoff {:.6g} (longest pair {:.6g} plus skin)\n",
-                     needed, longest);
-    logged_ghost_cutoff = needed;
-  }
-  return true;
-}
-
-// Between two reneighborings a pair grows by at most the skin (each atom moves at most half
-// of it): a cutoff of the longest pair plus the skin, set before the atoms migrate, keeps every
-// partner a ghost until the next one. LAMMPS sets up the ghost exchange again only when the box
-// changes; this does it when the cutoff grows.
-void PairMCA::grow_ghost_cutoff()
-{
-  if (set_ghost_cutoff()) comm->setup();
-}
-
 double PairMCA::init_one(int i, int j)
 {
   // a NULL material does not interact (no cutoff); under pair_style hybrid its pairs are not
   // mapped to this style at all
-  if (type_material[i] < 0 || type_material[j] < 0) return 0.0;
+  if (!table.interacting(i, j)) return 0.0;
   return maxrad[i] + maxrad[j];
 }
 
@@ -569,7 +434,7 @@ void PairMCA::check_sizes()
 {
   double dmax = 0.0, dmin = 1e300;
   for (int i = 0; i < atom->nlocal; i++) {
-    if (type_material[atom->type[i]] < 0) continue;
+    if (!table.has_material(atom->type[i])) continue;
     dmax = std::max(dmax, 2.0 * atom->radius[i]);
     dmin = std::min(dmin, 2.0 * atom->radius[i]);
   }
@@ -615,10 +480,10 @@ void PairMCA::check_timestep()
   double dmin = 1e300, cmax = 0.0;
   for (int i = 0; i < atom->nlocal; i++) {
     const int t = atom->type[i];
-    if (type_material[t] < 0) continue;
+    if (!table.has_material(t)) continue;
     dmin = std::min(dmin, 2.0 * atom->radius[i]);
-    const double cp = std::sqrt(library.materials[type_material[t]].p_modulus() / type_rho[t]);
-    const double cs = std::sqrt(type_G[t] / type_rho[t]);
+    const double cp = std::sqrt(table.pmod[t] / table.rho[t]);
+    const double cs = std::sqrt(table.G[t] / table.rho[t]);
     cmax = std::max(cmax, std::max(cp, 1.6 * cs));
   }
   MPI_Allreduce(MPI_IN_PLACE, &dmin, 1, MPI_DOUBLE, MPI_MIN, world);
@@ -641,33 +506,43 @@ void PairMCA::check_timestep()
 
 void PairMCA::destroy_work_arrays()
 {
-  memory->destroy(atom_work);
+  memory->destroy(strain_trace);
+  memory->destroy(stress_sum);
+  memory->destroy(inverse_volume);
+  memory->destroy(intensity_squared);
   memory->destroy(element_return);
   memory->destroy(yield_violation);
   memory->destroy(bond_events);
 }
 
+// Each array exists only in the scenes that use it: the plastic return and its corrections, the
+// fracture criteria, the bond events of fracture and welding; the stress sums where the dynamics
+// sums the averaged stress, or once output asked for it (sum_bond_tensors()).
 void PairMCA::grow_work_arrays()
 {
-  // the plastic return and the bond events have arrays only in scenes that use them; the
-  // stress sums are wanted (by pair_style mca/omp's thread copies) where the dynamics sums them,
-  // or once output asked for the averaged stress (sum_bond_tensors())
-  const bool plastic = any_plastic, events = any_fracture || any_forming;
+  const bool plastic = table.any_plastic, fracture = table.any_fracture,
+             events = table.any_fracture || table.any_forming;
   const bool violations = plastic && violations_wanted;
-  stress_sums_wanted = stress_sums_wanted || plastic || any_fracture || coupling == LAGGED;
+  stress_sums_wanted = stress_sums_wanted || plastic || fracture || coupling == LAGGED;
   if (atom->nmax <= nmax && plastic == (element_return != nullptr) &&
-      violations == (yield_violation != nullptr) && events == (bond_events != nullptr))
+      violations == (yield_violation != nullptr) && events == (bond_events != nullptr) &&
+      fracture == (intensity_squared != nullptr) && stress_sums_wanted == (stress_sum != nullptr))
     return;
   nmax = atom->nmax;
   destroy_work_arrays();
-  if (plastic) memory->create(element_return, nmax, "pair:element_return");
+  memory->create(strain_trace, nmax, "pair:strain_trace");
+  if (stress_sums_wanted) memory->create(stress_sum, nmax, 6, "pair:stress_sum");
+  if (plastic) {
+    memory->create(element_return, nmax, "pair:element_return");
+    memory->create(inverse_volume, nmax, "pair:inverse_volume");
+  }
   if (violations) {
     memory->create(yield_violation, nmax, "pair:yield_violation");
     for (int i = 0; i < nmax; i++) yield_violation[i] = 0.0;
     violation_step = -1;
   }
+  if (fracture) memory->create(intensity_squared, nmax, "pair:intensity_squared");
   if (events) memory->create(bond_events, nmax, 2, "pair:bond_events");
-  memory->create(atom_work, nmax, "pair:atom_work");
 }
 
 /* ----------------------------------------------------------------------
@@ -677,43 +552,15 @@ void PairMCA::grow_work_arrays()
 // defined ahead of the per-atom loops, which inline it
 inline bool PairMCA::has_cell(int i) const
 {
-  return type_material[atom->type[i]] >= 0 && avec->volume[i] > 0.0;
-}
-
-template <class Visit>
-MCA_LOOP void PairMCA::for_each_pair(int first_atom, int last_atom, Visit &&visit)
-{
-  const int *first = store->first, *count = store->count;
-  const int *partner = store->partner_index.data();
-  double *records = store->records.data();
-  const size_t stride = store->record_size();
-  for (int i = first_atom; i < last_atom; i++) {
-    const int end = first[i] + count[i];
-    for (int k = first[i]; k < end; k++) visit(i, partner[k], &records[stride * k]);
-  }
+  return table.has_material(atom->type[i]) && avec->volume[i] > 0.0;
 }
 
 template <class Visit>
 MCA_LOOP void PairMCA::for_each_interacting(int first_atom, int last_atom, Visit &&visit)
 {
-  for_each_pair(first_atom, last_atom, [&](int i, int j, double *h) {
+  store->for_each_pair(first_atom, last_atom, [&](int i, int j, double *h) {
     if (interacts(h)) visit(i, j, h);
   });
-}
-
-bool PairMCA::owns_pair(tagint ti, tagint tj, const double *d)
-{
-  if (ti != tj) return ti < tj;
-  if (d[0] != 0.0) return d[0] > 0.0;
-  if (d[1] != 0.0) return d[1] > 0.0;
-  return d[2] > 0.0;
-}
-
-int PairMCA::find_record(int i, int j) const
-{
-  for (int k = store->first[i]; k < store->first[i] + store->count[i]; k++)
-    if (store->partner_index[k] == j) return k;
-  return -1;
 }
 
 // One sink for all records. Every pair is computed once, by the rank of its record: a ghost's
@@ -722,7 +569,7 @@ int PairMCA::find_record(int i, int j) const
 void PairMCA::run_pass(const Pass &pass, int)
 {
   const PassSink sink{{atom->f, atom->torque, stress_sums(), atom->nlocal},
-                      atom_work,
+                      strain_trace,
                       bond_events,
                       &eng_vdwl,
                       eatom,
@@ -739,249 +586,24 @@ void PairMCA::end_force_sums(int, int)
 }
 
 /* ----------------------------------------------------------------------
-   The records after a reneighboring: in atom order, each with the local index of its partner.
-   At the setup of a run, or when atoms were lost, the partners are checked: the records of
-   removed partners (delete_atoms, fix evaporate, atoms lost through a boundary, elements retyped
-   to a NULL material) are dropped, and elements that lost bonded partners get their cell made
-   anew and bond like new elements.
+   At a reneighboring: the records refreshed (fix MCA/PAIRS), the elements that are new or lost
+   bonded partners bonded, the pairs of the contact list sorted.
 ------------------------------------------------------------------------- */
 
 void PairMCA::update_pair_store()
 {
-  store->compact();
-  std::vector<int> lost_partner(atom->nlocal, 0);
-  const bool check = update->setupflag || atom->natoms != natoms_checked;
-  if (check) follow_renumbered_ids(lost_partner);
-  resolve_partners_into(lost_partner, check);
-  // partners gone during a run (fix evaporate, atoms lost through a boundary) or beyond the ghosts
-  int missing = !missing_records.empty();
-  MPI_Allreduce(MPI_IN_PLACE, &missing, 1, MPI_INT, MPI_MAX, world);
-  if (check || missing) {
-    const bigint unbonded = update->setupflag ? store->take_unbonded_from_data() : 0;
-    if (unbonded > 0 && comm->me == 0)
-      utils::logmesg(lmp,
-                     "pair mca: {} elements come from a data file without the MCA Pairs "
-                     "section: they bond afresh\n",
-                     unbonded);
-    // find_removed_partners() leaves the bond count per element in atom_work; new bonds change it
-    find_removed_partners(lost_partner);
-    if (create_bonds()) bonds_per_atom(atom_work);
-    for (int i = 0; i < atom->nlocal; i++) store->bonds_expected[i] = atom_work[i];
-    natoms_checked = atom->natoms;
-    for (int i = 0; i < atom->nlocal; i++) store->known_tag[i] = ubuf(atom->tag[i]).d;
+  const FixMCAPairs::Rules rules{[this](int itype, int jtype) {
+                                   return table.interacting(itype, jtype);
+                                 },
+                                 cutsq};
+  if (store->refresh(rules)) {
+    if (bonding.bond_new_elements({tolerance, thickness, use_surface_offset}, table, store,
+                                  list_bonding))
+      surface_offsets = store->has_offsets();
+    store->remember_bonds();
   }
   if (any_contact) settle_listed_pairs();
-}
-
-// delete_atoms compress yes numbers the atoms anew: each record finds its partner by the
-// partner's former ID, takes its new one, and goes to the partner if that has now the smaller ID
-void PairMCA::follow_renumbered_ids(std::vector<int> &lost_partner)
-{
-  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
-  tagint *tag = atom->tag;
-  double **x = atom->x;
-  int renumbered = 0;
-  for (int i = 0; i < nlocal; i++) {
-    const tagint known = (tagint) ubuf(store->known_tag[i]).i;
-    if (known != 0 && known != tag[i]) renumbered = 1;
-  }
-  MPI_Allreduce(MPI_IN_PLACE, &renumbered, 1, MPI_INT, MPI_MAX, world);
-  if (!renumbered) return;
-  store->send_known_tags();
-  std::unordered_multimap<tagint, int> by_known_id;
-  for (int m = 0; m < nall; m++) by_known_id.emplace((tagint) ubuf(store->known_tag[m]).i, m);
-  store->handed_over.assign(nall, {});
-  for (int i = 0; i < nlocal; i++) {
-    int k = store->first[i];
-    while (k < store->first[i] + store->count[i]) {
-      double *h = store->record(k);
-      int j = -1;
-      double best = 0.0;
-      const auto range = by_known_id.equal_range(store->partner_tag[k]);
-      for (auto m = range.first; m != range.second; ++m) {
-        const double dev = image_deviation(i, m->second, &h[H_DOLD]);
-        if (j < 0 || dev < best) {
-          j = m->second;
-          best = dev;
-        }
-      }
-      if (j < 0) {    // removed as well; its former ID may now be another atom's
-        if (h[H_STATE] == BONDED) lost_partner[i]++;
-        store->remove_record(i, k);
-        continue;
-      }
-      store->partner_tag[k] = tag[j];
-      const PairGeometry g(x[i], x[j]);
-      if (owns_pair(tag[i], tag[j], g.d)) {
-        k++;
-        continue;
-      }
-      // the pair seen from j: its vectors change sign
-      std::vector<double> &to = store->handed_over[j];
-      to.push_back(ubuf(tag[i]).d);
-      for (int v = 0; v < store->record_size(); v++) {
-        const bool vector = (v >= H_DOLD && v < H_DOLD + 3) || (v >= H_TAU && v < H_TAU + 3);
-        to.push_back(vector ? -h[v] : h[v]);
-      }
-      store->remove_record(i, k);
-    }
-  }
-  store->hand_over();
-  if (comm->me == 0)
-    utils::logmesg(lmp,
-                   "pair mca: the atoms have new IDs (delete_atoms compress yes): the pair "
-                   "records follow them\n");
-}
-
-// how far atom m is from where the pair vector d_old of a record of i puts its partner
-double PairMCA::image_deviation(int i, int m, const double *d_old) const
-{
-  double dev = 0.0;
-  for (int c = 0; c < 3; c++) {
-    const double e = atom->x[m][c] - atom->x[i][c] - d_old[c];
-    dev += e * e;
-  }
-  return dev;
-}
-
-// The image of each record's partner: of the atoms with the partner's ID (periodic images), the
-// one at the pair vector of the last step. Records of partners that are not there are reported
-// in lost_partner (by a negative count) for find_removed_partners(); check: also drop records
-// of NULL types. Open pairs beyond the neighbor cutoff are forgotten, as a neighbor list would.
-void PairMCA::resolve_partners_into(std::vector<int> &lost_partner, bool check)
-{
-  double **x = atom->x;
-  const int *type = atom->type;
-  missing_records.clear();
-  for (int i = 0; i < atom->nlocal; i++) {
-    int k = store->first[i];
-    while (k < store->first[i] + store->count[i]) {
-      double *h = store->record(k);
-      const double *d_old = &h[H_DOLD];
-      int j = -1;
-      double best = 0.0;
-      for (int m = atom->map(store->partner_tag[k]); m >= 0; m = atom->sametag[m]) {
-        const double dev = image_deviation(i, m, d_old);
-        if (j < 0 || dev < best) {
-          j = m;
-          best = dev;
-        }
-      }
-      bool drop = false;
-      if (j < 0) {
-        missing_records.push_back({i, k});
-      } else if (check && !interacting_types(type[i], type[j])) {
-        drop = true;
-      } else if (h[H_STATE] == SEPARATED) {
-        const PairGeometry g(x[i], x[j]);
-        drop = g.rsq > cutsq[type[i]][type[j]];
-      }
-      if (drop) {
-        if (h[H_STATE] == BONDED) lost_partner[i]++;
-        store->remove_record(i, k);
-        continue;
-      }
-      store->partner_index[k] = j;
-      k++;
-    }
-  }
-  store->partners_resolved();
-}
-
-// Partners not found among the ghosts: removed atoms, or partners beyond the ghost cutoff (an
-// error). Bonded elements that lost partners, on either side of the pair, close their cells anew.
-void PairMCA::find_removed_partners(std::vector<int> &lost_partner)
-{
-  const int nlocal = atom->nlocal;
-  // which of the missing partners exist anywhere
-  std::vector<tagint> wanted;
-  for (const auto &m : missing_records) wanted.push_back(store->partner_tag[m.second]);
-  int nwanted = (int) wanted.size(), nprocs = comm->nprocs;
-  std::vector<int> counts(nprocs), displs(nprocs, 0);
-  MPI_Allgather(&nwanted, 1, MPI_INT, counts.data(), 1, MPI_INT, world);
-  for (int p = 1; p < nprocs; p++) displs[p] = displs[p - 1] + counts[p - 1];
-  const int ntotal = displs[nprocs - 1] + counts[nprocs - 1];
-  if (ntotal > 0) {
-    std::vector<tagint> all(ntotal);
-    MPI_Allgatherv(wanted.data(), nwanted, MPI_LMP_TAGINT, all.data(), counts.data(), displs.data(),
-                   MPI_LMP_TAGINT, world);
-    std::vector<int> exists(ntotal, 0);
-    for (int m = 0; m < ntotal; m++) {
-      const int local = atom->map(all[m]);
-      exists[m] = local >= 0 && local < nlocal;
-    }
-    MPI_Allreduce(MPI_IN_PLACE, exists.data(), ntotal, MPI_INT, MPI_MAX, world);
-    // a partner that exists elsewhere is too far for the ghosts: an error on all ranks
-    std::string message;
-    for (int n = 0; n < nwanted && message.empty(); n++) {
-      if (!exists[displs[comm->me] + n]) continue;
-      const int i = missing_records[n].first, k = missing_records[n].second;
-      message = fmt::format(
-          "Pair style mca: the pair of elements {} and {} reaches beyond the ghost atoms of "
-          "this rank ({:.6g} long at the last step): an element was moved far from its bonded "
-          "partner (displace_atoms, set), or the communication cutoff {:.6g} is too short "
-          "(comm_modify cutoff)",
-          atom->tag[i], store->partner_tag[k], store->record(k)[H_ROLD], comm->get_comm_cutoff());
-    }
-    int first_rank = message.empty() ? nprocs : comm->me;
-    MPI_Allreduce(MPI_IN_PLACE, &first_rank, 1, MPI_INT, MPI_MIN, world);
-    if (first_rank < nprocs) {
-      int len = (int) message.size();
-      MPI_Bcast(&len, 1, MPI_INT, first_rank, world);
-      message.resize(len);
-      MPI_Bcast(&message[0], len, MPI_CHAR, first_rank, world);
-      error->all(FLERR, message);
-    }
-    // records are removed from the back, so that the indices of the others stay valid
-    for (int n = nwanted - 1; n >= 0; n--) {
-      const int i = missing_records[n].first, k = missing_records[n].second;
-      if (store->record(k)[H_STATE] == BONDED) lost_partner[i]++;
-      store->remove_record(i, k);
-    }
-  }
-  missing_records.clear();
-  // the other side: an element whose bond count fell without a broken bond lost a partner
-  // whose record went with it (the counts stay in atom_work for update_pair_store())
-  bonds_per_atom(atom_work);
-  bigint nlost = 0, ncells = 0;
-  for (int i = 0; i < nlocal; i++) {
-    if (store->bonds_expected[i] >= 0.0 && atom_work[i] < store->bonds_expected[i])
-      lost_partner[i] = std::max(lost_partner[i], 1);
-    if (!lost_partner[i]) continue;
-    nlost += (bigint) std::lround(std::max(0.0, store->bonds_expected[i] - atom_work[i]));
-    ncells++;
-    avec->volume[i] = 0.0;
-  }
-  bigint sums[2] = {nlost, ncells};
-  MPI_Allreduce(MPI_IN_PLACE, sums, 2, MPI_LMP_BIGINT, MPI_SUM, world);
-  if (sums[1] > 0 && comm->me == 0)
-    utils::logmesg(lmp,
-                   "pair mca: {} bonds to removed elements; the cells of {} elements that "
-                   "lost partners are closed anew\n",
-                   sums[0], sums[1]);
-}
-
-// The records keep the values their scene reads: less memory, and less for every pass to move.
-// Bonds without offsets read H_BOND_SIZE, contacts H_CONTACT_SIZE (H_STATEFUL_CONTACT_SIZE with
-// a friction law that has a state), bonds with offsets H_SIZE.
-void PairMCA::fit_record_size()
-{
-  int kinds[2] = {0, 0};    // unbonded records, bonds with an offset
-  const bool wide = store->record_size() == H_SIZE;
-  for (int i = 0; i < atom->nlocal; i++)
-    for (int k = store->first[i]; k < store->first[i] + store->count[i]; k++) {
-      const double *h = store->record(k);
-      if (h[H_STATE] != BONDED)
-        kinds[0] = 1;
-      else if (wide && dot3(&h[H_OFFSET], &h[H_OFFSET]) > 0.0)
-        kinds[1] = 1;
-    }
-  MPI_Allreduce(MPI_IN_PLACE, kinds, 2, MPI_INT, MPI_MAX, world);
-  surface_offsets = kinds[1];
-  const int contact_size = any_friction_state ? H_STATEFUL_CONTACT_SIZE : H_CONTACT_SIZE;
-  store->set_record_size(surface_offsets               ? H_SIZE
-                             : any_contact || kinds[0] ? contact_size
-                                                       : H_BOND_SIZE);
+  decide_alike();
 }
 
 // The contact list holds each pair with a ghost on both ranks: a pair is checked for a new
@@ -1007,11 +629,11 @@ void PairMCA::settle_listed_pairs()
     bool unsettled = false;
     for (int jj = 0; jj < list->numneigh[i]; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
-      if (!interacting_types(type[i], type[j])) continue;
+      if (!table.interacting(type[i], type[j])) continue;
       const PairGeometry g(x[i], x[j]);
-      const bool i_owns = owns_pair(tag[i], tag[j], g.d);
+      const bool i_owns = FixMCAPairs::owns_pair(tag[i], tag[j], g.d);
       const int owner = i_owns ? i : j, partner = i_owns ? j : i;
-      if (owner >= nlocal || find_record(owner, partner) >= 0) continue;
+      if (owner >= nlocal || store->find_record(owner, partner)) continue;
       pair_settled[pair_settled_first[ii] + jj] = 0;
       unsettled = true;
     }
@@ -1036,8 +658,9 @@ void PairMCA::start_contacts()
       const double rsum = radius[i] + radius[j];
       PairGeometry g(x[i], x[j]);
       if (g.rsq >= rsum * rsum) continue;
-      if (g.rsq < COINCIDENT * COINCIDENT * radius[i] * radius[i]) coincident_error(i, j);
-      const bool i_owns = owns_pair(tag[i], tag[j], g.d);
+      if (g.rsq < BondingMCA::COINCIDENT * BondingMCA::COINCIDENT * radius[i] * radius[i])
+        bonding.coincident_error(i, j);
+      const bool i_owns = FixMCAPairs::owns_pair(tag[i], tag[j], g.d);
       const int owner = i_owns ? i : j, partner = i_owns ? j : i;
       if (!i_owns)
         for (int k = 0; k < 3; k++) g.d[k] = -g.d[k];
@@ -1045,278 +668,10 @@ void PairMCA::start_contacts()
           std::min(avec->volume[i] / (2.0 * radius[i]), avec->volume[j] / (2.0 * radius[j]));
       double *h = store->add_record(owner, tag[partner], partner);
       start_contact(h, g.d, std::sqrt(g.rsq), rsum, area,
-                    pair_friction[type_index(type[i], type[j])]);
+                    table.friction[table.index(type[i], type[j])]);
       settled[jj] = 1;
     }
   }
-}
-
-/* ----------------------------------------------------------------------
-   Bonding of elements whose cell volume is 0 (new, or closed anew after they lost partners):
-   pairs within the gap tolerance whose interface allows it. The bond area S_ij and the cell
-   volume V_i come from the Laguerre (radical) cell of each element cut by its bonded partners
-   (compute_cells()); a bond that exists takes the area of the new cells. Returns whether any
-   element was new.
-------------------------------------------------------------------------- */
-
-bool PairMCA::create_bonds()
-{
-  const int nlocal = atom->nlocal;
-  int need = 0;
-  for (int i = 0; i < nlocal; i++)
-    if (type_material[atom->type[i]] >= 0 && avec->volume[i] == 0.0) need = 1;
-  MPI_Allreduce(MPI_IN_PLACE, &need, 1, MPI_INT, MPI_MAX, world);
-  if (!need) return false;
-  compute_cells();
-  // bonds at free surfaces get their offsets: every rank's records take all values
-  int offsets = 0;
-  for (size_t m = 0; m < cell_offset.size() && !offsets; m++) offsets = cell_offset[m] != 0.0;
-  MPI_Allreduce(MPI_IN_PLACE, &offsets, 1, MPI_INT, MPI_MAX, world);
-  if (offsets) {
-    store->set_record_size(H_SIZE);
-    surface_offsets = true;
-  }
-
-  double **x = atom->x;
-  double *radius = atom->radius;
-  tagint *tag = atom->tag;
-  int *type = atom->type;
-  // pairs within the tolerance whose cells share no face (a third element lies between them)
-  bigint faceless[2] = {0, 0};    // apart, overlapping
-  tagint faceless_overlap[2] = {0, 0};
-  for (int i = 0; i < atom->nlocal; i++)
-    for (int m = neighbor_first[i]; m < neighbor_first[i + 1]; m++) {
-      const int j = neighbor_index[m];
-      if (!cell_is_new[i] && !cell_is_new[j]) continue;
-      if (!interacting_types(type[i], type[j]) || !type_bondable[type[i]][type[j]]) continue;
-      const PairGeometry g(x[i], x[j]);
-      if (!owns_pair(tag[i], tag[j], g.d)) continue;
-      const double r = std::sqrt(g.rsq);
-      const double gap = r - radius[i] - radius[j];
-      if (gap > tolerance * 2.0 * std::min(radius[i], radius[j])) continue;
-      // the face seen from both cells; a face one cell lacks (shadowed) counts from the other
-      const double dji[3] = {-g.d[0], -g.d[1], -g.d[2]};
-      const double ai = face_area_toward(&cell_faces[face_begin[i]], face_count[i], tag[j], g.d);
-      const double aj = face_area_toward(&cell_faces[face_begin[j]], face_count[j], tag[i], dji);
-      const double area = (ai > 0.0 && aj > 0.0) ? 0.5 * (ai + aj) : std::max(ai, aj);
-      if (area <= 0.0) {
-        faceless[gap < 0.0]++;
-        if (gap < 0.0 && !faceless_overlap[0]) {
-          faceless_overlap[0] = tag[i];
-          faceless_overlap[1] = tag[j];
-        }
-        continue;
-      }
-      const double n[3] = {g.d[0] / r, g.d[1] / r, g.d[2] / r};
-      const int existing = find_record(i, j);
-      if (existing >= 0) {
-        double *h = store->record(existing);
-        if (h[H_STATE] != BONDED) continue;
-        h[H_AREA] = area;
-        // an element whose cell is not new has no offset to give
-        if (offsets && cell_is_new[i] && cell_is_new[j])
-          pair_offset(&cell_offset[3 * i], &cell_offset[3 * j], n, &h[H_OFFSET]);
-        continue;
-      }
-      double *h = store->add_record(i, tag[j], j);
-      for (int k = 0; k < 3; k++) h[H_DOLD + k] = g.d[k];
-      h[H_ROLD] = r;
-      h[H_AREA] = area;
-      h[H_STATE] = BONDED;
-      if (offsets) pair_offset(&cell_offset[3 * i], &cell_offset[3 * j], n, &h[H_OFFSET]);
-    }
-  // the neighbours and the face tables serve the bonding only
-  std::vector<int>().swap(neighbor_first);
-  std::vector<int>().swap(neighbor_index);
-  std::vector<char>().swap(cell_is_new);
-  std::vector<int>().swap(face_begin);
-  std::vector<int>().swap(face_count);
-  std::vector<CellFace>().swap(cell_faces);
-  std::vector<double>().swap(cell_offset);
-  // the records, grown one by one, in atom order and without spare capacity
-  store->compact();
-  MPI_Allreduce(MPI_IN_PLACE, faceless, 2, MPI_LMP_BIGINT, MPI_SUM, world);
-  // an overlapping pair of the first rank that has one, to name in the log
-  int example_rank = faceless_overlap[0] ? comm->me : comm->nprocs;
-  MPI_Allreduce(MPI_IN_PLACE, &example_rank, 1, MPI_INT, MPI_MIN, world);
-  tagint example[2] = {faceless_overlap[0], faceless_overlap[1]};
-  if (example_rank < comm->nprocs) MPI_Bcast(example, 2, MPI_LMP_TAGINT, example_rank, world);
-  if ((faceless[0] || faceless[1]) && comm->me == 0)
-    utils::logmesg(lmp,
-                   "pair mca: {} pairs within the tolerance share no cell face (another element "
-                   "lies between them) and are not bonded; {} of them overlap{}\n",
-                   faceless[0] + faceless[1], faceless[1],
-                   faceless[1] ? fmt::format(" (e.g. elements {} and {})", example[0], example[1])
-                               : "");
-  return true;
-}
-
-// The neighbours of every owned element (CSR over local indices) from the bonding's list, which
-// holds a pair of two owned elements once and a pair with a ghost with the owned element.
-void PairMCA::gather_neighbors()
-{
-  if (list_bonding->occasional) neighbor->build_one(list_bonding);
-  const int nlocal = atom->nlocal;
-  neighbor_first.assign(nlocal + 1, 0);
-  auto each_listed = [this, nlocal](auto &&visit) {
-    for (int ii = 0; ii < list_bonding->inum; ii++) {
-      const int i = list_bonding->ilist[ii];
-      const int *jlist = list_bonding->firstneigh[i];
-      for (int jj = 0; jj < list_bonding->numneigh[i]; jj++) {
-        const int j = jlist[jj] & NEIGHMASK;
-        visit(i, j);
-        if (j < nlocal) visit(j, i);
-      }
-    }
-  };
-  each_listed([this](int i, int) {
-    neighbor_first[i + 1]++;
-  });
-  for (int i = 0; i < nlocal; i++) neighbor_first[i + 1] += neighbor_first[i];
-  neighbor_index.resize(neighbor_first[nlocal]);
-  std::vector<int> filled(neighbor_first.begin(), neighbor_first.end() - 1);
-  each_listed([&](int i, int j) {
-    neighbor_index[filled[i]++] = j;
-  });
-}
-
-/* ----------------------------------------------------------------------
-   Laguerre cell of each new owned element, cut by the radical planes of the partners it will
-   bond with and closed at free surfaces (laguerre_cell()). Sets V_i, the mass rho V_i and the
-   face table that create_bonds() reads, then sends them to the ghosts.
-------------------------------------------------------------------------- */
-
-void PairMCA::compute_cells()
-{
-  gather_neighbors();
-  double **x = atom->x;
-  double *radius = atom->radius;
-  double *rmass = atom->rmass;
-  double *volume = avec->volume;
-  tagint *tag = atom->tag;
-  int *type = atom->type;
-  const int nall = atom->nlocal + atom->nghost;
-  double max_residual = 0.0;
-  bigint nsurface = 0, nopen = 0, nscaled = 0;
-
-  cell_is_new.assign(nall, 0);
-  cell_offset.assign(3 * (size_t) nall, 0.0);
-  face_begin.assign(nall, 0);
-  face_count.assign(nall, 0);
-  cell_faces.clear();
-
-  std::vector<CellPartner> partners;
-  std::vector<double> others;    // unit vectors to the listed neighbours that are no partners
-  for (int i = 0; i < atom->nlocal; i++) {
-    if (type_material[type[i]] < 0 || volume[i] != 0.0) continue;
-    partners.clear();
-    others.clear();
-    for (int m = neighbor_first[i]; m < neighbor_first[i + 1]; m++) {
-      const int j = neighbor_index[m];
-      if (!interacting_types(type[i], type[j])) continue;
-      const PairGeometry g(x[i], x[j]);
-      const double r = std::sqrt(g.rsq);
-      if (type_bondable[type[i]][type[j]] &&
-          r - radius[i] - radius[j] <= tolerance * 2.0 * std::min(radius[i], radius[j])) {
-        if (r < COINCIDENT * radius[i]) coincident_error(i, j);
-        partners.push_back({{g.d[0], g.d[1], g.d[2]}, radius[j], (int64_t) tag[j]});
-      } else {
-        for (int k = 0; k < 3; k++) others.push_back(g.d[k] / r);
-      }
-    }
-    ElementCell cell;
-    try {
-      cell = laguerre_cell(radius[i], partners, domain->dimension, thickness);
-    } catch (CellError &e) {
-      error->one(FLERR,
-                 "Pair style mca: element {} at ({:.8g} {:.8g} {:.8g}) has no valid cell: "
-                 "{}",
-                 tag[i], x[i][0], x[i][1], x[i][2], e.what());
-    }
-    cell_is_new[i] = 1;
-    volume[i] = cell.volume;
-    avec->trace_scale[i] = cell_trace_scale(cell, type[i], others);
-    if (use_surface_offset && at_free_surface(cell, others))
-      std::copy(cell.offset, cell.offset + 3, &cell_offset[3 * (size_t) i]);
-    rmass[i] = type_rho[type[i]] * volume[i];
-    face_begin[i] = (int) cell_faces.size();
-    face_count[i] = (int) cell.faces.size();
-    cell_faces.insert(cell_faces.end(), cell.faces.begin(), cell.faces.end());
-    if (cell.surface) nsurface++;
-    if (avec->trace_scale[i] != 1.0) nscaled++;
-    if (cell.closed_at_radius) nopen++;
-    max_residual = std::max(max_residual, cell.fabric_residual);
-  }
-
-  // the faces go to the ghosts in rounds of FACES_PER_COMM, which keeps LAMMPS' communication
-  // buffers (sized by comm_forward for every step) as small as the other modes need
-  int most_faces = 0;
-  for (int i = 0; i < atom->nlocal; i++) most_faces = std::max(most_faces, face_count[i]);
-  MPI_Allreduce(MPI_IN_PLACE, &most_faces, 1, MPI_INT, MPI_MAX, world);
-  commflag = COMM_GEOMETRY;
-  for (face_round_first = 0; face_round_first == 0 || face_round_first < most_faces;
-       face_round_first += FACES_PER_COMM)
-    comm->forward_comm(this);
-
-  MPI_Allreduce(MPI_IN_PLACE, &max_residual, 1, MPI_DOUBLE, MPI_MAX, world);
-  MPI_Allreduce(MPI_IN_PLACE, &nsurface, 1, MPI_LMP_BIGINT, MPI_SUM, world);
-  MPI_Allreduce(MPI_IN_PLACE, &nopen, 1, MPI_LMP_BIGINT, MPI_SUM, world);
-  MPI_Allreduce(MPI_IN_PLACE, &nscaled, 1, MPI_LMP_BIGINT, MPI_SUM, world);
-  if (nopen > 0 && comm->me == 0)
-    utils::logmesg(lmp,
-                   "pair mca: {} elements have a side without partners (loose elements, "
-                   "bodies one element thick): closed at one radius\n",
-                   nopen);
-  if (comm->me == 0)
-    utils::logmesg(lmp,
-                   "pair mca: cell geometry of new elements: {} surface elements closed by "
-                   "mirror planes, {} of them with a trace scale (free surfaces); max |(1/V) "
-                   "sum q S n n - I| of interior elements = {:.3g}\n",
-                   nsurface, nscaled, max_residual);
-}
-
-// A surface cell is at a free surface unless listed neighbours that are no partners lie within 60
-// degrees of its outward normal (an unbonded interface, which still loads it there).
-bool PairMCA::at_free_surface(const ElementCell &cell, const std::vector<double> &others)
-{
-  if (!cell.surface) return false;
-  for (size_t o = 0; o < others.size(); o += 3)
-    if (dot3(&others[o], cell.normal) > 0.5) return false;
-  return true;
-}
-
-// The factor on the kinematic strain trace of an element with this cell (surface_trace_scale(),
-// planar_surface_trace_scale() of the in-plane fabric in 2d), where the body ends: no element
-// (bonded or not) beyond its open side, which is then free of traction. Inside a packing bonded
-// with a small tolerance an element may lack a half space of bonds as well, but its unbonded
-// neighbours still load it there: factor 1. others: unit vectors to the listed neighbours that
-// are no partners; beyond the open side if within 60 degrees of the cell's outward normal.
-double PairMCA::cell_trace_scale(const ElementCell &cell, int itype,
-                                 const std::vector<double> &others) const
-{
-  if (!at_free_surface(cell, others)) return 1.0;
-  const double nu = library.materials[type_material[itype]].nu();
-  double ascending[3];
-  fabric_eigenvalues(cell.fabric, domain->dimension == 2, ascending);
-  if (domain->dimension == 2)
-    return planar_surface_trace_scale(ascending, plane == PLANE_STRESS ? nu : nu / (1.0 - nu));
-  return surface_trace_scale(ascending, nu);
-}
-
-// The eigenvalues of a fabric (Voigt) in ascending order: in 2d the two of its in-plane block.
-void PairMCA::fabric_eigenvalues(const double *fabric, bool planar, double *ascending)
-{
-  if (planar) {
-    const double mean = 0.5 * (fabric[0] + fabric[1]);
-    const double radius =
-        std::sqrt(0.25 * (fabric[0] - fabric[1]) * (fabric[0] - fabric[1]) + fabric[3] * fabric[3]);
-    ascending[0] = mean - radius;
-    ascending[1] = mean + radius;
-    return;
-  }
-  double eigenvalues[3], direction[3];
-  principal_stresses(fabric, eigenvalues, direction);
-  for (int k = 0; k < 3; k++) ascending[k] = eigenvalues[2 - k];
 }
 
 /* ----------------------------------------------------------------------
@@ -1334,7 +689,7 @@ bool PairMCA::lengths_known() const
   return coupling == KINEMATIC || domain->dimension == 2;
 }
 
-// Each pair's share of its elements' strain traces over the step, summed into atom_work (bonds
+// Each pair's share of its elements' strain traces over the step, summed into strain_trace (bonds
 // and contacts carry the strain); with OFFSETS, with the motion of the surface bonds' contact
 // points by the elements' relative rotation.
 template <int OFFSETS, int ALIKE> void PairMCA::strain_trace_pass()
@@ -1343,6 +698,7 @@ template <int OFFSETS, int ALIKE> void PairMCA::strain_trace_pass()
   double **omega = atom->omega;
   double *radius = atom->radius;
   const int *type = atom->type;
+  const double *pmod = table.pmod.data();
   // the elements turn over a step, not in a setup call (eval())
   const double dt_turn = update->setupflag ? 0.0 : update->dt;
   run_pass(
@@ -1359,8 +715,8 @@ template <int OFFSETS, int ALIKE> void PairMCA::strain_trace_pass()
             offset_motion(&h[H_OFFSET], omega[i], omega[j], dt_turn, moved);
             dr_offset = dot3(moved, g.d) / r;
           }
-          strain_trace_shares(h, g.rsq, r, radius[i], radius[j], type_pmod[type[i]],
-                              type_pmod[type[j]], share_i, share_j, dr_offset, ALIKE);
+          strain_trace_shares(h, g.rsq, r, radius[i], radius[j], pmod[type[i]], pmod[type[j]],
+                              share_i, share_j, dr_offset, ALIKE);
           trace[i] += share_i;
           trace[j] += share_j;
         });
@@ -1381,17 +737,18 @@ template <int ALIKE> void PairMCA::mean_stress_increments()
   if (coupling == KINEMATIC || planar) {
     const int *type = atom->type;
     const int nall = nlocal + atom->nghost;
-    double *work = atom_work;
+    double *trace_sum = strain_trace;
     for_atoms(0, nall, [=](int first, int last) {
-      std::fill(work + first, work + last, 0.0);
+      std::fill(trace_sum + first, trace_sum + last, 0.0);
     });
     if (surface_offsets)
       strain_trace_pass<1, ALIKE>();
     else
       strain_trace_pass<0, ALIKE>();
-    commflag = COMM_SCALAR;
+    commflag = COMM_TRACE;
     comm->reverse_comm(this);
     const double *volume = avec->volume;
+    const double *Kmean = table.Kmean.data(), *lambda_zz = table.lambda_zz.data();
     const double *trace_scale = free_surface_trace ? avec->trace_scale : nullptr;
     double *szz = avec->szz;
     for_atoms(0, nlocal, [=](int first, int last) {
@@ -1401,10 +758,10 @@ template <int ALIKE> void PairMCA::mean_stress_increments()
           if (coupling == KINEMATIC) dmean[i] = 0.0;
           continue;
         }
-        double trace = (trace_scale ? trace_scale[i] : 1.0) * work[i] / volume[i];
-        for (const FixMCAPressure *fix : pressure_fixes) trace += fix->trace_increment(i);
-        if (coupling == KINEMATIC) dmean[i] = type_Kmean[t] * trace;
-        if (planar) szz[i] += type_lambda_zz[t] * trace;
+        double trace = (trace_scale ? trace_scale[i] : 1.0) * trace_sum[i] / volume[i];
+        for (const SurfaceLoad *load : surface_loads) trace += load->trace_increment(i);
+        if (coupling == KINEMATIC) dmean[i] = Kmean[t] * trace;
+        if (planar) szz[i] += lambda_zz[t] * trace;
       }
     });
     if (coupling == KINEMATIC && !update->setupflag) check_stable_strain();
@@ -1431,8 +788,8 @@ void PairMCA::compute(int eflag, int vflag)
     }
   }
   if (update->setupflag || neighbor->ago == 0) update_pair_store();
-  for (FixMCAPressure *fix : pressure_fixes) fix->update_open_sides();
-  if (any_fracture || any_forming) {
+  for (SurfaceLoad *load : surface_loads) load->update_open_sides();
+  if (bond_events) {
     int **events = bond_events;
     for_atoms(0, nall, [=](int first, int last) {
       for (int i = first; i < last; i++) events[i][0] = events[i][1] = 0;
@@ -1445,11 +802,15 @@ void PairMCA::compute(int eflag, int vflag)
   else
     force_passes<0>(eflag);
   end_force_sums(eflag, vflag);
-  if (any_fracture || any_forming) sum_bond_events();
+  if (bond_events) sum_bond_events();
   if (!force->newton_pair) reverse_ghost_forces();
   // a force that is not a number would only show as nan in the thermo output: at the setup of a
-  // run and at every energy evaluation, stop instead, naming an element
-  if (update->setupflag || eflag_global) check_finite_forces();
+  // run and at every energy evaluation, stop instead, naming an element (or the unstable step
+  // that led to it)
+  if (update->setupflag || eflag_global) {
+    store->report_deferred_error();
+    check_finite_forces();
+  }
 }
 
 // The passes of a force evaluation. The averaged stress enters the dynamics only with the lagged
@@ -1461,16 +822,16 @@ template <int ALIKE> void PairMCA::force_passes(int eflag)
 {
   mean_stress_increments<ALIKE>();
   if (coupling == LAGGED) remember_means();
-  if (any_plastic || any_fracture) {
+  if (table.any_plastic || table.any_fracture) {
     if (any_contact)
       eval_offsets<1, 1, 1, ALIKE>(eflag);
     else
       eval_offsets<1, 1, 0, ALIKE>(eflag);
-    if (any_plastic) {
+    if (table.any_plastic) {
       plastic_return();
-      apply_corrected_forces<ALIKE>(!any_fracture);
+      apply_corrected_forces<ALIKE>(!table.any_fracture);
     }
-    if (any_fracture) break_bonds_and_apply_forces<ALIKE>();
+    if (table.any_fracture) break_bonds_and_apply_forces<ALIKE>();
   } else if (coupling == LAGGED) {
     if (any_contact)
       eval_offsets<1, 0, 1, ALIKE>(eflag);
@@ -1499,17 +860,17 @@ static bool all_bitwise_equal(const double *v, int n, double value)
   return differ == 0;
 }
 
-// Whether every interacting element has the radius and the material of every other (then the
-// passes take the symmetric forms of the kernels): the moduli from pair_coeff, the radii of
-// this step (a command or fix may change them); collective.
-bool PairMCA::elements_alike() const
+// Whether every interacting element of all ranks has the radius of every other, and every
+// material the moduli of every other, at a reneighboring (collective).
+void PairMCA::decide_alike()
 {
-  if (!moduli_alike) return false;
+  alike_radius = std::numeric_limits<double>::quiet_NaN();
+  if (!table.moduli_alike) return;
   const double *radius = atom->radius;
   const int *type = atom->type;
   const int nlocal = atom->nlocal;
   int first = 0;
-  while (first < nlocal && !has_material(type[first])) first++;
+  while (first < nlocal && !table.has_material(type[first])) first++;
   // (-smallest, largest) radius of all ranks' interacting elements; a rank with several radii
   // holds (max, max), which no pair (-r, r) matches
   constexpr double most = std::numeric_limits<double>::max();
@@ -1517,49 +878,61 @@ bool PairMCA::elements_alike() const
   if (first < nlocal) {
     const double r0 = radius[first];
     bool several = false;
-    if (every_type_interacts)
+    if (table.every_type_interacts)
       several = !all_bitwise_equal(radius + first, nlocal - first, r0);
     else
-      for (int i = first; i < nlocal; i++) several |= has_material(type[i]) && radius[i] != r0;
+      for (int i = first; i < nlocal; i++)
+        several |= table.has_material(type[i]) && radius[i] != r0;
     range[0] = several ? most : -r0;
     range[1] = several ? most : r0;
   }
   MPI_Allreduce(MPI_IN_PLACE, range, 2, MPI_DOUBLE, MPI_MAX, world);
-  return -range[0] == range[1];
+  if (-range[0] == range[1]) alike_radius = range[1];
 }
 
-// the smallest of the ranks' atom IDs (MAXTAGINT: none); collective
-tagint PairMCA::first_by_atom_id(tagint local_first) const
+// Per step, without a collective: a radius changed since the reneighboring (fix adapt) shows on
+// every rank that holds the element, owned or ghost, and those ranks take the general forms.
+bool PairMCA::elements_alike() const
 {
-  MPI_Allreduce(MPI_IN_PLACE, &local_first, 1, MPI_LMP_TAGINT, MPI_MIN, world);
-  return local_first;
+  if (std::isnan(alike_radius)) return false;
+  const double *radius = atom->radius;
+  const int *type = atom->type;
+  const int nall = atom->nlocal + atom->nghost;
+  if (table.every_type_interacts) return all_bitwise_equal(radius, nall, alike_radius);
+  for (int i = 0; i < nall; i++)
+    if (table.has_material(type[i]) && radius[i] != alike_radius) return false;
+  return true;
 }
 
 // A run past its stable time step grows without bound; before its positions are far enough out
 // for LAMMPS' binning to fail, some element changes its volume by a large fraction in one step,
 // which no stable step does (the strain of a step is of the order of v dt / d). Checked every
-// step: a blow-up outruns a check at the reneighborings (atoms are lost first).
+// step on each rank, and reported by fix MCA/PAIRS before atoms next migrate (a blow-up outruns
+// a check at the reneighborings: atoms are lost first), or at the next energy evaluation or the
+// end of the run.
 void PairMCA::check_stable_strain()
 {
-  const double *dmean = avec->dmean;
+  const double *dmean = avec->dmean, *Kmean = table.Kmean.data();
   const int *type = atom->type;
   const tagint *tag = atom->tag;
   std::atomic<tagint> first_bad{MAXTAGINT};
   for_atoms(0, atom->nlocal, [&](int first, int last) {
     tagint bad = MAXTAGINT;
     for (int i = first; i < last; i++)
-      if (!(std::fabs(dmean[i]) <= UNSTABLE_STEP_STRAIN * std::fabs(type_Kmean[type[i]])))
+      if (!(std::fabs(dmean[i]) <= UNSTABLE_STEP_STRAIN * std::fabs(Kmean[type[i]])))
         bad = std::min(bad, tag[i]);
     tagint seen = first_bad.load();
     while (bad < seen && !first_bad.compare_exchange_weak(seen, bad)) {}
   });
-  const tagint bad = first_by_atom_id(first_bad.load());
+  const tagint bad = first_bad.load();
   if (bad == MAXTAGINT) return;
-  error->all(FLERR,
-             "Pair style mca: element {} (the first by atom ID) changed its volume by more than "
-             "{} in step {}: the run is unstable; the time step must be smaller (pair_style mca "
-             "refuses one above its stable limit unless dtfactor is raised)",
-             bad, UNSTABLE_STEP_STRAIN, update->ntimestep);
+  store->defer_error(
+      bad,
+      fmt::format("Pair style mca: element {} (the first by atom ID) changed its volume by "
+                  "more than {} in step {}: the run is unstable; the time step must be "
+                  "smaller (pair_style mca refuses one above its stable limit unless "
+                  "dtfactor is raised)",
+                  bad, UNSTABLE_STEP_STRAIN, update->ntimestep));
 }
 
 void PairMCA::check_finite_forces()
@@ -1569,7 +942,7 @@ void PairMCA::check_finite_forces()
     for (int k = 0; k < 3; k++)
       if (!std::isfinite(atom->f[i][k]) || !std::isfinite(atom->torque[i][k]))
         bad = std::min(bad, atom->tag[i]);
-  bad = first_by_atom_id(bad);
+  MPI_Allreduce(MPI_IN_PLACE, &bad, 1, MPI_LMP_TAGINT, MPI_MIN, world);
   if (bad == MAXTAGINT) return;
   error->all(FLERR,
              "Pair style mca: the force on element {} is not a number at step {} (the first "
@@ -1587,6 +960,9 @@ template <int STRESS, int TRIAL, int CONTACTS, int OFFSETS, int ALIKE> void Pair
   double *radius = atom->radius;
   int *type = atom->type;
   double *dmean = avec->dmean;
+  const double *G = table.G.data(), *a = table.a.data();
+  const FrictionLaw *friction = table.friction.data();
+  const BondForming *forming = table.forming.data();
   const double dt = update->dt;
   const bool moving = !update->setupflag;
   // the elements turn by omega dt over a step; a setup call (no step taken: the positions are
@@ -1601,29 +977,27 @@ template <int STRESS, int TRIAL, int CONTACTS, int OFFSETS, int ALIKE> void Pair
   }
 
   const bool lengths_known = this->lengths_known();
-  const int sums = (STRESS ? SUMS_STRESS : 0) | (CONTACTS && any_forming ? SUMS_EVENTS : 0);
+  const int sums = (STRESS ? SUMS_STRESS : 0) | (CONTACTS && table.any_forming ? SUMS_EVENTS : 0);
 
   run_pass(
       [=](int first, int last, const PassSink &sink) {
         int **events = sink.bond_events;
-        for_each_pair(first, last, [=](int i, int j, double *h) {
+        store->for_each_pair(first, last, [=](int i, int j, double *h) {
           if (!CONTACTS && h[H_STATE] != BONDED) return;
           const int itype = type[i], jtype = type[j];
           PairGeometry g(x[i], x[j]);
           // geometry of the minimum-image vector, so that affine box deformation and periodic
           // images are seen as the pair's own deformation
           finish_geometry(g, h, radius[i], radius[j], lengths_known, ALIKE);
-          if (CONTACTS && h[H_STATE] == SEPARATED &&
-              !close_if_touching(h, g, pair_friction[type_index(itype, jtype)]))
-            return;
+          const int t = table.index(itype, jtype);
+          if (CONTACTS && h[H_STATE] == SEPARATED && !close_if_touching(h, g, friction[t])) return;
           PairStep step;
-          advance_pair(h, g, {type_G[itype], type_a[itype] * dmean[i], omega[i]},
-                       {type_G[jtype], type_a[jtype] * dmean[j], omega[j]}, dt_turn, step,
+          advance_pair(h, g, {G[itype], a[itype] * dmean[i], omega[i]},
+                       {G[jtype], a[jtype] * dmean[j], omega[j]}, dt_turn, step,
                        OFFSETS ? offset_of(h) : nullptr, ALIKE);
           if (CONTACTS && h[H_STATE] == CONTACT) {
-            const int t = type_index(itype, jtype);
-            const ContactEvent event = update_contact(h, g.r, step.stiffness, dt, moving,
-                                                      pair_friction[t], pair_forming[t]);
+            const ContactEvent event =
+                update_contact(h, g.r, step.stiffness, dt, moving, friction[t], forming[t]);
             if (event == CONTACT_OPENED) return;
             if (event == CONTACT_WELDED) {
               events[i][1]++;
@@ -1647,17 +1021,6 @@ template <int STRESS, int TRIAL, int CONTACTS, int OFFSETS, int ALIKE> void Pair
     finish_averaged_stress();
     if (coupling == LAGGED && !TRIAL) set_lagged_mean_increments();
   }
-}
-
-// two elements at (nearly) the same position have no pair direction: a duplicated atom in the
-// input, or a run that has blown up
-void PairMCA::coincident_error(int i, int j) const
-{
-  const double *xi = atom->x[i];
-  error->one(FLERR,
-             "Pair style mca: elements {} and {} are at the same position ({:.8g} {:.8g} "
-             "{:.8g}); delete one of them (delete_atoms overlap) or reduce the time step",
-             atom->tag[i], atom->tag[j], xi[0], xi[1], xi[2]);
 }
 
 // the work stored in a pair, half to each element
@@ -1705,7 +1068,8 @@ template <int ALIKE> void PairMCA::break_bonds_and_apply_forces()
   int *type = atom->type;
   const bool all_advanced = any_contact;
   // each element's squared stress intensity, the part of the criteria that is its own
-  double *sint2 = atom_work;
+  double *sint2 = intensity_squared;
+  const FractureCriterion *criterion = table.side_criterion.data();
   for_atoms(0, atom->nlocal + atom->nghost, [=](int first, int last) {
     for (int i = first; i < last; i++) sint2[i] = stress_intensity_squared(stress[i]);
   });
@@ -1715,8 +1079,8 @@ template <int ALIKE> void PairMCA::break_bonds_and_apply_forces()
           PairGeometry g(x[i], x[j]);
           finish_advanced_geometry(g, h, radius[i], radius[j], all_advanced, ALIKE);
           if (h[H_STATE] == BONDED) {
-            const FractureCriterion &ci = side_criterion[type_index(type[i], type[j])];
-            const FractureCriterion &cj = side_criterion[type_index(type[j], type[i])];
+            const FractureCriterion &ci = criterion[table.index(type[i], type[j])];
+            const FractureCriterion &cj = criterion[table.index(type[j], type[i])];
             if (bond_fails(ci, cj, stress[i], stress[j], sint2[i], sint2[j], g.n, h[H_SIGMA],
                            &h[H_TAU])) {
               // the side further beyond its strength breaks it
@@ -1741,10 +1105,9 @@ void PairMCA::sum_bond_events()
   commflag = COMM_EVENTS;
   comm->reverse_comm(this);
   for_atoms(0, atom->nlocal, [this](int first, int last) {
-    double *expected = store->bonds_expected;
     for (int i = first; i < last; i++) {
       avec->damage[i] += bond_events[i][0];
-      if (expected[i] >= 0.0) expected[i] += bond_events[i][1] - bond_events[i][0];
+      store->note_bond_events(i, bond_events[i][0], bond_events[i][1]);
     }
   });
 }
@@ -1763,9 +1126,9 @@ void PairMCA::break_bond(const PassSink &sink, int i, int j, double *h, const Pa
   sink.bond_events[i][0]++;
   sink.bond_events[j][0]++;
   const int ti = atom->type[i], tj = atom->type[j];
-  const double stiffness = pair_stiffness(type_G[ti], g.qi, type_G[tj], g.qj);
+  const double stiffness = pair_stiffness(table.G[ti], g.qi, table.G[tj], g.qj);
   break_into_contact(h, g.r, stiffness, update->dt, !update->setupflag,
-                     pair_friction[type_index(ti, tj)]);
+                     table.friction[table.index(ti, tj)]);
 }
 
 // a row of pair_style store/local for a bond that breaks now
@@ -1858,20 +1221,19 @@ void PairMCA::plastic_return(int first, int last)
     const int t = atom->type[i];
     ElementReturn &ret = element_return[i];
     ret = {1.0, 1.0, mean_stress(stress[i])};
-    if (!has_cell(i)) continue;
-    const Material &m = library.materials[type_material[t]];
-    if (!m.plastic()) continue;
+    if (!has_cell(i) || !table.plastic(t)) continue;
+    const Hardening &hardening = table.hardening(t);
     if (domain->dimension == 2 && plane == PLANE_STRESS) {
       // szz stays 0: the in-plane mean relaxes too (alpha), about the in-plane mean
       const double *s = stress[i];
-      const PlaneStressReturn ps =
-          plane_stress_return(s[0], s[1], s[3], type_G[t], m.E(), m.nu(), epl[i], m.plasticity);
+      const PlaneStressReturn ps = plane_stress_return(s[0], s[1], s[3], table.G[t], table.E[t],
+                                                       table.nu[t], epl[i], hardening);
       ret = {ps.beta, ps.alpha, 0.5 * (s[0] + s[1])};
       epl[i] += ps.depl;
       continue;
     }
     const RadialReturn rr =
-        radial_return(stress_intensity(stress[i]), type_G[t], epl[i], m.plasticity);
+        radial_return(stress_intensity(stress[i]), table.G[t], epl[i], hardening);
     ret.scale = rr.scale;
     epl[i] += rr.depl;
     // 2d plane strain: the out-of-plane stress returns with the in-plane pairs (9)
@@ -1891,13 +1253,18 @@ template <int ALIKE> void PairMCA::apply_corrected_forces(bool forces)
   double *radius = atom->radius;
   const bool all_advanced = any_contact;
   const bool sums = !forces || coupling == LAGGED;
-  double *inverse_volume = atom_work;
+  double *inverse_volume = this->inverse_volume;
   if (sums) {
-    zero_stress_sums(atom->nlocal);
+    // the corrected pairs add their change, weighted by q/V, to the averaged stress of the
+    // trial pass: the sums of the owned elements start from it, those of the ghosts from zero
+    const int nlocal = atom->nlocal;
     const double *volume = avec->volume;
-    for_atoms(0, atom->nlocal + atom->nghost, [=](int first, int last) {
-      for (int i = first; i < last; i++)
+    double **sum = stress_sum, **stress = avec->stress;
+    for_atoms(0, nlocal + atom->nghost, [=](int first, int last) {
+      for (int i = first; i < last; i++) {
         inverse_volume[i] = volume[i] > 0.0 ? 1.0 / volume[i] : 0.0;
+        for (int k = 0; k < 6; k++) sum[i][k] = i < nlocal ? stress[i][k] : 0.0;
+      }
     });
   }
   run_pass(
@@ -1930,12 +1297,15 @@ template <int ALIKE> void PairMCA::apply_corrected_forces(bool forces)
     return;
   }
   reverse_stress_sums();
-  if (domain->dimension == 2) {
-    // the out-of-plane stress is the element's own, which the return changed
+  {
     double **stress = avec->stress;
     const double *szz = avec->szz;
-    for (int i = 0; i < atom->nlocal; i++)
-      if (has_cell(i)) stress[i][2] = szz[i];
+    const bool planar = domain->dimension == 2;
+    for (int i = 0; i < atom->nlocal; i++) {
+      for (int k = 0; k < 6; k++) stress[i][k] = stress_sum[i][k];
+      // the out-of-plane stress is the element's own, which the return changed
+      if (planar && has_cell(i)) stress[i][2] = szz[i];
+    }
   }
   if (yield_violation)
     find_yield_violations();
@@ -1953,8 +1323,7 @@ void PairMCA::find_yield_violations()
     for (int i = first; i < last; i++) {
       yield_violation[i] = 0.0;
       if (element_return[i].scale >= 1.0) continue;
-      const Material &m = library.materials[type_material[atom->type[i]]];
-      const double sy = m.plasticity.yield_stress(avec->epl[i]);
+      const double sy = table.hardening(atom->type[i]).yield_stress(avec->epl[i]);
       yield_violation[i] = (stress_intensity(stress[i]) - sy) / sy;
     }
   });
@@ -1978,16 +1347,10 @@ const double *PairMCA::yield_violations()
    averaged stress (4): sums of q S sym(n (x) T) over the bonds of each element, divided by V
 ------------------------------------------------------------------------- */
 
-double **PairMCA::stress_sums() const
-{
-  return fabric_sums ? fabric_sums : avec->stress;
-}
-
-// from: the first atom index to zero (atom->nlocal: the ghosts only)
-void PairMCA::zero_stress_sums(int from)
+void PairMCA::zero_stress_sums()
 {
   double **sums = stress_sums();
-  for_atoms(from, atom->nlocal + atom->nghost, [=](int first, int last) {
+  for_atoms(0, atom->nlocal + atom->nghost, [=](int first, int last) {
     if (last > first) std::fill(&sums[first][0], &sums[last - 1][6], 0.0);
   });
 }
@@ -1998,17 +1361,21 @@ void PairMCA::reverse_stress_sums()
   comm->reverse_comm(this);
 }
 
-// divides the sums by V_i
+// the averaged stress: the sums divided by V_i, with the surface loads' part and, in 2d, the
+// element's own out-of-plane stress (an element without a cell keeps its sums, zero)
 void PairMCA::finish_averaged_stress()
 {
   const bool planar = domain->dimension == 2;
   for_atoms(0, atom->nlocal, [=](int first, int last) {
-    double **stress = avec->stress;
+    double **stress = avec->stress, **sum = stress_sum;
     for (int i = first; i < last; i++) {
-      if (!has_cell(i)) continue;
+      if (!has_cell(i)) {
+        for (int k = 0; k < 6; k++) stress[i][k] = sum[i][k];
+        continue;
+      }
       const double volume = avec->volume[i];
-      for (int k = 0; k < 6; k++) stress[i][k] /= volume;
-      for (const FixMCAPressure *fix : pressure_fixes) fix->add_averaged_stress(i, stress[i]);
+      for (int k = 0; k < 6; k++) stress[i][k] = sum[i][k] / volume;
+      for (const SurfaceLoad *load : surface_loads) load->add_averaged_stress(i, stress[i]);
       if (planar) stress[i][2] = avec->szz[i];
     }
   });
@@ -2043,69 +1410,6 @@ void PairMCA::sum_bond_tensors(bool fabric)
   reverse_stress_sums();
 }
 
-void PairMCA::sum_bonded_sides(int groupbit, double **sums)
-{
-  const int nall = atom->nlocal + atom->nghost;
-  for (int i = 0; i < nall; i++)
-    for (int k = 0; k < 9; k++) sums[i][k] = 0.0;
-  double **x = atom->x;
-  const double *radius = atom->radius;
-  const int *mask = atom->mask;
-  auto add_side = [](double *sum, const double *n, double S, double q) {
-    double t6[6];
-    const double zero[3] = {0.0, 0.0, 0.0};
-    pair_stress_tensor(S, n, 1.0, zero, t6);
-    for (int k = 0; k < 3; k++) sum[k] += S * n[k];
-    for (int k = 0; k < 6; k++) sum[3 + k] += q * t6[k];
-  };
-  for_each_pair(0, atom->nlocal, [&](int i, int j, const double *h) {
-    if (h[H_STATE] != BONDED || !((mask[i] | mask[j]) & groupbit)) return;
-    PairGeometry g(x[i], x[j]);
-    g.finish(radius[i], radius[j]);
-    if (mask[i] & groupbit) add_side(sums[i], g.n, h[H_AREA], g.qi);
-    if (mask[j] & groupbit) {
-      const double nj[3] = {-g.n[0], -g.n[1], -g.n[2]};
-      add_side(sums[j], nj, h[H_AREA], g.qj);
-    }
-  });
-  side_sums = sums;
-  commflag = COMM_SIDES;
-  comm->reverse_comm(this);
-  side_sums = nullptr;
-}
-
-bool PairMCA::open_side_response(int i, const double *sums, double *stress_per_pressure,
-                                 double &trace_per_pressure) const
-{
-  const double V = avec->volume[i];
-  const int t = atom->type[i];
-  for (int k = 0; k < 6; k++) stress_per_pressure[k] = 0.0;
-  trace_per_pressure = 0.0;
-  if (!has_cell(i)) return false;
-  double fabric[6];
-  for (int k = 0; k < 6; k++) fabric[k] = sums[3 + k] / V;
-  const bool planar = domain->dimension == 2;
-  const int dims = planar ? 2 : 3;
-  // the bonded faces of a closed cell have no net area vector (to round-off); an open side has
-  // one of about 0.6 V/R (an fcc (100) face 0.71, a hexagonal edge 0.58). The fabric does not
-  // tell: the cells of an irregular packing deviate from I by up to 0.2 without an open side.
-  if (!(std::sqrt(dot3(sums, sums)) > OPEN_SIDE_AREA * V / atom->radius[i])) return false;
-  double ascending[3];
-  fabric_eigenvalues(fabric, planar, ascending);
-  for (int k = 0; k < 6; k++) {
-    // 2d: the in-plane stress only (szz is the element's own)
-    if (planar && (k == 2 || k == 4 || k == 5)) continue;
-    stress_per_pressure[k] = (k < 3 ? fabric[k] - 1.0 : fabric[k]);
-  }
-  // the in-plane Lame constant of 2d plane stress, 2 G lambda / (lambda + 2 G)
-  const double G = type_G[t], lambda = type_K[t] - 2.0 * G / 3.0;
-  const double lambda_in_plane =
-      (planar && plane == PLANE_STRESS) ? 2.0 * G * lambda / (lambda + 2.0 * G) : lambda;
-  const double s = free_surface_trace ? avec->trace_scale[i] : 1.0;
-  trace_per_pressure = pressure_trace_coefficient(ascending, dims, s, lambda_in_plane, G);
-  return true;
-}
-
 // The averaged stress of the current state, for output (collective). With the lagged coupling
 // the force loop has just computed it.
 void PairMCA::update_averaged_stress()
@@ -2131,38 +1435,6 @@ void PairMCA::fabric_residual(double *residual)
     residual[i] = fabric_deviation(fabric, domain->dimension);
   }
   memory->destroy(fabric_sums);
-}
-
-/* ---------------------------------------------------------------------- */
-
-void PairMCA::bonds_per_atom(double *count)
-{
-  grow_work_arrays();
-  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
-  for (int i = 0; i < nall; i++) atom_work[i] = 0.0;
-  for_each_interacting(0, nlocal, [&](int i, int j, const double *h) {
-    if (h[H_STATE] != BONDED) return;
-    atom_work[i] += 1.0;
-    atom_work[j] += 1.0;
-  });
-  commflag = COMM_SCALAR;
-  comm->reverse_comm(this);
-  for (int i = 0; i < nlocal; i++) count[i] = atom_work[i];
-}
-
-// intact bonds, broken bonds (half the elements' broken counts, kept through restarts) and
-// unbonded pairs in contact, over all ranks
-void PairMCA::global_bond_counts(double *counts)
-{
-  double local[3] = {0.0, 0.0, 0.0};
-  for_each_interacting(0, atom->nlocal, [&](int, int, const double *h) {
-    if (h[H_STATE] == BONDED)
-      local[0] += 1.0;
-    else if (h[H_STATE] == CONTACT)
-      local[2] += 1.0;
-  });
-  for (int i = 0; i < atom->nlocal; i++) local[1] += 0.5 * avec->damage[i];
-  MPI_Allreduce(local, counts, 3, MPI_DOUBLE, MPI_SUM, world);
 }
 
 /* ----------------------------------------------------------------------
@@ -2191,19 +1463,6 @@ int PairMCA::pack_forward_comm(int n, int *list_, double *buf, int, int *)
         buf[m++] = element_return[j].alpha;
         buf[m++] = element_return[j].mean;
         break;
-      case COMM_GEOMETRY:
-        buf[m++] = avec->volume[j];
-        buf[m++] = cell_is_new[j];
-        for (int k = 0; k < 3; k++) buf[m++] = cell_offset[3 * (size_t) j + k];
-        buf[m++] = face_count[j];
-        for (int f = face_round_first;
-             f < std::min(face_count[j], face_round_first + FACES_PER_COMM); f++) {
-          const CellFace &face = cell_faces[face_begin[j] + f];
-          buf[m++] = (double) face.tag;
-          buf[m++] = face.area;
-          for (int k = 0; k < 3; k++) buf[m++] = face.normal[k];
-        }
-        break;
       default:
         unknown_comm_mode();
     }
@@ -2227,23 +1486,6 @@ void PairMCA::unpack_forward_comm(int n, int first, double *buf)
         element_return[i].alpha = buf[m++];
         element_return[i].mean = buf[m++];
         break;
-      case COMM_GEOMETRY:
-        avec->volume[i] = buf[m++];
-        cell_is_new[i] = (char) buf[m++];
-        for (int k = 0; k < 3; k++) cell_offset[3 * (size_t) i + k] = buf[m++];
-        face_count[i] = (int) buf[m++];
-        if (face_round_first == 0) {
-          face_begin[i] = (int) cell_faces.size();
-          cell_faces.resize(cell_faces.size() + face_count[i]);
-        }
-        for (int f = face_round_first;
-             f < std::min(face_count[i], face_round_first + FACES_PER_COMM); f++) {
-          CellFace &face = cell_faces[face_begin[i] + f];
-          face.tag = (int64_t) buf[m++];
-          face.area = buf[m++];
-          for (int k = 0; k < 3; k++) face.normal[k] = buf[m++];
-        }
-        break;
       default:
         unknown_comm_mode();
     }
@@ -2256,8 +1498,8 @@ int PairMCA::pack_reverse_comm(int n, int first, double *buf)
   int m = 0;
   for (int i = first; i < first + n; i++) {
     switch (commflag) {
-      case COMM_SCALAR:
-        buf[m++] = atom_work[i];
+      case COMM_TRACE:
+        buf[m++] = strain_trace[i];
         break;
       case COMM_EVENTS:
         buf[m++] = bond_events[i][0];
@@ -2265,9 +1507,6 @@ int PairMCA::pack_reverse_comm(int n, int first, double *buf)
         break;
       case COMM_STRESS:
         for (int k = 0; k < 6; k++) buf[m++] = sums[i][k];
-        break;
-      case COMM_SIDES:
-        for (int k = 0; k < 9; k++) buf[m++] = side_sums[i][k];
         break;
       case COMM_FORCE:
         for (int k = 0; k < 3; k++) buf[m++] = atom->f[i][k];
@@ -2290,8 +1529,8 @@ void PairMCA::unpack_reverse_comm(int n, int *list_, double *buf)
   for (int ii = 0; ii < n; ii++) {
     const int j = list_[ii];
     switch (commflag) {
-      case COMM_SCALAR:
-        atom_work[j] += buf[m++];
+      case COMM_TRACE:
+        strain_trace[j] += buf[m++];
         break;
       case COMM_EVENTS:
         bond_events[j][0] += (int) buf[m++];
@@ -2299,9 +1538,6 @@ void PairMCA::unpack_reverse_comm(int n, int *list_, double *buf)
         break;
       case COMM_STRESS:
         for (int k = 0; k < 6; k++) sums[j][k] += buf[m++];
-        break;
-      case COMM_SIDES:
-        for (int k = 0; k < 9; k++) side_sums[j][k] += buf[m++];
         break;
       case COMM_FORCE:
         for (int k = 0; k < 3; k++) atom->f[j][k] += buf[m++];
@@ -2319,9 +1555,15 @@ void PairMCA::unpack_reverse_comm(int n, int *list_, double *buf)
 double PairMCA::memory_usage()
 {
   // per-atom work arrays, and the contact list's flags
-  const int plastic = (element_return ? 3 : 0) + (yield_violation ? 1 : 0),
-            events = bond_events ? 2 : 0;
-  return (double) nmax * (sizeof(double) * (1 + plastic) + sizeof(int) * events) +
+  const int doubles = 1 + (stress_sum ? 6 : 0) + (element_return ? 4 : 0) +
+      (yield_violation ? 1 : 0) + (intensity_squared ? 1 : 0);
+  const int events = bond_events ? 2 : 0;
+  return (double) nmax * (sizeof(double) * doubles + sizeof(int) * events) +
       (double) pair_settled.capacity() +
       (double) (pair_settled_first.capacity() + unsettled_rows.capacity()) * sizeof(int);
+}
+
+MCA::Interaction *MCA::find_interaction(Force *force)
+{
+  return dynamic_cast<Interaction *>(force->pair_match("^mca", 0));
 }

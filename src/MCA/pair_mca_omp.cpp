@@ -99,12 +99,12 @@ void PairMCAOMP::split_elements(int nthreads)
   thread_first.assign(nthreads + 1, nlocal);
   thread_first[0] = 0;
   bigint total = 0;
-  for (int i = 0; i < nlocal; i++) total += store->count[i];
+  for (int i = 0; i < nlocal; i++) total += store->records_of(i);
   bigint seen = 0;
   int t = 1;
   for (int i = 0; i < nlocal && t < nthreads; i++) {
     while (t < nthreads && seen >= total * t / nthreads) thread_first[t++] = i;
-    seen += store->count[i];
+    seen += store->records_of(i);
   }
 }
 
@@ -112,12 +112,13 @@ void PairMCAOMP::split_elements(int nthreads)
 void PairMCAOMP::find_touched_range(int tid)
 {
   int lo = thread_first[tid], hi = thread_first[tid + 1];
-  const int *partner = store->partner_index.data();
-  for (int i = thread_first[tid]; i < thread_first[tid + 1]; i++)
-    for (int k = store->first[i]; k < store->first[i] + store->count[i]; k++) {
+  for (int i = thread_first[tid]; i < thread_first[tid + 1]; i++) {
+    const int *partner = store->partners_of(i);
+    for (int k = 0; k < store->records_of(i); k++) {
       lo = std::min(lo, partner[k]);
       hi = std::max(hi, partner[k] + 1);
     }
+  }
   touched_first[tid] = lo;
   touched_end[tid] = hi;
 }
@@ -147,7 +148,7 @@ void PairMCAOMP::run_pass(const Pass &pass, int sums)
     // did not declare would fail at once instead of racing); the copies are zero between
     // passes (the reduction below clears what it adds)
     double **stress_all = stress_sums();
-    double *trace = atom_work, **stress = stress_all;
+    double *trace = strain_trace, **stress = stress_all;
     int **events = bond_events;
     if (tid > 0) {
       trace = nullptr;
@@ -180,7 +181,7 @@ void PairMCAOMP::run_pass(const Pass &pass, int sums)
 #endif
         for (int i = from; i < to; i++) {
           if (sums & SUMS_TRACE) {
-            atom_work[i] += trace_copies[c][i];
+            strain_trace[i] += trace_copies[c][i];
             trace_copies[c][i] = 0.0;
           }
           if (sums & SUMS_STRESS)
