@@ -15,8 +15,8 @@
 #include "domain.h"
 #include "error.h"
 #include "fix_mca_pairs.h"
-#include "fix_store_local.h"
 #include "force.h"
+#include "material_file_mca.h"
 #include "memory.h"
 #include "modify.h"
 #include "neigh_list.h"
@@ -59,8 +59,7 @@ PairMCA::PairMCA(LAMMPS *lmp) :
     nmax(0), strain_trace(nullptr), stress_sum(nullptr), inverse_volume(nullptr),
     intensity_squared(nullptr), bond_events(nullptr), element_return(nullptr),
     yield_violation(nullptr), violations_wanted(false), stress_sums_wanted(false),
-    fabric_sums(nullptr), commflag(COMM_DMEAN), fix_store_local(nullptr),
-    store_local_created(false), store_local_every(0), alike_radius(0.0)
+    fabric_sums(nullptr), commflag(COMM_DMEAN), broken_log(lmp), alike_radius(0.0)
 {
   if (lmp->citeme) lmp->citeme->add(cite_mca);
   single_enable = 0;
@@ -77,8 +76,6 @@ PairMCA::PairMCA(LAMMPS *lmp) :
 
 PairMCA::~PairMCA()
 {
-  if (store_local_created && modify->get_fix_by_id(store_local_id))
-    modify->delete_fix(store_local_id);
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
@@ -120,17 +117,8 @@ void PairMCA::allocate()
 
 void PairMCA::settings(int narg, char **arg)
 {
-  static const std::map<std::string, int> STORE_LOCAL_VALUES = {
-      {"id1", SL_ID1},     {"id2", SL_ID2}, {"time", SL_TIME},           {"x", SL_X},
-      {"y", SL_Y},         {"z", SL_Z},     {"criterion", SL_CRITERION}, {"mode", SL_MODE},
-      {"sigma", SL_SIGMA}, {"tau", SL_TAU}};
   set_defaults();
-  if (store_local_created && modify->get_fix_by_id(store_local_id))
-    modify->delete_fix(store_local_id);
-  store_local_created = false;
-  store_local_id.clear();
-  store_local_values.clear();
-  fix_store_local = nullptr;
+  broken_log.reset();
 
   int iarg = 0;
   while (iarg < narg) {
@@ -142,21 +130,7 @@ void PairMCA::settings(int narg, char **arg)
         error->all(FLERR,
                    "Illegal pair_style mca store/local: expected FIX_ID N and at least "
                    "one value");
-      store_local_id = arg[iarg + 1];
-      store_local_every = utils::inumeric(FLERR, arg[iarg + 2], false, lmp);
-      if (store_local_every <= 0)
-        error->all(FLERR, "Illegal pair_style mca store/local N {}: must be > 0", arg[iarg + 2]);
-      store_local_values.clear();
-      iarg += 3;
-      for (; iarg < narg; iarg++) {
-        auto v = STORE_LOCAL_VALUES.find(arg[iarg]);
-        if (v == STORE_LOCAL_VALUES.end()) break;
-        store_local_values.push_back(v->second);
-      }
-      if (store_local_values.empty())
-        error->all(FLERR,
-                   "Illegal pair_style mca store/local: no value given (id1 id2 time x y "
-                   "z criterion mode sigma tau)");
+      iarg = broken_log.parse(narg, arg, iarg);
       continue;
     }
     if (iarg + 2 > narg)
@@ -211,11 +185,7 @@ void PairMCA::settings(int narg, char **arg)
     }
     iarg += 2;
   }
-  if (!store_local_id.empty() && !modify->get_fix_by_id(store_local_id)) {
-    modify->add_fix(fmt::format("{} all STORE/LOCAL {} {}", store_local_id, store_local_every,
-                                store_local_values.size()));
-    store_local_created = true;
-  }
+  broken_log.create_fix();
 }
 
 /* ----------------------------------------------------------------------
@@ -238,7 +208,7 @@ void PairMCA::coeff(int narg, char **arg)
   std::vector<std::string> names(ntypes + 1);
   for (int t = 1; t <= ntypes; t++) names[t] = arg[2 + t];
   try {
-    table = build_type_table(read_material_file(arg[2]), names, domain->dimension,
+    table = build_type_table(read_material_file(lmp, arg[2]), names, domain->dimension,
                              (MCA::Plane) plane, arg[2]);
   } catch (MaterialError &e) {
     error->all(FLERR, e.what());
@@ -257,77 +227,6 @@ void PairMCA::coeff(int narg, char **arg)
                arg[2]);
   any_contact = contact_setting == CONTACT_ON ||
       (contact_setting == CONTACT_AUTO && (table.any_fracture || table.unbonded_physics));
-}
-
-// The material file is read on rank 0 with the hardening tables it names, and the texts are
-// broadcast; every rank parses the same texts.
-MaterialLibrary PairMCA::read_material_file(const std::string &file)
-{
-  std::string text;
-  if (comm->me == 0) {
-    int unit_convert = 0;
-    FILE *fp = utils::open_potential(file, lmp, &unit_convert);
-    if (!fp)
-      error->one(FLERR, "Cannot open pair_style mca material file {}: {}", file,
-                 utils::getsyserror());
-    if (unit_convert) {
-      fclose(fp);
-      error->one(FLERR, "Material file {} is not in the units of this run ({})", file,
-                 update->unit_style);
-    }
-    char buf[4096];
-    size_t n;
-    while ((n = fread(buf, 1, sizeof(buf), fp)) > 0) text.append(buf, n);
-    fclose(fp);
-    // LAMMPS reads the UNITS: tag of a potential file from its first line only
-    if (text.substr(0, text.find('\n')).find("UNITS:") == std::string::npos)
-      error->one(FLERR,
-                 "Material file {} has no 'UNITS:' tag on its first line; begin it with "
-                 "e.g. '# UNITS: si'",
-                 file);
-  }
-  const auto slash = file.find_last_of('/');
-  const std::string directory = slash == std::string::npos ? "." : file.substr(0, slash);
-  // rank 0 collects the tables (a parse error is reported below, by every rank)
-  std::map<std::string, std::string> tables;
-  if (comm->me == 0) {
-    try {
-      parse_materials(text, directory, [&](const std::string &path, std::string &table) {
-        if (!read_text_file(path, table)) return false;
-        tables[path] = table;
-        return true;
-      });
-    } catch (MaterialError &) {
-    }
-  }
-  std::string packed;
-  if (comm->me == 0) {
-    packed = text + '\0';
-    for (const auto &t : tables) packed += t.first + '\0' + t.second + '\0';
-  }
-  int len = (int) packed.size();
-  MPI_Bcast(&len, 1, MPI_INT, 0, world);
-  packed.resize(len);
-  MPI_Bcast(&packed[0], len, MPI_CHAR, 0, world);
-  size_t pos = packed.find('\0');
-  text = packed.substr(0, pos);
-  tables.clear();
-  while (pos + 1 < packed.size()) {
-    const size_t key_end = packed.find('\0', pos + 1), value_end = packed.find('\0', key_end + 1);
-    tables[packed.substr(pos + 1, key_end - pos - 1)] =
-        packed.substr(key_end + 1, value_end - key_end - 1);
-    pos = value_end;
-  }
-  try {
-    return parse_materials(text, directory, [&](const std::string &path, std::string &table) {
-      const auto t = tables.find(path);
-      if (t == tables.end()) return false;
-      table = t->second;
-      return true;
-    });
-  } catch (MaterialError &e) {
-    error->all(FLERR, "Error in material file {}: {}", file, e.what());
-  }
 }
 
 /* ---------------------------------------------------------------------- */
@@ -389,20 +288,7 @@ void PairMCA::init_style()
   for (int t = 1; t <= ntypes; t++) pair_cut = std::max(pair_cut, 2.0 * maxrad[t]);
   store->set_ghost_cutoff(pair_cut);
 
-  fix_store_local = nullptr;
-  if (!store_local_id.empty()) {
-    fix_store_local = dynamic_cast<FixStoreLocal *>(modify->get_fix_by_id(store_local_id));
-    if (!fix_store_local)
-      error->all(FLERR, "Pair style mca store/local: fix {} is not a fix STORE/LOCAL",
-                 store_local_id);
-    const int nvalues = (int) store_local_values.size();
-    if (fix_store_local->size_local_cols != (nvalues > 1 ? nvalues : 0))
-      error->all(FLERR,
-                 "Pair style mca store/local: fix {} stores {} values, the pair style "
-                 "records {}: let the pair style create it, or give it {} values",
-                 store_local_id, std::max(fix_store_local->size_local_cols, 1), nvalues, nvalues);
-    fix_store_local->nvalues = nvalues;
-  }
+  broken_log.init();
   if (comm->me == 0)
     utils::logmesg(lmp, "pair mca: {}{}{}\n", table.any_plastic ? "plasticity, " : "",
                    table.any_fracture ? "fracture, " : "",
@@ -577,7 +463,7 @@ void PairMCA::run_pass(const Pass &pass, int)
                       vatom,
                       &broken_bonds};
   pass(0, atom->nlocal, sink);
-  store_broken_bonds(broken_bonds);
+  broken_log.store(broken_bonds);
 }
 
 void PairMCA::end_force_sums(int, int)
@@ -1122,67 +1008,13 @@ void PairMCA::reverse_ghost_forces()
 void PairMCA::break_bond(const PassSink &sink, int i, int j, double *h, const PairGeometry &g,
                          int criterion, int mode) const
 {
-  if (fix_store_local) record_broken_bond(*sink.broken, i, j, h, g, criterion, mode);
+  if (broken_log.active()) broken_log.record(*sink.broken, i, j, h, g, criterion, mode);
   sink.bond_events[i][0]++;
   sink.bond_events[j][0]++;
   const int ti = atom->type[i], tj = atom->type[j];
   const double stiffness = pair_stiffness(table.G[ti], g.qi, table.G[tj], g.qj);
   break_into_contact(h, g.r, stiffness, update->dt, !update->setupflag,
                      table.friction[table.index(ti, tj)]);
-}
-
-// a row of pair_style store/local for a bond that breaks now
-void PairMCA::record_broken_bond(BrokenBonds &broken, int i, int j, const double *h,
-                                 const PairGeometry &g, int criterion, int mode) const
-{
-  const double *xi = atom->x[i];
-  broken.atoms.push_back(i);
-  broken.atoms.push_back(j);
-  for (int value : store_local_values) {
-    double out = 0.0;
-    switch (value) {
-      case SL_ID1:
-        out = (double) atom->tag[i];
-        break;
-      case SL_ID2:
-        out = (double) atom->tag[j];
-        break;
-      case SL_TIME:
-        out = update->atime + (update->ntimestep - update->atimestep) * update->dt;
-        break;
-      case SL_X:
-      case SL_Y:
-      case SL_Z: {
-        const int k = value - SL_X;
-        out = xi[k] + g.qi * g.n[k];    // on the interaction surface
-        break;
-      }
-      case SL_CRITERION:
-        out = criterion;
-        break;
-      case SL_MODE:
-        out = mode;
-        break;
-      case SL_SIGMA:
-        out = h[H_SIGMA];
-        break;
-      case SL_TAU:
-        out = std::sqrt(dot3(&h[H_TAU], &h[H_TAU]));
-        break;
-    }
-    broken.values.push_back(out);
-  }
-}
-
-// the rows of the broken bonds to fix STORE/LOCAL, in the order they broke
-void PairMCA::store_broken_bonds(BrokenBonds &broken)
-{
-  const size_t nvalues = store_local_values.size();
-  for (size_t b = 0; b < broken.atoms.size() / 2; b++)
-    fix_store_local->add_data(&broken.values[b * nvalues], broken.atoms[2 * b],
-                              broken.atoms[2 * b + 1]);
-  broken.values.clear();
-  broken.atoms.clear();
 }
 
 // mean stress of each element before the step, for the lagged coupling's increment

@@ -15,6 +15,7 @@ PairStyle(mca,PairMCA);
 #include "pair.h"
 
 #include "bonding_mca.h"
+#include "broken_bonds_mca.h"
 #include "mca_interaction.h"
 #include "mca_pair.h"
 #include "mca_plasticity.h"
@@ -126,13 +127,7 @@ class PairMCA : public Pair, public MCA::Interaction {
   };
   [[noreturn]] void unknown_comm_mode() const;
 
-  // broken-bond records (pair_style store/local)
-  class FixStoreLocal *fix_store_local;
-  std::string store_local_id;
-  bool store_local_created;    // by this pair style (a user's own fix is left alone)
-  int store_local_every;
-  std::vector<int> store_local_values;
-  enum { SL_ID1, SL_ID2, SL_TIME, SL_X, SL_Y, SL_Z, SL_CRITERION, SL_MODE, SL_SIGMA, SL_TAU };
+  BrokenBondsMCA broken_log;    // broken-bond records (pair_style mca store/local)
 
   std::vector<double> previous_mean;    // lagged coupling: mean stress before the step
 
@@ -140,7 +135,6 @@ class PairMCA : public Pair, public MCA::Interaction {
   void allocate();
   void grow_work_arrays();
   void destroy_work_arrays();
-  MCA::MaterialLibrary read_material_file(const std::string &);
   void check_sizes();
   void check_timestep();
 
@@ -150,11 +144,7 @@ class PairMCA : public Pair, public MCA::Interaction {
   // to a pair record.
   template <class Visit> void for_each_interacting(int first, int last, Visit &&visit);
 
-  // rows of pair_style store/local for the bonds broken in a pass, with the elements of each
-  struct BrokenBonds {
-    std::vector<double> values;
-    std::vector<int> atoms;
-  };
+  using BrokenBonds = BrokenBondsMCA::Rows;
   // Where a pass over the records adds what it sums over pairs, for owned and ghost elements:
   // the serial style gives one sink for all records; pair_style mca/omp one per thread, with
   // the thread's own copies of the sums, reduced after the pass.
@@ -175,12 +165,11 @@ class PairMCA : public Pair, public MCA::Interaction {
   // and the forces, energy and virial complete
   virtual void begin_force_sums(int eflag, int vflag) {}
   virtual void end_force_sums(int eflag, int vflag);
-  BrokenBonds broken_bonds;    // the serial sink's rows
+  BrokenBonds broken_bonds;    // the serial sink's rows of store/local
   // runs loop(first, last) over the atoms [begin, end) (mca/omp: split among the threads); the
   // loop writes per-atom values of its own atoms only
   using AtomLoop = std::function<void(int first, int last)>;
   virtual void for_atoms(int begin, int end, const AtomLoop &loop) { loop(begin, end); }
-  void store_broken_bonds(BrokenBonds &broken);
 
   // at every reneighboring: the records refreshed by their store, new elements bonded, the
   // contact list's pairs sorted, and whether the elements are alike
@@ -233,8 +222,6 @@ class PairMCA : public Pair, public MCA::Interaction {
   template <int ALIKE> void break_bonds_and_apply_forces();
   void break_bond(const PassSink &sink, int i, int j, double *h, const MCA::PairGeometry &g,
                   int criterion, int mode) const;
-  void record_broken_bond(BrokenBonds &broken, int i, int j, const double *h,
-                          const MCA::PairGeometry &g, int criterion, int mode) const;
   void remember_means();
   void set_lagged_mean_increments();
   void plastic_return();

@@ -204,7 +204,7 @@ void PairMCAOMP::run_pass(const Pass &pass, int sums)
   for (int t = 0; t < nthreads; t++) {
     eng_vdwl += thread_energy[t];
     for (int k = 0; k < 6; k++) virial[k] += thread_virial[6 * (size_t) t + k];
-    if (!thread_broken[t].atoms.empty()) store_broken_bonds(thread_broken[t]);
+    if (!thread_broken[t].atoms.empty()) broken_log.store(thread_broken[t]);
   }
 }
 
