@@ -168,176 +168,28 @@ printf 'include in.bench\nshell echo enable > %s\nrun %d pre no\nshell echo disa
 rm -rf "$threads"
 cat >>"$out" <<'TEXT'
 
-What the first profile of this kind showed, and what changed (the speeds are in doc/benchmarks.md):
-- In the fracture scene the stress sums of the trial pass (`add_pair_stress`) took 23% of the
-  samples as a function of their own: as a call, their small temporaries went through the stack
-  and the loads stalled on store forwarding. Inlined, they are part of the trial pass.
-- The elastic pass took two square roots and four divisions per bond: the length of the pair at
-  the last step is now kept in the bond history (one double per bond), the stored tangential
-  stress is turned by the exact smallest rotation, which needs no unit vector of the last step,
-  and the strain trace takes its shares in units that need no 1/r.
-- The bond criteria computed the tangential stress magnitude for the failure mode of every bond;
-  the mode is now asked only of the bonds that break.
-- The criteria took a square root and a division on both sides of every bond (the instructions
-  waiting on them held 17% and 13% of the fracture pass's samples), and formed the pair-frame
-  tensor to take its intensity: they now compare squares of its invariants (`fails_by_invariants()`,
-  `pair_frame_invariants()`), and the ratios are taken only for the bonds that break, to pick the
-  side that breaks them (7% off the fracture step for the squares, 7% more for the invariants,
-  in interleaved runs; the same bond counts and energies).
-- The plastic correction (eq. 10) rebuilt the averaged stress from all pairs; it now adds the
-  change of the corrected pairs to the trial sums, and only where the step reads the corrected
-  averaged stress (the fracture criteria, the lagged coupling): an elastic-plastic scene without
-  them sums nothing in that pass, and output evaluates the averaged stress when asked, as in
-  elastic scenes (about 10% of the elastic-plastic step). The elements' returns (M, the scale of
-  the mean, the mean) are one record per atom, one cache line of the partner instead of three.
-- `-fno-math-errno` spared the square roots their error branch while the loops took several per
-  bond; with the one of the strain-trace pass left it no longer changed the speed (interleaved
-  runs), and the plugin is built with LAMMPS' own flags (doc/benchmarks.md: gran/hooke/history
-  does gain from it).
-- The pair records moved from `FixNeighHistory` (14 doubles per pair of the neighbor list, in
-  pages reached through per-atom pointers) to fix MCA/PAIRS: one array of the records in atom
-  order, each pair once, with the partners' local indices beside it, compacted at a
-  reneighboring only when atoms or records moved. A bonded scene without contacts builds no
-  neighbor list during a run, and its speed does not depend on the skin (benchmark row
-  "skin 0.001 m").
-- The strain-trace pass leaves each bond's length of the step in the bond's record (in the slot
-  of the contact distance, which a bond does not use), so the force pass and the passes of the
-  plastic correction and the fracture criteria take no square root for bonds: the elastic step
-  became about a fifth faster, with bitwise the same results.
-- A scene without contacts and free surfaces keeps 12 values per record (96 bytes), not 14: the
-  friction state and the bond-forming clock of a contact (or the contact-point offset of a
-  surface bond, 15 values) are never read by its bonds. The elastic and the elastic-plastic scene
-  use 96 bytes less per element (doc/benchmarks.md); their speed did not change measurably
-  (interleaved runs, 32000 elements: the loop is not bound by the record traffic). Contacts keep
-  13 values, 14 only where a friction law has a state (rate-and-state): the bond-forming clock
-  comes before the Dieterich state in the record (files keep their order).
-- Memory per element of the fracture scene, 1502 -> 1322 bytes: the averaged stress holds its own
-  sums of (4) until they are divided by V (no array of stress sums; the plastic correction adds
-  its changes weighted by q/V), the bond events are integers, the contact records have one value
-  less (above), and the bonding takes its neighbours from a half list gathered per element (with
-  contacts the contacts' own list, else an occasional one), not from a full list that LAMMPS
-  kept between bondings. Of the 1322 bytes, 672 are the pair records (13 values each) with their
-  partners' IDs and local indices, 31 fix MCA/PAIRS' per-atom arrays, 401 LAMMPS' per-atom
-  arrays of the atom style, 122 LAMMPS' neighbor list of the contacts (42) with its bins and
-  position copy, 34 the communication buffers and 62 the pair style's per-atom arrays (LAMMPS
-  sizes per-atom arrays in steps of 16384 atoms: 1.31 slots per element between the two
-  packings measured; the shares from the memory estimates of atom, neighbor, comm and modify).
-- The turn of the stored tangential stress with the pair projected the result onto the new pair
-  normal a second time; the smallest rotation already leaves it exactly tangential whatever part
-  lies along the old axis (`rotate_with_pair()`, test), so round-off cannot accumulate a normal
-  part. Without the second projection the force pass's chain of dependent operations is shorter:
-  the elastic step is about 9% faster, the elastic-plastic one 7% (interleaved runs, the same
-  results to round-off).
-- The fracture criteria took the squared norm and the trace of each element's averaged stress
-  on both sides of every bond. `pair_frame_invariants()` now takes the element's own squared
-  stress intensity, 3/2 |s|^2 - 1/2 (tr s)^2, formed once per element and step (in the pair
-  style's per-atom scratch array), and adds the pair's part: about 3% off the fracture step in
-  interleaved runs; the examples' bond counts and energies did not change.
-- `pair_style mca/omp` reduced each thread's copies of the sums over all owned and ghost atoms
-  after every pass that has them. It now adds the range of atoms that thread's pairs touch (its
-  elements and their partners), found in parallel when the layout of the records changes
-  (`FixMCAPairs::layout_version()`: records added, removed or moved, partners resolved anew), and
-  it splits the elements among the threads only then, not every step. The results are bitwise
-  those of before.
-- The scan for new contacts went over the whole contact list every step; it now visits only the
-  rows that have pairs without a record (found at each reneighboring), so a bonded scene with
-  contacts enabled (the fracture scene before its bonds break) scans none. Bitwise the same
-  results; a serial part less in the OpenMP runs.
-- The compiler vectorises none of the pair loops by itself (the annotations: no packed
-  arithmetic). Where a bond does the same work twice, the two now go into the two lanes of the
-  SSE2 registers, written with GCC's vector extensions, bit for bit the scalar results (tests;
-  to round-off in a build that contracts into FMA, which the baseline build does not):
-  the fracture criteria of both sides (`bond_fails()`, `pair_frame_invariants_of_sides()`),
-  about 5% off the fracture step, the same bond counts; the stress sums of the trial and
-  correction passes two components at a time (`add_scaled_tensor()`), 3% off the elastic-plastic
-  step and 1.4% off the fracture one (interleaved runs). The same for the forces and torques
-  (three components) made the elastic step 2% faster but the elastic-plastic one 1-3% and the
-  fracture one 1% slower, and was not kept.
-- The passes after the trial pass (the plastic correction, the fracture criteria) take each
-  pair's length from its record, where `advance_pair()` left it (`finish_advanced_geometry()`),
-  instead of a square root for every contact: bitwise the same results, the elastic-plastic step
-  1-2% faster, the fracture one within the spread (interleaved runs).
-- `elements_alike()` scans the radii every step, in the serial part of a threaded step: it now
-  compares their bits with the first radius, a loop the compiler vectorises, instead of keeping
-  a running minimum and maximum (1.4% of the elastic step on 1 thread, 2% on 2).
-- Tried and not kept (interleaved runs): the trial pass of a fracture scene applying the forces
-  and the passes after it only the changes of the corrected and the broken pairs, so that the
-  criteria pass skips contacts (3.5% slower); open pairs far apart skipped before the square root
-  of their length (a third of the fracture scene's records at its end; no change); prefetching
-  the partners' positions, spins, forces and torques 8 records ahead (4% slower at 108000
-  elements); the record's values reordered so that the strain-trace pass reads one cache line
-  per record (no change at 108000 elements); LAMMPS' atom sorting in bins of 3 and 6 lattice
-  constants (`atom_modify sort`: both MCA and gran/hooke/history slower at 108000 elements than
-  in the lattice order of create_atoms); on 2 threads, each thread adding up the threads' copies
-  of the sums for the rows of its own elements, which its pass left in its core's cache, instead
-  of one half of the rows each (bitwise the same results, 0-1.4% faster, within the spread: the
-  thread whose elements' rows the copies hold then does most of the adding).
-The two passes of the elastic step and the four of the fracture step remain: each needs a sum
-over the neighbours' bonds that the pass before completes (doc/benchmarks.md).
+What bounds the elastic step. Per bond and step the strain-trace pass reads the area and last
+length of the record (16 bytes of its 96) and both positions, and takes a square root (and a
+division, unless the elements are alike); the force pass reads and writes the whole record (96
+bytes), reads both positions and angular velocities, writes both forces and torques, and takes
+two divisions (1/r, the rotation of the stored shear stress; the 2x2 split of unlike elements a
+third; the length comes from the first pass). At 6 records per element that is the record
+traffic per element-step given above, a small part of what one core's memory moves. The build
+targets baseline x86-64 (SSE2: no FMA, no AVX, as LAMMPS' own is built), and the annotation
+above puts nearly all of each pass's samples on the arithmetic and on moves (the loads and
+stores of records, atoms and sums, and the register copies that SSE2's two-operand instructions
+need; a few are spilled registers): with the data in the caches (the 4000-element row of the
+table) the loop runs at the rate of its floating-point work, bound by the number of
+instructions the core retires, not by memory traffic or the divider. Larger packings run slower
+against gran/hooke/history (the table; the rates vary by 10-30% from run to run here): the
+record traffic is far below what a core copies, but the loads of the partners' positions, spins
+and forces, spread over the atom arrays, wait on memory once they leave the caches.
 
-Where the elastic step's time goes now, and what bounds it. Per bond and step the strain-trace
-pass reads the area and last length of the record (16 bytes of its 96) and both positions, and
-takes a square root (and a division, unless the elements are alike); the force pass reads and
-writes the whole record (96 bytes), reads both positions and angular velocities, writes both
-forces and torques, and takes two divisions (1/r, the rotation of the stored shear stress; the
-2x2 split of unlike elements a third; the length comes from the first pass). At 6
-records per element that is the record traffic per element-step given above, a small part of
-what one core's memory moves.
-The build targets baseline x86-64 (SSE2: no FMA, no AVX, as LAMMPS' own is built), and the
-annotation above shows the samples spread over the scalar arithmetic: with the data in the caches
-(the 4000-element row of the table) the loop runs at the rate of its floating-point work (the
-count above). Larger packings run slower against gran/hooke/history (the table; the rates vary
-by 10-30% from run to run here): the record traffic is far below what a core copies, but the
-loads of the partners' positions, spins and forces, spread over the atom arrays, wait on memory
-once they leave the caches. With the records in the neighbor-list history the ratio fell from
-1.1x to 0.53x over the same sizes (the benchmark quoted in issue 14).
-Folding the three divisions into one (the two divisors times r need no 1/r, so one reciprocal
-of their product with r gives all three) was tried and measured 15% slower on this machine (the
-chain before that one division is longer than the two it saves). Also tried and measured no
-faster (interleaved runs, within 1%): two bonds at a time in the two lanes of SSE2 registers
-(the kernels as templates on their number type, the records and atoms gathered per lane: the
-gathering and scattering cost what the packed arithmetic saves; a layout of the records by
-field would be needed), an element's own force and torque summed over its records in registers
-before one store, the later passes' geometry taken from the record (this step's vector, length
-and inverse length) instead of the positions, and `-fno-trapping-math`; later, with the same
-result: the 2x2 split without its division for pairs of one material (1/(G r) from the 1/r at
-hand), an element's own share of the strain trace summed in a register, the fracture pass's
-geometry from the record alone (bitwise the same results), the time step over r factored out of
-the rotation term with the spin's factors combined and q = r/2 for equal radii (all three
-together within the spread of the runs), the strain-trace shares without their division for
-equal radii and moduli (half the pair's area times the change of its length to each side), and
-the averaged stress divided by V as one reciprocal and six products. Later still, each slower:
-the inverse length of a bond from its last step's by two Newton steps (no square root in the
-strain-trace pass, no division in the force pass) 16% slower, the chains of dependent operations
-being longer; the inverse length left in the record by the strain-trace pass (13 values) 2%; the
-rotation's projection taken from the unscaled pair vector, so that it waits for no 1/r, 2-4%.
-Reassociation (`-fassociative-math -fno-signed-zeros -fno-trapping-math`) made the elastic step
-3% faster, but gran/hooke/history 1.6% faster too, and it changes every result at round-off; the
-rate-and-state friction code out of line (it sits in the contact branch of the trial pass)
-changed nothing. What did pay: the passes compiled for scenes whose elements are all alike
-(one radius, one material; the benchmark's): q = r/2 on both sides, the splits without their
-division, the rotation term from the sum of the spins, the strain-trace shares half the area
-times the change of length, and one torque product for both elements, about 40 operations and
-two divisions less per bond: the elastic step 12% faster, the elastic-plastic one 10%, the
-fracture one 3% (interleaved runs); packings of several radii or materials keep the general
-forms. Leaving parts out of the elastic force pass (wrong physics, for the timing
-only) showed what they cost: forming the force and torque and adding them to both elements 21%
-of the step (of it the partner's force and torque 8%, the torques of both 9%: each load, addition
-and store counts), the turn of the stored tangential stress 10%, the stored work 4.5%.
-
-So the loop is bound by the number of instructions the core retires, not by memory traffic or
-the divider: the annotations above put nearly all of each pass's samples on scalar arithmetic
-and on moves (the loads and stores of records, atoms and sums, and the register copies that SSE2's
-two-operand instructions need; a few are spilled registers). What would go further is less
-arithmetic per bond (a different formulation of the kinematics) or fewer instructions per
-operation: the two lanes of SSE2 where a bond does the same work twice (above), AVX's
-three-operand forms and FMA, which LAMMPS' own baseline build does not use
-either, which is why a build for this machine's instruction set (`-march=native`) speeds
-gran/hooke/history at least as much as MCA (tried in interleaved runs, LAMMPS and the plugin
-built alike). In the OpenMP runs the pair style's own communications (four per step
-with plasticity, seven with fracture) are serial: LAMMPS calls their pack and unpack once per
-swap, about a thousand ghosts each here, too little work for threads to pay. Threads:
-`pair_style mca/omp` (below, and doc/benchmarks.md).
+The elastic step takes two passes over the pairs and the fracture step four: each needs a sum
+over the neighbours' bonds that the pass before completes (doc/benchmarks.md, "What MCA does
+per step"). In the OpenMP runs the pair style's own communications (four per step with
+plasticity, seven with fracture) are serial: LAMMPS calls their pack and unpack once per swap,
+about a thousand ghosts each here, too little work for threads to pay.
 
 ## The OpenMP variant, and what a KOKKOS variant would need
 
