@@ -179,7 +179,7 @@ done
     printf "of the per-thread arrays, communication, the neighbor check) takes %.3f s on 1 thread and %.3f s\n", a, b
     printf "on 2 (%.2fx): on this machine it %s with a second thread. scripts/profile.sh shows why.\n", a / b, (b > a ? "gets slower" : "gets faster") }'
 } >>"$out"
-# the issue's targets, checked on the numbers above
+# the performance targets, checked on the numbers above
 awk -v n="$natoms" -v s="$STEPS" \
     -v m1="${T[mca1]}" -v m2="${T[mca2]}" -v p1="${T[mcaplastic1]}" -v p2="${T[mcaplastic2]}" \
     -v f1="${T[mcafracture1]}" -v f2="${T[mcafracture2]}" -v g1="${T[gran1]}" -v b1="${T[bpm1]}" \
@@ -189,7 +189,7 @@ awk -v n="$natoms" -v s="$STEPS" \
     printf "\nTargets, from the numbers above:\n\n"
     printf "- Per element-step against gran/hooke/history (1 rank): MCA elastic at least 1.0x: %.3fx, %s; elastic-plastic at least 0.7x: %.3fx, %s; with fracture, contacts and welding at least 0.5x: %.3fx, %s.\n", g1/m1, verdict(g1/m1 >= 1.0), g1/p1, verdict(g1/p1 >= 0.7), g1/f1, verdict(g1/f1 >= 0.5)
     printf "- For reference, against gran/hooke/history built with -fno-math-errno (1 rank), which runs %.2fx as fast as LAMMPS'"'"' own build of it: elastic %.3fx, elastic-plastic %.3fx, with fracture %.3fx.\n", g1/ge1, ge1/m1, ge1/p1, ge1/f1
-    printf "- Memory per element not above the 1338 bytes of the issue'"'"'s starting point: elastic %d, elastic-plastic %d, with fracture %d, %s.\n", bm, bp, bf, verdict(bm <= 1338 && bp <= 1338 && bf <= 1338)
+    printf "- Memory per element at most 1338 bytes: elastic %d, elastic-plastic %d, with fracture %d, %s.\n", bm, bp, bf, verdict(bm <= 1338 && bp <= 1338 && bf <= 1338)
     printf "- Speed of a bonded scene independent of the skin: LAMMPS'"'"' default skin (0.001 m) within 10%% of neighbor 1e-5 bin (1 rank): %.2fx, %s.\n", m1/k1, verdict(k1 <= 1.1 * m1)
     slow1 = f1 > p1 ? f1 : p1; slow1 = slow1 > m1 ? slow1 : m1
     slow2 = f2 > p2 ? f2 : p2; slow2 = slow2 > m2 ? slow2 : m2

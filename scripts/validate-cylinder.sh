@@ -70,7 +70,7 @@ fi
   echo "every resolution, the extrapolated bore value within 0.4% of Hill's, and the error of p(c)"
   echo "falls with resolution. The bore row carries 0.98-1.01 of the exact stress intensity at its"
   echo "centres (second table). With \`fix addforce\` instead (the same forces in equal shares on the"
-  echo "bore row, as earlier versions of this example did), whose force is not in the averaged stress"
+  echo "bore row), whose force is not in the averaged stress"
   echo "(eq. 4 sums the bonds, and the loaded side has none), the bore row carries 0.87 of the exact"
   echo "value on the conforming packing and 0.78 on the lattice, and the conforming packing yields 14%"
   echo "late (rows \`fix addforce\`). The lattice's staircase bore is another body: it"

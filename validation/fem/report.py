@@ -218,8 +218,8 @@ if mca:
              "`cd validation && mpirun -np 2 ../build/lmp -in in.cantilever -var vdir $PWD -var method "
              "mca -var m M` (m = 1 with `-var periods 10`, as scripts/validate.sh does). FEM: the "
              "Richardson value above times P / (E a). 'On their axes': the same run with "
-             "`-var mcaoptions \"surface_offset no\"`, the surface bonds acting on their axes as "
-             "before the offsets.\n")
+             "`-var mcaoptions \"surface_offset no\"`, the surface bonds acting on their "
+             "axes.\n")
     L.append("| m | planes | elements | P (N) | MCA tip (m) | FEM tip (m) | MCA / FEM - 1 | Timoshenko (m) | MCA / Timoshenko - 1 | last 20% | CPU (s) | surface bonds on their axes: MCA / FEM - 1, CPU (s) |")
     L.append("|---|---|---|---|---|---|---|---|---|---|---|---|")
     error_axial = {}
