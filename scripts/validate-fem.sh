@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # FEM references of the validation bodies (CalculiX), and MCA's results against them; writes
 # doc/validation_fem.md (validation/fem/report.py). Runs and FEM decks in validation/fem/runs/.
-#   bash scripts/validate-fem.sh              (about 40 minutes on 2 shared cores)
+#   bash scripts/validate-fem.sh              (the wall time: doc/validation_fem.md, "Runtime")
 #   SKIP_MCA=1 bash scripts/validate-fem.sh   (FEM only: no LAMMPS build or MCA runs; the
 #                                              notched bar's FEM body needs its MCA run)
 #   NMAX=16 bash scripts/validate-fem.sh      (finest cantilever mesh for every m; default 16 for

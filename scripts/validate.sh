@@ -15,7 +15,7 @@
 # Writes doc/validation.md and doc/validation_*.png (validation/analyse.py); the logs go to
 # validation/runs/. Every run's CPU time (user + sys of mpirun and all ranks, /usr/bin/time) and
 # its wall time are recorded in validation/runs/times.txt.
-#   bash scripts/validate.sh                 (about 45 minutes on 2 cores, 7 and 8 included)
+#   bash scripts/validate.sh                 (7 and 8 included; the wall time: doc/validation.md)
 #   NP=1 bash scripts/validate.sh            (ranks per run, default 2)
 #   SKIP_OWN_PAGES=1 bash scripts/validate.sh  (without 7 and 8: their pages are kept as they are)
 #   ANALYSE_ONLY=1 bash scripts/validate.sh  (redo the report from the runs already there)

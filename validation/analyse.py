@@ -696,19 +696,17 @@ def first_table(path):
     return rows
 
 
+# the suite runs these studies too; their pages hold their results, this one links them
 for title, page, what in (("7. Thick-walled cylinder (elastic-perfectly plastic)", "validation_cylinder.md",
                            "`bash scripts/validate-cylinder.sh`: plane strain, internal pressure, against Hill's solution"),
                           ("8. Brazilian disc (fracture)", "validation_brazilian.md",
                            "`bash scripts/validate-brazilian.sh`: Drucker-Prager bonds, flattened disc between rigid platens")):
-    rows = first_table(os.path.join(DOC, page))
-    if not rows:
+    if not first_table(os.path.join(DOC, page)):
         continue
     w(f"## {title}")
     w("")
-    w(f"{what} (MCA only; run by this suite unless SKIP_OWN_PAGES is set). Its first table, from")
-    w(f"[{page}]({page}), which has the method, the reference and the other tables:")
-    w("")
-    out.extend(rows)
+    w(f"{what} (MCA only; run by this suite unless SKIP_OWN_PAGES is set). The method, the")
+    w(f"reference and the results: [{page}]({page}).")
     w("")
 
 w("## Not done")
@@ -768,19 +766,12 @@ def cells(row):
     return [c.strip() for c in row.strip("|").split("|")]
 
 
-cyl = first_table(os.path.join(DOC, "validation_cylinder.md"))
-# the finest run on the packing that follows the bore, under fix mca/pressure
-conforming = [c for c in map(cells, cyl[2:]) if c[0] == "conforming" and c[1] == "fix mca/pressure"]
-if conforming:
-    c = conforming[-1]
-    summ.append(f"| thick-walled cylinder, conforming packing, a = {c[2]} d: first yield against the "
-                f"element centres' and (extrapolated to the bore) Hill's, pressure at the plastic front | "
-                f"{c[6]}, {c[7]}, {c[8]} ({c[4]} s wall) | - | - | - |")
-bra = first_table(os.path.join(DOC, "validation_brazilian.md"))
-if len(bra) > 2:
-    parts = [f"{cells(r)[7]} at {cells(r)[0]} across" for r in bra[2:]]
-    summ.append("| Brazilian disc (flattened), sigma_t against the criterion's prediction | " + ", ".join(parts) +
-                " | - | - | - |")
+if first_table(os.path.join(DOC, "validation_cylinder.md")):
+    summ.append("| thick-walled cylinder (elastic-perfectly plastic), first yield and plastic front against "
+                "Hill's solution | [validation_cylinder.md](validation_cylinder.md) | - | - | - |")
+if first_table(os.path.join(DOC, "validation_brazilian.md")):
+    summ.append("| Brazilian disc (fracture), sigma_t against the criterion's prediction | "
+                "[validation_brazilian.md](validation_brazilian.md) | - | - | - |")
 if bar_rows:
     summ.append(f"| pulse in a free bar, speed / sqrt(E/rho) | {bar_rows[0][1] / bar.c0:.4f} ({bar_rows[0][3]:.0f} s) | - | - | - |")
 summ += ["", "MCA is exact for homogeneous deformation and waves (no free surface) on regular and random",
