@@ -92,3 +92,22 @@ add_test(NAME readme_minimal_input
          COMMAND sh -c "mkdir -p readme_minimal && cd readme_minimal && awk '/^A minimal input/ {on = 1; next} on && /^    / {sub(/^    /, \"\"); print; block = 1; next} block && NF {exit}' ${PROJECT_SOURCE_DIR}/README.md > in.minimal && ${CMAKE_BINARY_DIR}/lmp -log none -in in.minimal")
 set_tests_properties(readme_minimal_input PROPERTIES PASS_REGULAR_EXPRESSION "Loop time of .* 200 steps"
                      FAIL_REGULAR_EXPRESSION "ERROR")
+
+# ---- examples/restart: a run continued from its restart file and from its data file ----------
+# The three inputs of examples/restart run in a folder of their own; the runs continued from the
+# restart file and from the data file (read_data ... fix MCA_PAIRS "mca pairs" "MCA Pairs") must
+# print the thermo output of the uninterrupted run (check_restart_example.sh). Serial, and on 2
+# MPI ranks.
+add_test(NAME example_restart
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_restart_example.sh ${CMAKE_BINARY_DIR}/lmp
+                 ${PROJECT_SOURCE_DIR}/examples/restart ${CMAKE_CURRENT_BINARY_DIR}/example_restart)
+add_test(NAME example_restart_np2
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_restart_example.sh ${CMAKE_BINARY_DIR}/lmp
+                 ${PROJECT_SOURCE_DIR}/examples/restart ${CMAKE_CURRENT_BINARY_DIR}/example_restart_np2
+                 ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 ${MPIEXEC_PREFLAGS})
+set(MCA_RESTART_EXAMPLE_ENV OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+    OMPI_MCA_rmaps_base_oversubscribe=1)
+set_tests_properties(example_restart example_restart_np2 PROPERTIES
+                     ENVIRONMENT "${MCA_RESTART_EXAMPLE_ENV}"
+                     FAIL_REGULAR_EXPRESSION "differs from the uninterrupted run")
+set_tests_properties(example_restart_np2 PROPERTIES PROCESSORS 2)
