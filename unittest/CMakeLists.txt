@@ -87,6 +87,13 @@ add_test(NAME line_length
          COMMAND awk "length > 100 { print FILENAME \":\" FNR \": \" length \" columns\"; bad = 1 } END { exit bad }"
                  ${MCA_LINE_CHECKED_FILES})
 
+# no circle of includes between the files of the package (a style's header included by a file
+# whose header it includes): the fixes and computes reach the pair style through
+# mca_interaction.h only
+add_test(NAME include_cycles
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_include_cycles.py
+                 ${PROJECT_SOURCE_DIR}/src/MCA)
+
 # the README's minimal input, as printed, run from a folder of its own
 add_test(NAME readme_minimal_input
          COMMAND sh -c "mkdir -p readme_minimal && cd readme_minimal && awk '/^A minimal input/ {on = 1; next} on && /^    / {sub(/^    /, \"\"); print; block = 1; next} block && NF {exit}' ${PROJECT_SOURCE_DIR}/README.md > in.minimal && ${CMAKE_BINARY_DIR}/lmp -log none -in in.minimal")
@@ -105,9 +112,7 @@ add_test(NAME example_restart_np2
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_restart_example.sh ${CMAKE_BINARY_DIR}/lmp
                  ${PROJECT_SOURCE_DIR}/examples/restart ${CMAKE_CURRENT_BINARY_DIR}/example_restart_np2
                  ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 ${MPIEXEC_PREFLAGS})
-set(MCA_RESTART_EXAMPLE_ENV OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-    OMPI_MCA_rmaps_base_oversubscribe=1)
 set_tests_properties(example_restart example_restart_np2 PROPERTIES
-                     ENVIRONMENT "${MCA_RESTART_EXAMPLE_ENV}"
+                     ENVIRONMENT "${MCA_TEST_ENV}"
                      FAIL_REGULAR_EXPRESSION "differs from the uninterrupted run")
 set_tests_properties(example_restart_np2 PROPERTIES PROCESSORS 2)

@@ -148,8 +148,8 @@ TEST(AtomVecMCA, RestartRoundTripIsBitExact)
 
 TEST(AtomVecMCA, RestartOfAnEarlierFieldLayoutIsAnError)
 {
-  // unittest/data/before_trace_scale.restart: 8 bonded sc elements written by the plugin of
-  // commit 28cab66, whose elements had no mca_trace_scale; LAMMPS alone reads it shifted by one
+  // unittest/data/before_trace_scale.restart: 8 bonded sc elements written by an earlier version
+  // of the plugin, whose elements had no mca_trace_scale; LAMMPS alone reads it shifted by one
   // field without an error. error->one on the ranks that own atoms: checked serially
   if (nranks() > 1) return;
   Lammps L;
