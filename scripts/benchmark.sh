@@ -253,4 +253,6 @@ Comparable packings: gran/hooke/history, hertz/material and bpm/rotational see t
 neighbours per element; peri/lps gets a horizon of 1.05 d, so its family is the same 12
 (peridynamics is normally run with some 3 lattice spacings, i.e. many more).
 TEXT
+# the collectives per step (their own section of the page)
+bash scripts/count-collectives.sh >/dev/null
 cat "$out"
