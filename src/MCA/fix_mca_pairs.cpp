@@ -490,11 +490,6 @@ void FixMCAPairs::remember_bonds()
   for (int i = 0; i < atom->nlocal; i++) known_tag[i] = ubuf(atom->tag[i]).d;
 }
 
-void FixMCAPairs::note_bond_events(int i, int broken, int formed)
-{
-  if (bonds_expected[i] >= 0.0) bonds_expected[i] += formed - broken;
-}
-
 void FixMCAPairs::count_bonds(double *bonds)
 {
   const int nlocal = atom->nlocal;

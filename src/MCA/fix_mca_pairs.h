@@ -80,14 +80,23 @@ class FixMCAPairs : public Fix {
   // its partner j (owned or ghost, valid after refresh()), in record order
   template <class Visit> MCA_LOOP void for_each_pair(int first_atom, int last_atom, Visit &&visit)
   {
-    const int *partner = partner_index.data();
+    // in locals, which the inlined loop keeps in registers across its stores to the records
+    const int *firsts = first, *counts = count, *partner = partner_index.data();
     double *values = records.data();
     const size_t size = stride;
     for (int i = first_atom; i < last_atom; i++) {
-      const int end = first[i] + count[i];
-      for (int k = first[i]; k < end; k++) visit(i, partner[k], &values[size * k]);
+      const int end = firsts[i] + counts[i];
+      for (int k = firsts[i]; k < end; k++) visit(i, partner[k], &values[size * k]);
     }
   }
+  // the arrays of the records as the hot pair loops of pair_style mca read them (its
+  // for_each_pair()): element i's records are first[i] .. first[i] + count[i] - 1
+  struct View {
+    const int *first, *count, *partner;
+    double *records;
+    size_t stride;
+  };
+  View view() { return {first, count, partner_index.data(), records.data(), (size_t) stride}; }
   int records_of(int i) const { return count[i]; }
   // partner's local index of each record of element i: partners_of(i)[0 .. records_of(i) - 1]
   const int *partners_of(int i) const { return partner_index.data() + first[i]; }
@@ -136,7 +145,10 @@ class FixMCAPairs : public Fix {
   // after the bonding of a checked refresh(): the bonds each element has now (collective)
   void remember_bonds();
   // bonds broken and formed in a step by owned element i
-  void note_bond_events(int i, int broken, int formed);
+  void note_bond_events(int i, int broken, int formed)
+  {
+    if (bonds_expected[i] >= 0.0) bonds_expected[i] += formed - broken;
+  }
   // intact bonds per owned element, both sides counted (collective)
   void count_bonds(double *bonds);
   // intact bonds, broken bonds (half the elements' damage) and contacts, over all ranks

@@ -59,7 +59,7 @@ PairMCA::PairMCA(LAMMPS *lmp) :
     nmax(0), strain_trace(nullptr), stress_sum(nullptr), inverse_volume(nullptr),
     intensity_squared(nullptr), bond_events(nullptr), element_return(nullptr),
     yield_violation(nullptr), violations_wanted(false), stress_sums_wanted(false),
-    fabric_sums(nullptr), commflag(COMM_DMEAN), broken_log(lmp), alike_radius(0.0)
+    stress_rows(nullptr), commflag(COMM_DMEAN), broken_log(lmp), alike_radius(0.0)
 {
   if (lmp->citeme) lmp->citeme->add(cite_mca);
   single_enable = 0;
@@ -246,9 +246,9 @@ void PairMCA::init_style()
                "path of the elements; relax with run and a damping fix (fix viscous, fix "
                "damping/cundall) instead");
 
-  // the largest reverse message: the stress sums (6), or with newton off the ghosts' forces,
-  // torques, energy and virial (13)
-  comm_reverse = force->newton_pair ? 6 : 13;
+  // the largest reverse message: the stress sums (6), or with newton off for pairs and bonds
+  // (LAMMPS then sums no ghost forces) the ghosts' forces, torques, energy and virial (13)
+  comm_reverse = force->newton ? 6 : 13;
   // the loads register again in their init(), which follows this one
   surface_loads.clear();
   if (atom->map_style == Atom::MAP_NONE)
@@ -410,25 +410,36 @@ void PairMCA::grow_work_arrays()
              events = table.any_fracture || table.any_forming;
   const bool violations = plastic && violations_wanted;
   stress_sums_wanted = stress_sums_wanted || plastic || fracture || coupling == LAGGED;
-  if (atom->nmax <= nmax && plastic == (element_return != nullptr) &&
-      violations == (yield_violation != nullptr) && events == (bond_events != nullptr) &&
-      fracture == (intensity_squared != nullptr) && stress_sums_wanted == (stress_sum != nullptr))
-    return;
-  nmax = atom->nmax;
-  destroy_work_arrays();
-  memory->create(strain_trace, nmax, "pair:strain_trace");
-  if (stress_sums_wanted) memory->create(stress_sum, nmax, 6, "pair:stress_sum");
-  if (plastic) {
-    memory->create(element_return, nmax, "pair:element_return");
-    memory->create(inverse_volume, nmax, "pair:inverse_volume");
+  if (atom->nmax > nmax) {
+    destroy_work_arrays();
+    nmax = atom->nmax;
   }
-  if (violations) {
-    memory->create(yield_violation, nmax, "pair:yield_violation");
+  // an array the scene needs now is made, one it no longer needs goes; the others keep their
+  // values (this step's plastic return, when output first asks for the yield violations)
+  auto fit = [this](auto *&array, bool needed, const char *name) {
+    if (needed && !array)
+      memory->create(array, nmax, name);
+    else if (!needed && array)
+      memory->destroy(array);
+  };
+  auto fit_rows = [this](auto **&array, bool needed, int cols, const char *name) {
+    if (needed && !array)
+      memory->create(array, nmax, cols, name);
+    else if (!needed && array)
+      memory->destroy(array);
+  };
+  fit(strain_trace, true, "pair:strain_trace");
+  fit_rows(stress_sum, stress_sums_wanted, 6, "pair:stress_sum");
+  fit(element_return, plastic, "pair:element_return");
+  fit(inverse_volume, plastic, "pair:inverse_volume");
+  fit(intensity_squared, fracture, "pair:intensity_squared");
+  fit_rows(bond_events, events, 2, "pair:bond_events");
+  if (violations && !yield_violation) {
+    fit(yield_violation, true, "pair:yield_violation");
     for (int i = 0; i < nmax; i++) yield_violation[i] = 0.0;
     violation_step = -1;
   }
-  if (fracture) memory->create(intensity_squared, nmax, "pair:intensity_squared");
-  if (events) memory->create(bond_events, nmax, 2, "pair:bond_events");
+  fit(yield_violation, violations, "pair:yield_violation");
 }
 
 /* ----------------------------------------------------------------------
@@ -442,9 +453,20 @@ inline bool PairMCA::has_cell(int i) const
 }
 
 template <class Visit>
+MCA_LOOP void PairMCA::for_each_pair(int first_atom, int last_atom, Visit &&visit)
+{
+  const FixMCAPairs::View records = store->view();
+  for (int i = first_atom; i < last_atom; i++) {
+    const int end = records.first[i] + records.count[i];
+    for (int k = records.first[i]; k < end; k++)
+      visit(i, records.partner[k], &records.records[records.stride * k]);
+  }
+}
+
+template <class Visit>
 MCA_LOOP void PairMCA::for_each_interacting(int first_atom, int last_atom, Visit &&visit)
 {
-  store->for_each_pair(first_atom, last_atom, [&](int i, int j, double *h) {
+  for_each_pair(first_atom, last_atom, [&](int i, int j, double *h) {
     if (interacts(h)) visit(i, j, h);
   });
 }
@@ -663,9 +685,9 @@ void PairMCA::compute(int eflag, int vflag)
   ev_init(eflag, vflag);
   grow_work_arrays();
   const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
-  if (!force->newton_pair) {
-    // LAMMPS clears the ghosts' forces, energy and virial only with newton on; this style always
-    // writes them
+  if (!force->newton) {
+    // LAMMPS clears the ghosts' forces, energy and virial only with newton on (for pairs or
+    // bonds, when it also sums them into their owners); this style always writes them
     for (int i = nlocal; i < nall; i++) {
       for (int k = 0; k < 3; k++) atom->f[i][k] = atom->torque[i][k] = 0.0;
       if (eflag_atom) eatom[i] = 0.0;
@@ -689,7 +711,7 @@ void PairMCA::compute(int eflag, int vflag)
     force_passes<0>(eflag);
   end_force_sums(eflag, vflag);
   if (bond_events) sum_bond_events();
-  if (!force->newton_pair) reverse_ghost_forces();
+  if (!force->newton) reverse_ghost_forces();
   // a force that is not a number would only show as nan in the thermo output: at the setup of a
   // run and at every energy evaluation, stop instead, naming an element (or the unstable step
   // that led to it)
@@ -847,8 +869,10 @@ template <int STRESS, int TRIAL, int CONTACTS, int OFFSETS, int ALIKE> void Pair
   int *type = atom->type;
   double *dmean = avec->dmean;
   const double *G = table.G.data(), *a = table.a.data();
+  // the per-pair-of-types laws, at index itype * stride + jtype (TypeTable::index())
   const FrictionLaw *friction = table.friction.data();
   const BondForming *forming = table.forming.data();
+  const int stride = table.ntypes + 1;
   const double dt = update->dt;
   const bool moving = !update->setupflag;
   // the elements turn by omega dt over a step; a setup call (no step taken: the positions are
@@ -868,20 +892,22 @@ template <int STRESS, int TRIAL, int CONTACTS, int OFFSETS, int ALIKE> void Pair
   run_pass(
       [=](int first, int last, const PassSink &sink) {
         int **events = sink.bond_events;
-        store->for_each_pair(first, last, [=](int i, int j, double *h) {
+        for_each_pair(first, last, [=](int i, int j, double *h) {
           if (!CONTACTS && h[H_STATE] != BONDED) return;
           const int itype = type[i], jtype = type[j];
           PairGeometry g(x[i], x[j]);
           // geometry of the minimum-image vector, so that affine box deformation and periodic
           // images are seen as the pair's own deformation
           finish_geometry(g, h, radius[i], radius[j], lengths_known, ALIKE);
-          const int t = table.index(itype, jtype);
-          if (CONTACTS && h[H_STATE] == SEPARATED && !close_if_touching(h, g, friction[t])) return;
+          if (CONTACTS && h[H_STATE] == SEPARATED &&
+              !close_if_touching(h, g, friction[itype * stride + jtype]))
+            return;
           PairStep step;
           advance_pair(h, g, {G[itype], a[itype] * dmean[i], omega[i]},
                        {G[jtype], a[jtype] * dmean[j], omega[j]}, dt_turn, step,
                        OFFSETS ? offset_of(h) : nullptr, ALIKE);
           if (CONTACTS && h[H_STATE] == CONTACT) {
+            const int t = itype * stride + jtype;
             const ContactEvent event =
                 update_contact(h, g.r, step.stiffness, dt, moving, friction[t], forming[t]);
             if (event == CONTACT_OPENED) return;
@@ -956,6 +982,7 @@ template <int ALIKE> void PairMCA::break_bonds_and_apply_forces()
   // each element's squared stress intensity, the part of the criteria that is its own
   double *sint2 = intensity_squared;
   const FractureCriterion *criterion = table.side_criterion.data();
+  const int stride = table.ntypes + 1;    // TypeTable::index()
   for_atoms(0, atom->nlocal + atom->nghost, [=](int first, int last) {
     for (int i = first; i < last; i++) sint2[i] = stress_intensity_squared(stress[i]);
   });
@@ -965,8 +992,8 @@ template <int ALIKE> void PairMCA::break_bonds_and_apply_forces()
           PairGeometry g(x[i], x[j]);
           finish_advanced_geometry(g, h, radius[i], radius[j], all_advanced, ALIKE);
           if (h[H_STATE] == BONDED) {
-            const FractureCriterion &ci = criterion[table.index(type[i], type[j])];
-            const FractureCriterion &cj = criterion[table.index(type[j], type[i])];
+            const FractureCriterion &ci = criterion[type[i] * stride + type[j]];
+            const FractureCriterion &cj = criterion[type[j] * stride + type[i]];
             if (bond_fails(ci, cj, stress[i], stress[j], sint2[i], sint2[j], g.n, h[H_SIGMA],
                            &h[H_TAU])) {
               // the side further beyond its strength breaks it
@@ -998,7 +1025,7 @@ void PairMCA::sum_bond_events()
   });
 }
 
-// newton off: LAMMPS does not sum the ghosts' forces into their owners
+// newton off for pairs and bonds: LAMMPS does not sum the ghosts' forces into their owners
 void PairMCA::reverse_ghost_forces()
 {
   commflag = COMM_FORCE;
@@ -1088,16 +1115,19 @@ template <int ALIKE> void PairMCA::apply_corrected_forces(bool forces)
   double *inverse_volume = this->inverse_volume;
   if (sums) {
     // the corrected pairs add their change, weighted by q/V, to the averaged stress of the
-    // trial pass: the sums of the owned elements start from it, those of the ghosts from zero
+    // trial pass, and the ghosts' shares to their own rows, which start from zero
     const int nlocal = atom->nlocal;
     const double *volume = avec->volume;
-    double **sum = stress_sum, **stress = avec->stress;
+    correction_rows.resize(nlocal + atom->nghost);
+    double **rows = correction_rows.data(), **sum = stress_sum, **stress = avec->stress;
     for_atoms(0, nlocal + atom->nghost, [=](int first, int last) {
       for (int i = first; i < last; i++) {
         inverse_volume[i] = volume[i] > 0.0 ? 1.0 / volume[i] : 0.0;
-        for (int k = 0; k < 6; k++) sum[i][k] = i < nlocal ? stress[i][k] : 0.0;
+        rows[i] = i < nlocal ? stress[i] : sum[i];
+        if (i >= nlocal) std::fill(sum[i], sum[i] + 6, 0.0);
       }
     });
+    stress_rows = rows;
   }
   run_pass(
       [=](int first, int last, const PassSink &sink) {
@@ -1129,15 +1159,13 @@ template <int ALIKE> void PairMCA::apply_corrected_forces(bool forces)
     return;
   }
   reverse_stress_sums();
-  {
+  stress_rows = nullptr;
+  if (domain->dimension == 2) {
+    // the out-of-plane stress is the element's own, which the return changed
     double **stress = avec->stress;
     const double *szz = avec->szz;
-    const bool planar = domain->dimension == 2;
-    for (int i = 0; i < atom->nlocal; i++) {
-      for (int k = 0; k < 6; k++) stress[i][k] = stress_sum[i][k];
-      // the out-of-plane stress is the element's own, which the return changed
-      if (planar && has_cell(i)) stress[i][2] = szz[i];
-    }
+    for (int i = 0; i < atom->nlocal; i++)
+      if (has_cell(i)) stress[i][2] = szz[i];
   }
   if (yield_violation)
     find_yield_violations();
@@ -1199,18 +1227,19 @@ void PairMCA::finish_averaged_stress()
 {
   const bool planar = domain->dimension == 2;
   for_atoms(0, atom->nlocal, [=](int first, int last) {
-    double **stress = avec->stress, **sum = stress_sum;
+    double **sum = stress_sum;
     for (int i = first; i < last; i++) {
-      if (!has_cell(i)) {
-        for (int k = 0; k < 6; k++) stress[i][k] = sum[i][k];
-        continue;
-      }
+      if (!has_cell(i)) continue;
       const double volume = avec->volume[i];
-      for (int k = 0; k < 6; k++) stress[i][k] = sum[i][k] / volume;
-      for (const SurfaceLoad *load : surface_loads) load->add_averaged_stress(i, stress[i]);
-      if (planar) stress[i][2] = avec->szz[i];
+      for (int k = 0; k < 6; k++) sum[i][k] /= volume;
+      for (const SurfaceLoad *load : surface_loads) load->add_averaged_stress(i, sum[i]);
+      if (planar) sum[i][2] = avec->szz[i];
     }
   });
+  // The rows are the averaged stress now: the two arrays trade places instead of copying (the
+  // atom style reaches its field through the pointer, and both are nmax x 6 arrays of
+  // Memory::create, which either grows), and the former averaged stress takes the next sums.
+  std::swap(avec->stress, stress_sum);
   stress_step = update->ntimestep;
 }
 
@@ -1256,17 +1285,14 @@ void PairMCA::update_averaged_stress()
 // elements at a free surface lack their outer bonds and show it.
 void PairMCA::fabric_residual(double *residual)
 {
-  // summed apart: the averaged stress stays as it is
-  memory->create(fabric_sums, atom->nlocal + atom->nghost, 6, "pair:fabric_sums");
   sum_bond_tensors(true);
   for (int i = 0; i < atom->nlocal; i++) {
     residual[i] = 0.0;
     if (!has_cell(i)) continue;
     double fabric[6];
-    for (int k = 0; k < 6; k++) fabric[k] = fabric_sums[i][k] / avec->volume[i];
+    for (int k = 0; k < 6; k++) fabric[k] = stress_sum[i][k] / avec->volume[i];
     residual[i] = fabric_deviation(fabric, domain->dimension);
   }
-  memory->destroy(fabric_sums);
 }
 
 /* ----------------------------------------------------------------------
@@ -1391,7 +1417,7 @@ double PairMCA::memory_usage()
       (yield_violation ? 1 : 0) + (intensity_squared ? 1 : 0);
   const int events = bond_events ? 2 : 0;
   return (double) nmax * (sizeof(double) * doubles + sizeof(int) * events) +
-      (double) pair_settled.capacity() +
+      (double) pair_settled.capacity() + (double) correction_rows.capacity() * sizeof(double *) +
       (double) (pair_settled_first.capacity() + unsettled_rows.capacity()) * sizeof(int);
 }
 

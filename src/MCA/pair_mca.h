@@ -108,9 +108,13 @@ class PairMCA : public Pair, public MCA::Interaction {
   double *yield_violation;
   bool violations_wanted;     // output asked for them: the array exists from then on
   bool stress_sums_wanted;    // the averaged stress was asked for, or the dynamics needs it
-  double **fabric_sums;       // fabric_residual()'s own sums while it takes them
-  // where the passes sum (4): stress_sum, or fabric_sums while fabric_residual() takes them
-  double **stress_sums() const { return fabric_sums ? fabric_sums : stress_sum; }
+  // the plastic correction (10) adds to the averaged stress of the owned elements, and the
+  // ghosts' shares to their rows of stress_sum: a row per element (owned + ghost)
+  std::vector<double *> correction_rows;
+  // where the passes sum (4): the rows of stress_sum, or of the correction while
+  // apply_corrected_forces() sums
+  double **stress_rows;
+  double **stress_sums() const { return stress_rows ? stress_rows : stress_sum; }
   // an element of a type with a material and with its cell: it has an averaged stress (4)
   bool has_cell(int i) const;
 
@@ -138,10 +142,13 @@ class PairMCA : public Pair, public MCA::Interaction {
   void check_sizes();
   void check_timestep();
 
-  // The one pair iterator of the passes: visit(i, j, h) for the bonds and the touching contacts
-  // of the owned elements i in [first, last). The hot passes capture by value, so that the
-  // inlined loop keeps its pointers in registers instead of reloading them after every store
-  // to a pair record.
+  // The one pair iterator of the passes: visit(i, j, h) for every record h of the owned elements
+  // i in [first, last) with its partner j, in record order (the store's arrays, read as one
+  // loop that the compiler keeps whole). The hot passes capture by value, so that the inlined
+  // loop keeps its pointers in registers instead of reloading them after every store to a
+  // pair record.
+  template <class Visit> void for_each_pair(int first, int last, Visit &&visit);
+  // visit(i, j, h) for the bonds and the touching contacts
   template <class Visit> void for_each_interacting(int first, int last, Visit &&visit);
 
   using BrokenBonds = BrokenBondsMCA::Rows;
