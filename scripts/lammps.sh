@@ -33,9 +33,11 @@ esac
 JOBS=${MCA_JOBS:-$(nproc)}
 CACHE=${MCA_CACHE:-${XDG_CACHE_HOME:-$HOME/.cache}/mca-lammps}
 
-# Packages LAMMPS and MCA need to build, test and plot. Installed only when missing.
+# Packages LAMMPS and MCA need to build, test and plot (libyaml: the YAML reader of LAMMPS'
+# force-style tests, unittest/force-styles). Installed only when missing.
 DEB_PACKAGES=(build-essential cmake dpkg-dev xz-utils openmpi-bin libopenmpi-dev
-              libeigen3-dev voro++-dev libgtest-dev libgmock-dev python3-numpy python3-matplotlib)
+              libeigen3-dev voro++-dev libgtest-dev libgmock-dev libyaml-dev python3-numpy
+              python3-matplotlib)
 
 as_root() { if [ "$(id -u)" = 0 ]; then "$@"; else sudo "$@"; fi; }
 
