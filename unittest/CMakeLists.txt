@@ -92,3 +92,6 @@ add_test(NAME readme_minimal_input
          COMMAND sh -c "mkdir -p readme_minimal && cd readme_minimal && awk '/^A minimal input/ {on = 1; next} on && /^    / {sub(/^    /, \"\"); print; block = 1; next} block && NF {exit}' ${PROJECT_SOURCE_DIR}/README.md > in.minimal && ${CMAKE_BINARY_DIR}/lmp -log none -in in.minimal")
 set_tests_properties(readme_minimal_input PROPERTIES PASS_REGULAR_EXPRESSION "Loop time of .* 200 steps"
                      FAIL_REGULAR_EXPRESSION "ERROR")
+
+# LAMMPS' force-style tests (test_pair_style of the LAMMPS source) of pair_style mca and mca/omp
+add_subdirectory(force-styles)
