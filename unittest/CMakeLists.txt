@@ -116,3 +116,6 @@ set_tests_properties(example_restart example_restart_np2 PROPERTIES
                      ENVIRONMENT "${MCA_TEST_ENV}"
                      FAIL_REGULAR_EXPRESSION "differs from the uninterrupted run")
 set_tests_properties(example_restart_np2 PROPERTIES PROCESSORS 2)
+
+# LAMMPS' force-style tests (test_pair_style of the LAMMPS source) of pair_style mca and mca/omp
+add_subdirectory(force-styles)
