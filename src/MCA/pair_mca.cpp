@@ -70,7 +70,6 @@ PairMCA::PairMCA(LAMMPS *lmp) :
   // the largest forward message: the averaged stress
   comm_forward = 6;
   comm_reverse = 6;
-  set_defaults();
   store = FixMCAPairs::instance(lmp);
 }
 
@@ -82,18 +81,6 @@ PairMCA::~PairMCA()
     delete[] maxrad;
   }
   destroy_work_arrays();
-}
-
-void PairMCA::set_defaults()
-{
-  tolerance = 0.01;
-  coupling = KINEMATIC;
-  dt_factor = 0.4;
-  free_surface_trace = true;
-  use_surface_offset = true;
-  plane = PLANE_STRAIN;
-  thickness = 1.0;
-  contact_setting = CONTACT_AUTO;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -109,83 +96,9 @@ void PairMCA::allocate()
   maxrad = new double[n]();
 }
 
-/* ----------------------------------------------------------------------
-   pair_style mca [tolerance T] [coupling kinematic|lagged] [dtfactor C] [plane strain|stress]
-     [thickness T] [contact auto|yes|no] [store/local FIX_ID N value ...]
-   Given again, the command starts from the defaults.
-------------------------------------------------------------------------- */
-
 void PairMCA::settings(int narg, char **arg)
 {
-  set_defaults();
-  broken_log.reset();
-
-  int iarg = 0;
-  while (iarg < narg) {
-    const std::string key = arg[iarg];
-    if (key == "store/local") {
-      // broken-bond records, as the BPM bond styles keep them: a fix STORE/LOCAL that
-      // dump local outputs
-      if (iarg + 4 > narg)
-        error->all(FLERR,
-                   "Illegal pair_style mca store/local: expected FIX_ID N and at least "
-                   "one value");
-      iarg = broken_log.parse(narg, arg, iarg);
-      continue;
-    }
-    if (iarg + 2 > narg)
-      error->all(FLERR, "Illegal pair_style mca command: missing value for {}", key);
-    const std::string value = arg[iarg + 1];
-    if (key == "tolerance") {
-      tolerance = utils::numeric(FLERR, value, false, lmp);
-      if (tolerance < 0.0 || tolerance >= 1.0)
-        error->all(FLERR, "Illegal pair_style mca tolerance {}: must be in [0, 1)", tolerance);
-    } else if (key == "coupling") {
-      if (value == "kinematic")
-        coupling = KINEMATIC;
-      else if (value == "lagged")
-        coupling = LAGGED;
-      else
-        error->all(FLERR, "Illegal pair_style mca coupling {}: use kinematic or lagged", value);
-    } else if (key == "plane") {
-      if (value == "strain")
-        plane = PLANE_STRAIN;
-      else if (value == "stress")
-        plane = PLANE_STRESS;
-      else
-        error->all(FLERR, "Illegal pair_style mca plane {}: use strain or stress", value);
-    } else if (key == "thickness") {
-      thickness = utils::numeric(FLERR, value, false, lmp);
-      if (thickness <= 0.0)
-        error->all(FLERR, "Illegal pair_style mca thickness {}: must be > 0", thickness);
-    } else if (key == "contact") {
-      if (value == "auto")
-        contact_setting = CONTACT_AUTO;
-      else if (value == "yes")
-        contact_setting = CONTACT_ON;
-      else if (value == "no")
-        contact_setting = CONTACT_OFF;
-      else
-        error->all(FLERR, "Illegal pair_style mca contact {}: use auto, yes or no", value);
-    } else if (key == "surface_offset") {
-      use_surface_offset = utils::logical(FLERR, value, false, lmp);
-    } else if (key == "surface_trace") {
-      if (value == "free")
-        free_surface_trace = true;
-      else if (value == "measured")
-        free_surface_trace = false;
-      else
-        error->all(FLERR, "Illegal pair_style mca surface_trace {}: use free or measured", value);
-    } else if (key == "dtfactor") {
-      dt_factor = utils::numeric(FLERR, value, false, lmp);
-      if (dt_factor <= 0.0)
-        error->all(FLERR, "Illegal pair_style mca dtfactor {}: must be > 0", dt_factor);
-    } else {
-      error->all(FLERR, "Unknown pair_style mca keyword: {}", key);
-    }
-    iarg += 2;
-  }
-  broken_log.create_fix();
+  parse(lmp, narg, arg, broken_log);
 }
 
 /* ----------------------------------------------------------------------
@@ -208,8 +121,8 @@ void PairMCA::coeff(int narg, char **arg)
   std::vector<std::string> names(ntypes + 1);
   for (int t = 1; t <= ntypes; t++) names[t] = arg[2 + t];
   try {
-    table = build_type_table(read_material_file(lmp, arg[2]), names, domain->dimension,
-                             (MCA::Plane) plane, arg[2]);
+    table =
+        build_type_table(read_material_file(lmp, arg[2]), names, domain->dimension, plane, arg[2]);
   } catch (MaterialError &e) {
     error->all(FLERR, e.what());
   }
@@ -282,8 +195,8 @@ void PairMCA::init_style()
       error->one(FLERR, "Pair style mca requires atoms with a positive radius (atom {})",
                  atom->tag[i]);
 
-  check_sizes();
-  check_timestep();
+  check_sizes(lmp, table, any_contact);
+  check_timestep(lmp, table);
   double pair_cut = 0.0;
   for (int t = 1; t <= ntypes; t++) pair_cut = std::max(pair_cut, 2.0 * maxrad[t]);
   store->set_ghost_cutoff(pair_cut);
@@ -307,85 +220,6 @@ double PairMCA::init_one(int i, int j)
   // mapped to this style at all
   if (!table.interacting(i, j)) return 0.0;
   return maxrad[i] + maxrad[j];
-}
-
-/* ----------------------------------------------------------------------
-   The element sizes against the box and the neighbor skin, with messages that name the cause:
-   elements larger than the box (create_atoms makes diameter 1 in any units), a skin too small
-   to find the pairs to bond, and one so large that every element lists far more neighbours
-   than it bonds with.
-------------------------------------------------------------------------- */
-
-void PairMCA::check_sizes()
-{
-  double dmax = 0.0, dmin = 1e300;
-  for (int i = 0; i < atom->nlocal; i++) {
-    if (!table.has_material(atom->type[i])) continue;
-    dmax = std::max(dmax, 2.0 * atom->radius[i]);
-    dmin = std::min(dmin, 2.0 * atom->radius[i]);
-  }
-  MPI_Allreduce(MPI_IN_PLACE, &dmax, 1, MPI_DOUBLE, MPI_MAX, world);
-  MPI_Allreduce(MPI_IN_PLACE, &dmin, 1, MPI_DOUBLE, MPI_MIN, world);
-  if (dmax == 0.0) return;
-  double box = std::min(domain->xprd, domain->yprd);
-  if (domain->dimension == 3) box = std::min(box, domain->zprd);
-  if (dmax > box)
-    error->all(FLERR,
-               "Pair style mca: element diameter {:.6g} exceeds the box ({:.6g}): set "
-               "the diameter of the elements (set type N diameter D); create_atoms makes "
-               "diameter 1",
-               dmax, box);
-  const double needed = tolerance * dmax;
-  if (needed > neighbor->skin)
-    error->all(FLERR,
-               "Pair style mca tolerance {} times the largest diameter ({:.6g}) exceeds "
-               "the neighbor skin {}: pairs to be bonded would be missed; increase the skin "
-               "(neighbor command) to at least {:.6g}",
-               tolerance, dmax, neighbor->skin, needed);
-  // beyond half a diameter the contact list holds the second neighbours too (a bonded scene
-  // without contacts has no list during a run)
-  if (any_contact && neighbor->skin > 0.5 * dmin && comm->me == 0)
-    error->warning(FLERR,
-                   "Pair style mca: the neighbor skin {:.6g} is {:.0f}% of the smallest "
-                   "element diameter {:.6g}: every element lists its second neighbours too, "
-                   "which slows the run; the bonding needs a skin of {:.6g} plus the largest "
-                   "displacement between reneighborings (e.g. neighbor {:.3g} bin)",
-                   neighbor->skin, 100.0 * neighbor->skin / dmin, dmin, needed,
-                   std::max(needed, 0.01 * dmin));
-}
-
-/* ----------------------------------------------------------------------
-   Explicit stability: dt <= C d_min / c_max, c_max = max(c_p, 1.6 c_s), c_p = sqrt((K + 4G/3)/rho),
-   c_s = sqrt(G/rho). The shear and rotational modes limit the step when c_s is close to c_p
-   (nu <= 0); C (dtfactor, 0.4 by default) and the factor 1.6 are measured for this scheme
-   (doc/pair_style_mca.md). Above the limit the run is refused.
-------------------------------------------------------------------------- */
-
-void PairMCA::check_timestep()
-{
-  double dmin = 1e300, cmax = 0.0;
-  for (int i = 0; i < atom->nlocal; i++) {
-    const int t = atom->type[i];
-    if (!table.has_material(t)) continue;
-    dmin = std::min(dmin, 2.0 * atom->radius[i]);
-    const double cp = std::sqrt(table.pmod[t] / table.rho[t]);
-    const double cs = std::sqrt(table.G[t] / table.rho[t]);
-    cmax = std::max(cmax, std::max(cp, 1.6 * cs));
-  }
-  MPI_Allreduce(MPI_IN_PLACE, &dmin, 1, MPI_DOUBLE, MPI_MIN, world);
-  MPI_Allreduce(MPI_IN_PLACE, &cmax, 1, MPI_DOUBLE, MPI_MAX, world);
-  if (cmax == 0.0) return;
-  const double dt_critical = dt_factor * dmin / cmax;
-  if (comm->me == 0)
-    utils::logmesg(lmp,
-                   "pair mca: d_min = {:.6g}, max(c_p, 1.6 c_s) = {:.6g}, critical time step "
-                   "= {:.6g} ({} x d_min/c); timestep = {:.6g}\n",
-                   dmin, cmax, dt_critical, dt_factor, update->dt);
-  if (update->dt > dt_critical)
-    error->all(FLERR,
-               "Time step {:.6g} exceeds the critical time step {:.6g} of pair style mca "
-               "({} x d_min/c with d_min = {:.6g}, c = max(c_p, 1.6 c_s) = {:.6g})",
-               update->dt, dt_critical, dt_factor, dmin, cmax);
 }
 
 /* ---------------------------------------------------------------------- */

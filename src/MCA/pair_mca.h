@@ -19,6 +19,7 @@ PairStyle(mca,PairMCA);
 #include "mca_interaction.h"
 #include "mca_pair.h"
 #include "mca_plasticity.h"
+#include "settings_mca.h"
 
 #include <functional>
 #include <string>
@@ -35,7 +36,7 @@ namespace LAMMPS_NS {
 // their life cycle; new elements are bonded by BondingMCA (bonding_mca.h); the materials are
 // the per-type table of pair_coeff (mca_type_table.h). The neighbor list serves to find the
 // pairs to bond and the unbonded pairs that touch.
-class PairMCA : public Pair, public MCA::Interaction {
+class PairMCA : public Pair, public MCA::Interaction, protected SettingsMCA {
  public:
   PairMCA(class LAMMPS *);
   ~PairMCA() override;
@@ -60,20 +61,7 @@ class PairMCA : public Pair, public MCA::Interaction {
   void fabric_residual(double *residual) override;
   const double *yield_violations() override;
 
-  enum { KINEMATIC, LAGGED };
-
  protected:
-  // settings
-  double tolerance;           // relative gap (of the smaller diameter) within which pairs bond
-  int coupling;               // mean-stress coupling: KINEMATIC (this step) or LAGGED (paper)
-  double dt_factor;           // critical step = dt_factor * d_min / c_p,max
-  bool free_surface_trace;    // the trace scale of surface cells applies (surface_trace free)
-  bool use_surface_offset;    // bonds of free-surface elements get their offset (surface_offset)
-  MCA::Plane plane;           // 2d: plane strain or plane stress
-  double thickness;           // 2d: thickness of the discs (cells are prisms of this height)
-  int contact_setting;        // CONTACT_AUTO, CONTACT_ON or CONTACT_OFF (pair_style contact)
-  enum { CONTACT_AUTO, CONTACT_ON, CONTACT_OFF };
-
   MCA::TypeTable table;
   bool any_contact;        // unbonded pairs interact
   bool surface_offsets;    // some bond has an offset (the records hold H_SIZE values)
@@ -135,12 +123,9 @@ class PairMCA : public Pair, public MCA::Interaction {
 
   std::vector<double> previous_mean;    // lagged coupling: mean stress before the step
 
-  void set_defaults();
   void allocate();
   void grow_work_arrays();
   void destroy_work_arrays();
-  void check_sizes();
-  void check_timestep();
 
   // The one pair iterator of the passes: visit(i, j, h) for every record h of the owned elements
   // i in [first, last) with its partner j, in record order (the store's arrays, read as one
