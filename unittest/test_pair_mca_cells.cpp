@@ -189,3 +189,28 @@ TEST(ComputeMCAAtom, PrincipalStressesOfAStretchedBlock)
   EXPECT_NEAR(equal(L, "c_prmean[5]"), 1.0, 1e-9);
   EXPECT_NEAR(equal(L, "c_prmean[6]"), 0.0, 1e-9);
 }
+
+// The cells are exact at any element size, from micrometre grains to metre blocks in si: the
+// cell geometry works in the element's own length unit, not against voro++'s absolute
+// tolerance in absolute coordinates.
+TEST(Cells, ExactAtEveryElementSize)
+{
+  const std::pair<const char *, double> lattices[] = {
+      {"sc", 1.0}, {"fcc", std::sqrt(2.0)}, {"hcp", 1.0}};
+  for (double d : {1e-6, 5e-6, 1e-3, 1.0})
+    for (const auto &lattice : lattices) {
+      Lammps L;
+      const std::string file = material_file(2e11, 0.3);
+      L.cmds({"units si", "atom_style mca", "boundary p p p",
+              std::string("lattice ") + lattice.first + " " + num(lattice.second * d),
+              "region box block 0 3 0 3 0 3", "create_box 1 box", "create_atoms 1 box",
+              "set type 1 diameter " + num(d), "comm_modify vel yes",
+              "neighbor " + num(1e-2 * d) + " bin", "pair_style mca",
+              "pair_coeff * * " + file + " m", "fix 1 all nve/sphere", "timestep 1e-12",
+              "compute c all mca/atom resid vol", "compute r all reduce max c_c[1]",
+              "compute v all reduce sum c_c[2]", "thermo_style custom step c_r c_v",
+              "run 0 post no"});
+      EXPECT_LT(equal(L, "c_r"), 1e-12) << lattice.first << " d = " << d;
+      EXPECT_NEAR(equal(L, "c_v") / equal(L, "vol"), 1.0, 1e-12) << lattice.first << " d = " << d;
+    }
+}

@@ -60,10 +60,33 @@ int open_axis_sides(const std::vector<CellPartner> &partners, int *open_side)
   return count;
 }
 
+// The cell in the element's own length unit, its radius: voro++'s tolerance is absolute
+// (1e-11), and cells of micrometre elements in si, or of millimetre elements in nano units,
+// would meet it in absolute coordinates.
+ElementCell unit_cell(double Ri, const std::vector<CellPartner> &partners, int dimension,
+                      double thickness);
+
 }    // namespace
 
 ElementCell MCA::laguerre_cell(double Ri, const std::vector<CellPartner> &partners, int dimension,
                                double thickness)
+{
+  std::vector<CellPartner> scaled(partners);
+  for (CellPartner &p : scaled) {
+    for (double &c : p.d) c /= Ri;
+    p.radius /= Ri;
+  }
+  ElementCell cell = unit_cell(1.0, scaled, dimension, thickness / Ri);
+  cell.volume *= Ri * Ri * Ri;
+  for (CellFace &face : cell.faces) face.area *= Ri * Ri;
+  for (double &c : cell.offset) c *= Ri;
+  return cell;
+}
+
+namespace {
+
+ElementCell unit_cell(double Ri, const std::vector<CellPartner> &partners, int dimension,
+                      double thickness)
 {
   ElementCell result;
   const double L = 2.0 * Ri;
@@ -208,6 +231,8 @@ ElementCell MCA::laguerre_cell(double Ri, const std::vector<CellPartner> &partne
   if (!result.surface) result.fabric_residual = fabric_deviation(result.fabric, dimension);
   return result;
 }
+
+}    // namespace
 
 double MCA::face_area_toward(const CellFace *faces, int nfaces, int64_t tag, const double *d)
 {

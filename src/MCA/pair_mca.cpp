@@ -98,6 +98,13 @@ void PairMCA::allocate()
 
 void PairMCA::settings(int narg, char **arg)
 {
+  // the element mass is density times volume, a pair force stress times area, the energy
+  // stress times volume: right in the unit styles in which stress is force per area
+  if (force->nktv2p != 1.0)
+    error->all(FLERR,
+               "Pair style mca does not support units {}, whose pressure is not force per area "
+               "(a conversion factor of {}): use units si, cgs, micro, nano or lj",
+               update->unit_style, force->nktv2p);
   parse(lmp, narg, arg, broken_log);
 }
 
@@ -506,7 +513,7 @@ template <int ALIKE> void PairMCA::mean_stress_increments()
         if (planar) szz[i] += lambda_zz[t] * trace;
       }
     });
-    if (coupling == KINEMATIC && !update->setupflag) check_stable_strain();
+    if (coupling == KINEMATIC) check_stable_strain();
   }
   commflag = COMM_DMEAN;
   comm->forward_comm(this);
@@ -667,14 +674,35 @@ void PairMCA::check_stable_strain()
     while (bad < seen && !first_bad.compare_exchange_weak(seen, bad)) {}
   });
   const tagint bad = first_bad.load();
-  if (bad == MAXTAGINT) return;
-  store->defer_error(
-      bad,
-      fmt::format("Pair style mca: element {} (the first by atom ID) changed its volume by "
-                  "more than {} in step {}: the run is unstable; the time step must be "
-                  "smaller (pair_style mca refuses one above its stable limit unless "
-                  "dtfactor is raised)",
-                  bad, UNSTABLE_STEP_STRAIN, update->ntimestep));
+  if (bad != MAXTAGINT) {
+    const std::string element =
+        fmt::format("Pair style mca: element {} (the first by atom ID)", bad);
+    if (std::isnan(dmean[atom->map(bad)]))
+      store->defer_error(bad,
+                         element +
+                             fmt::format(" has a strain that is not a number in step {}: a "
+                                         "position, velocity or load that is not a number "
+                                         "(velocity, set, a variable of a fix)",
+                                         update->ntimestep));
+    else if (update->setupflag)
+      store->defer_error(bad,
+                         element +
+                             fmt::format(" changed its volume by more than {} since the last "
+                                         "step: a command moved elements far from their bonded "
+                                         "partners (displace_atoms, change_box, set); move them "
+                                         "in the steps of a run instead (fix move, fix deform)",
+                                         UNSTABLE_STEP_STRAIN));
+    else
+      store->defer_error(bad,
+                         element +
+                             fmt::format(" changed its volume by more than {} in step {}: the "
+                                         "run is unstable; the time step must be smaller "
+                                         "(pair_style mca refuses one above its stable limit "
+                                         "unless dtfactor is raised)",
+                                         UNSTABLE_STEP_STRAIN, update->ntimestep));
+  }
+  // a setup is collective on every rank: a command's damage is reported before the run
+  if (update->setupflag) store->report_deferred_error();
 }
 
 void PairMCA::check_finite_forces()

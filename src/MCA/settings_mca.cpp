@@ -130,7 +130,8 @@ void SettingsMCA::check_sizes(LAMMPS *lmp, const TypeTable &table, bool any_cont
                "diameter 1",
                dmax, box);
   const double needed = tolerance * dmax;
-  if (needed > neighbor->skin)
+  // a skin given as tolerance x d is enough: compared beyond the rounding of that product
+  if (needed > neighbor->skin * (1.0 + 1e-12))
     error->all(FLERR,
                "Pair style mca tolerance {} times the largest diameter ({:.6g}) exceeds "
                "the neighbor skin {}: pairs to be bonded would be missed; increase the skin "
