@@ -63,6 +63,7 @@ mca_add_test(test_pair_mca_cells test_pair_mca_cells.cpp RANKS 1 2)
 mca_add_test(test_pair_mca_workflows test_pair_mca_workflows.cpp RANKS 1 2)
 mca_add_test(test_pair_mca_removal test_pair_mca_removal.cpp RANKS 1 2)
 mca_add_test(test_fix_mca_pressure test_fix_mca_pressure.cpp RANKS 1 2)
+mca_add_test(test_pair_mca_inputs test_pair_mca_inputs.cpp RANKS 1 2)
 if(MCA_WITH_OPENMP)
   # 2 threads per rank
   mca_add_test(test_pair_mca_omp test_pair_mca_omp.cpp RANKS 1 2)

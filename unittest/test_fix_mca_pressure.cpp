@@ -274,6 +274,10 @@ TEST(Pressure, BadInputIsAnError)
   EXPECT_LAMMPS_ERROR(L, "run 0", "Variable missing for fix mca/pressure does not exist");
   L.cmd("fix p faces mca/pressure v_atomic");
   EXPECT_LAMMPS_ERROR(L, "run 0", "Variable atomic for fix mca/pressure is not equal-style");
+  // a pressure that is not a number is named as such, not as an unstable step
+  L.cmds({"variable infinite equal 1e308*10", "fix p faces mca/pressure v_infinite"});
+  EXPECT_LAMMPS_ERROR(L, "run 0",
+                      "variable infinite is inf at step 0: the pressure must be a number");
   L.cmds({"unfix p", "pair_style zero 1e-3", "pair_coeff * *",
           "fix p faces mca/pressure " + num(PRESSURE)});
   EXPECT_LAMMPS_ERROR(L, "run 0", "Fix mca/pressure requires pair style mca");

@@ -92,6 +92,11 @@ void FixMCAPressure::evaluate_pressure()
   if (pressure_ivar < 0) return;
   modify->clearstep_compute();
   pressure = input->variable->compute_equal(pressure_ivar);
+  // an equal-style variable has one value on every rank: all of them stop
+  if (!std::isfinite(pressure))
+    error->all(FLERR,
+               "Fix mca/pressure: variable {} is {} at step {}: the pressure must be a number",
+               pressure_var, pressure, update->ntimestep);
   modify->addstep_compute(update->ntimestep + 1);
 }
 

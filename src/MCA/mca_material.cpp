@@ -13,11 +13,19 @@
 #include <map>
 #include <sstream>
 
+#include <sys/stat.h>
+
 using namespace MCA;
+
+std::string MCA::without_byte_order_mark(const std::string &text)
+{
+  static const std::string BOM = "\xEF\xBB\xBF";
+  return text.compare(0, BOM.size(), BOM) == 0 ? text.substr(BOM.size()) : text;
+}
 
 void MCA::parse_hardening_table(const std::string &text, Hardening &h)
 {
-  std::istringstream input(text);
+  std::istringstream input(without_byte_order_mark(text));
   std::string raw;
   int lineno = 0;
   h.strain.clear();
@@ -68,8 +76,16 @@ const Interface *MaterialLibrary::find_interface(const std::string &a, const std
   return nullptr;
 }
 
+bool MCA::is_regular_file(const std::string &path)
+{
+  struct stat info;
+  return stat(path.c_str(), &info) == 0 && S_ISREG(info.st_mode);
+}
+
 bool MCA::read_text_file(const std::string &path, std::string &text)
 {
+  // a directory, a device (/dev/zero has no end) or a pipe is no table
+  if (!is_regular_file(path)) return false;
   std::ifstream in(path);
   if (!in) return false;
   std::stringstream buf;
@@ -216,7 +232,7 @@ MaterialLibrary MCA::parse_materials(const std::string &text, const std::string 
                                      const FileReader &read_file)
 {
   MaterialLibrary lib;
-  std::istringstream input(text);
+  std::istringstream input(without_byte_order_mark(text));
   std::string raw;
   int lineno = 0;
   enum { NONE, MATERIAL, INTERFACE } block = NONE;
@@ -274,7 +290,9 @@ MaterialLibrary MCA::parse_materials(const std::string &text, const std::string 
           const std::string path =
               (w[2].front() == '/' || directory.empty()) ? w[2] : directory + "/" + w[2];
           std::string table;
-          if (!read_file(path, table)) fail(lineno, "cannot open hardening table " + path);
+          if (!read_file(path, table))
+            fail(lineno,
+                 "cannot open hardening table " + path + " (it must be a readable regular file)");
           const double given = h.yield0;
           try {
             parse_hardening_table(table, h);

@@ -74,6 +74,11 @@ class MaterialError : public std::runtime_error {
 // Reads the file at path into text; false if it cannot be read.
 using FileReader = std::function<bool(const std::string &path, std::string &text)>;
 bool read_text_file(const std::string &path, std::string &text);
+// whether path names a regular file (not a directory, a device or a pipe)
+bool is_regular_file(const std::string &path);
+// text without the UTF-8 byte-order mark some editors write at its start (lines may also end in
+// CR LF: the parsers read whitespace-separated words)
+std::string without_byte_order_mark(const std::string &text);
 
 // Parses the text of a material file (the UNITS: line is skipped here; the pair style checks
 // it against the run's units). Hardening tables named in it are read by read_file from

@@ -173,6 +173,10 @@ void PairMCA::init_style()
   surface_loads.clear();
   if (atom->map_style == Atom::MAP_NONE)
     error->all(FLERR, "Pair style mca requires an atom map: use atom_modify map yes");
+  if (domain->dimension == 3 && (plane != MCA::PLANE_STRAIN || thickness != 1.0) && comm->me == 0)
+    error->warning(FLERR,
+                   "Pair style mca: plane and thickness apply to 2d runs; this 3d run "
+                   "ignores them");
   store = FixMCAPairs::instance(lmp);
   store->fit_record_size(any_contact, table.any_friction_state);
   surface_offsets = store->has_offsets();
