@@ -60,9 +60,10 @@ int open_axis_sides(const std::vector<CellPartner> &partners, int *open_side)
   return count;
 }
 
-// The cell in the element's own length unit, its radius: voro++'s tolerance is absolute
+// The cell in the element's own length unit, about its radius: voro++'s tolerance is absolute
 // (1e-11), and cells of micrometre elements in si, or of millimetre elements in nano units,
-// would meet it in absolute coordinates.
+// would meet it in absolute coordinates. The scale is a power of two, so that scaling is exact
+// and the cells of elements of any size are the same to the last bit.
 ElementCell unit_cell(double Ri, const std::vector<CellPartner> &partners, int dimension,
                       double thickness);
 
@@ -71,15 +72,18 @@ ElementCell unit_cell(double Ri, const std::vector<CellPartner> &partners, int d
 ElementCell MCA::laguerre_cell(double Ri, const std::vector<CellPartner> &partners, int dimension,
                                double thickness)
 {
+  int exponent;
+  std::frexp(Ri, &exponent);    // Ri = f 2^exponent, f in [0.5, 1)
   std::vector<CellPartner> scaled(partners);
   for (CellPartner &p : scaled) {
-    for (double &c : p.d) c /= Ri;
-    p.radius /= Ri;
+    for (double &c : p.d) c = std::ldexp(c, -exponent);
+    p.radius = std::ldexp(p.radius, -exponent);
   }
-  ElementCell cell = unit_cell(1.0, scaled, dimension, thickness / Ri);
-  cell.volume *= Ri * Ri * Ri;
-  for (CellFace &face : cell.faces) face.area *= Ri * Ri;
-  for (double &c : cell.offset) c *= Ri;
+  ElementCell cell =
+      unit_cell(std::ldexp(Ri, -exponent), scaled, dimension, std::ldexp(thickness, -exponent));
+  cell.volume = std::ldexp(cell.volume, 3 * exponent);
+  for (CellFace &face : cell.faces) face.area = std::ldexp(face.area, 2 * exponent);
+  for (double &c : cell.offset) c = std::ldexp(c, exponent);
   return cell;
 }
 
