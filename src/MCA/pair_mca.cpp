@@ -55,11 +55,12 @@ static const char cite_mca[] =
 
 PairMCA::PairMCA(LAMMPS *lmp) :
     Pair(lmp), any_contact(false), surface_offsets(false), maxrad(nullptr), store(nullptr),
-    bonding(lmp), list_bonding(nullptr), avec(nullptr), stress_step(-1), violation_step(-1),
-    nmax(0), strain_trace(nullptr), stress_sum(nullptr), inverse_volume(nullptr),
-    intensity_squared(nullptr), bond_events(nullptr), element_return(nullptr),
-    yield_violation(nullptr), violations_wanted(false), stress_sums_wanted(false),
-    stress_rows(nullptr), commflag(COMM_DMEAN), broken_log(lmp), alike_radius(0.0)
+    bonding(lmp), contacts(lmp), list_bonding(nullptr), avec(nullptr), stress_step(-1),
+    violation_step(-1), nmax(0), strain_trace(nullptr), stress_sum(nullptr),
+    inverse_volume(nullptr), intensity_squared(nullptr), bond_events(nullptr),
+    element_return(nullptr), yield_violation(nullptr), violations_wanted(false),
+    stress_sums_wanted(false), stress_rows(nullptr), commflag(COMM_DMEAN), broken_log(lmp),
+    alike_radius(0.0)
 {
   if (lmp->citeme) lmp->citeme->add(cite_mca);
   single_enable = 0;
@@ -355,76 +356,8 @@ void PairMCA::update_pair_store()
       surface_offsets = store->has_offsets();
     store->remember_bonds();
   }
-  if (any_contact) settle_listed_pairs();
+  if (any_contact) contacts.sort_pairs(list, table, store);
   decide_alike();
-}
-
-// The contact list holds each pair with a ghost on both ranks: a pair is checked for a new
-// contact only on the rank owning its record, and only while it has none.
-void PairMCA::settle_listed_pairs()
-{
-  tagint *tag = atom->tag;
-  double **x = atom->x;
-  const int *type = atom->type;
-  const int nlocal = atom->nlocal;
-  pair_settled_first.resize(list->inum + 1);
-  int n = 0;
-  for (int ii = 0; ii < list->inum; ii++) {
-    pair_settled_first[ii] = n;
-    n += list->numneigh[list->ilist[ii]];
-  }
-  pair_settled_first[list->inum] = n;
-  pair_settled.assign(n, 1);
-  unsettled_rows.clear();
-  for (int ii = 0; ii < list->inum; ii++) {
-    const int i = list->ilist[ii];
-    const int *jlist = list->firstneigh[i];
-    bool unsettled = false;
-    for (int jj = 0; jj < list->numneigh[i]; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      if (!table.interacting(type[i], type[j])) continue;
-      const PairGeometry g(x[i], x[j]);
-      const bool i_owns = FixMCAPairs::owns_pair(tag[i], tag[j], g.d);
-      const int owner = i_owns ? i : j, partner = i_owns ? j : i;
-      if (owner >= nlocal || store->find_record(owner, partner)) continue;
-      pair_settled[pair_settled_first[ii] + jj] = 0;
-      unsettled = true;
-    }
-    if (unsettled) unsettled_rows.push_back(ii);
-  }
-}
-
-// unbonded elements that touch start a contact, on the element that owns the pair's record
-void PairMCA::start_contacts()
-{
-  tagint *tag = atom->tag;
-  double **x = atom->x;
-  double *radius = atom->radius;
-  const int *type = atom->type;
-  for (const int ii : unsettled_rows) {
-    const int i = list->ilist[ii];
-    const int *jlist = list->firstneigh[i];
-    char *settled = &pair_settled[pair_settled_first[ii]];
-    for (int jj = 0; jj < list->numneigh[i]; jj++) {
-      if (settled[jj]) continue;
-      const int j = jlist[jj] & NEIGHMASK;
-      const double rsum = radius[i] + radius[j];
-      PairGeometry g(x[i], x[j]);
-      if (g.rsq >= rsum * rsum) continue;
-      if (g.rsq < BondingMCA::COINCIDENT * BondingMCA::COINCIDENT * radius[i] * radius[i])
-        bonding.coincident_error(i, j);
-      const bool i_owns = FixMCAPairs::owns_pair(tag[i], tag[j], g.d);
-      const int owner = i_owns ? i : j, partner = i_owns ? j : i;
-      if (!i_owns)
-        for (int k = 0; k < 3; k++) g.d[k] = -g.d[k];
-      const double area =
-          std::min(avec->volume[i] / (2.0 * radius[i]), avec->volume[j] / (2.0 * radius[j]));
-      double *h = store->add_record(owner, tag[partner], partner);
-      start_contact(h, g.d, std::sqrt(g.rsq), rsum, area,
-                    table.friction[table.index(type[i], type[j])]);
-      settled[jj] = 1;
-    }
-  }
 }
 
 /* ----------------------------------------------------------------------
@@ -748,7 +681,7 @@ template <int STRESS, int TRIAL, int CONTACTS, int OFFSETS, int ALIKE> void Pair
   if (STRESS) zero_stress_sums();
   // elements that were never bonded start a contact when their spheres touch
   if (CONTACTS) {
-    start_contacts();
+    contacts.start_contacts(list, table, store, bonding);
     store->compact_if_fragmented();
   }
 
@@ -1283,8 +1216,7 @@ double PairMCA::memory_usage()
       (yield_violation ? 1 : 0) + (intensity_squared ? 1 : 0);
   const int events = bond_events ? 2 : 0;
   return (double) nmax * (sizeof(double) * doubles + sizeof(int) * events) +
-      (double) pair_settled.capacity() + (double) correction_rows.capacity() * sizeof(double *) +
-      (double) (pair_settled_first.capacity() + unsettled_rows.capacity()) * sizeof(int);
+      contacts.memory_usage() + (double) correction_rows.capacity() * sizeof(double *);
 }
 
 MCA::Interaction *MCA::find_interaction(Force *force)

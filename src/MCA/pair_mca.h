@@ -16,6 +16,7 @@ PairStyle(mca,PairMCA);
 
 #include "bonding_mca.h"
 #include "broken_bonds_mca.h"
+#include "contact_finder_mca.h"
 #include "mca_interaction.h"
 #include "mca_pair.h"
 #include "mca_plasticity.h"
@@ -69,20 +70,13 @@ class PairMCA : public Pair, public MCA::Interaction, protected SettingsMCA {
 
   class FixMCAPairs *store;
   BondingMCA bonding;
+  ContactFinderMCA contacts;
   // the list for the cell geometry and the bonding (the contacts' list, or an occasional one)
   class NeighList *list_bonding;
   class AtomVecMCA *avec;
   std::vector<MCA::SurfaceLoad *> surface_loads;    // their loads enter (4) and (6)
   bigint stress_step;       // time step of the last averaged-stress evaluation
   bigint violation_step;    // time step the yield violations are of
-
-  // the pairs of the contact list (list, half, both sides of a sub-domain boundary) that need
-  // no check for a new contact: they have a record, or the other rank starts theirs
-  std::vector<char> pair_settled;
-  std::vector<int> pair_settled_first;
-  // the rows (ii) of the contact list that have pairs without a record, in list order: a bonded
-  // scene checks none each step
-  std::vector<int> unsettled_rows;
 
   // per-atom arrays of a step (owned + ghost), each where the scene needs it
   int nmax;
@@ -178,8 +172,6 @@ class PairMCA : public Pair, public MCA::Interaction, protected SettingsMCA {
   {
     return surface_offsets && h[MCA::H_STATE] == MCA::BONDED ? &h[MCA::H_OFFSET] : nullptr;
   }
-  void settle_listed_pairs();
-  void start_contacts();
   void sum_bond_events();
   void reverse_ghost_forces();
   void check_finite_forces();
