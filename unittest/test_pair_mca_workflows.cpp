@@ -179,7 +179,8 @@ TEST(Workflows, FarMovesAreErrorsNotCrashes)
     block(L);
     L.cmd("change_box all x scale 1.5 remap");
     EXPECT_LAMMPS_ERROR(L, "run 20 post no",
-                        "changed its volume by more than 0.5 since the last step: a command "
+                        "changed its volume by more than 0.5 since the last step \\(the bond "
+                        "of elements [0-9]+ and [0-9]+ changed its length by .*%\\): a command "
                         "moved elements far from their bonded partners");
   }
 }

@@ -611,6 +611,13 @@ void PairMCA::check_stable_strain()
     while (bad < seen && !first_bad.compare_exchange_weak(seen, bad)) {}
   });
   const tagint bad = first_bad.load();
+  // a setup is collective on every rank: a command's move is named with the bond it moved most
+  std::string moved;
+  if (update->setupflag) {
+    int any = bad != MAXTAGINT;
+    MPI_Allreduce(MPI_IN_PLACE, &any, 1, MPI_INT, MPI_MAX, world);
+    if (any) moved = most_moved_bond();
+  }
   if (bad != MAXTAGINT) {
     const std::string element =
         fmt::format("Pair style mca: element {} (the first by atom ID)", bad);
@@ -625,10 +632,11 @@ void PairMCA::check_stable_strain()
       store->defer_error(bad,
                          element +
                              fmt::format(" changed its volume by more than {} since the last "
-                                         "step: a command moved elements far from their bonded "
-                                         "partners (displace_atoms, change_box, set); move them "
-                                         "in the steps of a run instead (fix move, fix deform)",
-                                         UNSTABLE_STEP_STRAIN));
+                                         "step{}: a command moved elements far from their "
+                                         "bonded partners (displace_atoms, change_box, set); "
+                                         "move them in the steps of a run instead (fix move, fix "
+                                         "deform)",
+                                         UNSTABLE_STEP_STRAIN, moved));
     else
       store->defer_error(bad,
                          element +
@@ -638,8 +646,35 @@ void PairMCA::check_stable_strain()
                                          "unless dtfactor is raised)",
                                          UNSTABLE_STEP_STRAIN, update->ntimestep));
   }
-  // a setup is collective on every rank: a command's damage is reported before the run
   if (update->setupflag) store->report_deferred_error();
+}
+
+// At a setup, the bond whose length changed most since the last step, of all ranks, as words
+// of a message ("" if none changed); collective.
+std::string PairMCA::most_moved_bond()
+{
+  double **x = atom->x;
+  const tagint *tag = atom->tag;
+  struct {
+    double change;
+    int rank;
+  } most{0.0, comm->me};
+  tagint pair[2] = {0, 0};
+  for_each_pair(0, atom->nlocal, [&](int i, int j, const double *h) {
+    if (h[H_STATE] != BONDED) return;
+    const PairGeometry g(x[i], x[j]);
+    const double change = std::fabs(std::sqrt(g.rsq) / h[H_ROLD] - 1.0);
+    if (!(change <= most.change)) {
+      most.change = change;
+      pair[0] = tag[i];
+      pair[1] = tag[j];
+    }
+  });
+  MPI_Allreduce(MPI_IN_PLACE, &most, 1, MPI_DOUBLE_INT, MPI_MAXLOC, world);
+  MPI_Bcast(pair, 2, MPI_LMP_TAGINT, most.rank, world);
+  if (!(most.change > 0.0)) return "";
+  return fmt::format(" (the bond of elements {} and {} changed its length by {:.3g}%)", pair[0],
+                     pair[1], 100.0 * most.change);
 }
 
 void PairMCA::check_finite_forces()

@@ -163,6 +163,7 @@ class PairMCA : public Pair, public MCA::Interaction, protected SettingsMCA {
   // the volume change of an element in one step beyond which a run is taken as unstable
   static constexpr double UNSTABLE_STEP_STRAIN = 0.5;
   void check_stable_strain();
+  std::string most_moved_bond();
   // the offset of a bond's contact point, or nullptr (on the pair axis)
   double *offset_of(double *h) const
   {
