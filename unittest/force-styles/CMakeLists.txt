@@ -25,12 +25,20 @@ endif()
 list(APPEND CMAKE_MODULE_PATH "${LAMMPS_SOURCE}/cmake/Modules")
 find_package(YAML REQUIRED)
 
-add_library(force_style_harness STATIC
-  ${HARNESS_DIR}/yaml_writer.cpp ${HARNESS_DIR}/error_stats.cpp
-  ${HARNESS_DIR}/test_config_reader.cpp ${HARNESS_DIR}/test_main.cpp)
+# the YAML writer and error statistics are in unittest/force-styles (LAMMPS 4 Feb 2025) or in
+# unittest (LAMMPS 4 Jul 2026)
+set(HARNESS_SOURCES ${HARNESS_DIR}/test_config_reader.cpp ${HARNESS_DIR}/test_main.cpp)
+foreach(source yaml_writer.cpp error_stats.cpp)
+  if(EXISTS "${HARNESS_DIR}/${source}")
+    list(APPEND HARNESS_SOURCES "${HARNESS_DIR}/${source}")
+  else()
+    list(APPEND HARNESS_SOURCES "${HARNESS_DIR}/../${source}")
+  endif()
+endforeach()
+add_library(force_style_harness STATIC ${HARNESS_SOURCES})
 # where the harness finds the input files the YAML files name
 target_compile_definitions(force_style_harness PRIVATE TEST_INPUT_FOLDER=${CMAKE_CURRENT_SOURCE_DIR})
-target_include_directories(force_style_harness PUBLIC "${HARNESS_DIR}")
+target_include_directories(force_style_harness PUBLIC "${HARNESS_DIR}" "${HARNESS_DIR}/..")
 target_link_libraries(force_style_harness PUBLIC lammps_interface Yaml::Yaml GTest::gmock GTest::gtest)
 
 add_executable(test_pair_style ${HARNESS_DIR}/test_pair_style.cpp)
