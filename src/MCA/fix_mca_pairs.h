@@ -113,10 +113,9 @@ class FixMCAPairs : public Fix {
   // of an element and its own periodic image the image ahead
   static bool owns_pair(tagint ti, tagint tj, const double *d);
 
-  // values held per record (mca_pair.h): H_SIZE with surface bonds' offsets, else with contacts
+  // Values held per record (mca_pair.h): H_SIZE with surface bonds' offsets, else with contacts
   // H_STATEFUL_CONTACT_SIZE if a friction law has a state and H_CONTACT_SIZE if not, else
-  // H_BOND_SIZE; restart and data files always hold H_SIZE
-  int record_size() const { return stride; }
+  // H_BOND_SIZE; restart and data files always hold H_SIZE. Whether the records hold offsets:
   bool has_offsets() const { return stride == MCA::H_SIZE; }
   // the surface bonds now made get offsets: every record takes all values
   void hold_offsets() { set_record_size(MCA::H_SIZE); }
