@@ -5,9 +5,11 @@ elastic box of C3D20R hexahedra, structured mesh, solved by CalculiX (ccx).
 The MCA body of 10m x m x m fcc cells (lattice constant a, 2m+1 atomic planes) is the box of the
 atom centres extended by a/4 on every side (cells closed by mirror planes at the surfaces). Its
 first three planes are frozen: the FEM body starts at the centres of the last frozen plane, x = a,
-clamped there (u = 0), and ends at x = 10m a + a/4. The end load P (along -z) is a uniform shear
-traction on the end face. Tip deflection: the mean of -uz over the section x = 10m a (the plane
-of the loaded atoms), integrated with the face's shape functions.
+clamped there (u = 0), and ends at x = 10m a + a/4. The end load P (along -z) acts where MCA's
+acts, on the centres of the last atomic plane: a uniform shear traction on the section x = 10m a,
+whose moment about every section is MCA's (a traction on the end face, a/4 further out, would
+add P a/4 to it). Tip deflection: the mean of -uz over that section, integrated with the face's
+shape functions.
 
   cantilever.py write M N DIR   write DIR/beam.inp, section of N x N elements
   cantilever.py read DIR        print the tip deflection from DIR/beam.dat
@@ -78,13 +80,14 @@ def write(m, n, path):
     lines.append("NCLAMP, 1, 3, 0.0")
     lines.append("*STEP")
     lines.append("*STATIC")
-    # uniform shear traction P / area along -z on the end face: *DLOAD TRxNU is user-defined,
+    # uniform shear traction P / area along -z on the section of the loaded atomic plane (a mesh
+    # plane): *DLOAD TRxNU is user-defined,
     # so distribute it consistently instead: the nodal forces of a uniform traction on 8-node
     # serendipity faces (corners -1/12, mid-sides 1/3 of the face force)
     area = s * s
     f = np.zeros(cnt + 1)
     hf = (y[2] - y[0]) ** 2 / area             # face share of P = 1
-    il = nx - 1
+    il = i_tip
     for j in range(0, ny - 1, 2):
         for k in range(0, ny - 1, 2):
             for (jj, kk) in [(j, k), (j + 2, k), (j, k + 2), (j + 2, k + 2)]:

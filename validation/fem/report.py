@@ -136,9 +136,10 @@ thick) is the union of its elements' cells, which the surface elements close wit
 the box of the atom centres extended by a/4 on every side, section (m + 1/2) a square. Its first
 three atomic planes are frozen (`fix freeze`, x <= 1.1 a); the FEM body starts at the centres of
 the last frozen plane, x = a, fully clamped there (u = 0), and ends at x = 10m a + a/4. Load: the
-end load P along -z as a uniform shear traction on the end face x = 10m a + a/4 (consistent nodal
-forces). Tip deflection: the mean of -uz over the section x = 10m a (the plane of the loaded
-atoms, whose mean displacement MCA reports), integrated with the face shape functions.
+end load P along -z as a uniform shear traction on the section x = 10m a, where MCA's load acts
+(on the centres of the last atomic plane; consistent nodal forces). Tip deflection: the mean of
+-uz over the section x = 10m a (the plane of the loaded atoms, whose mean displacement MCA
+reports), integrated with the face shape functions.
 Linear elasticity, nu = 0.3: the results are given as the compliance w E a / P, the same for
 any E, P and d (w = compliance x P / (E a)).
 
