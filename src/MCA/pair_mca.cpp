@@ -35,7 +35,8 @@
 #include <cstdint>
 #include <cstring>
 #include <limits>
-#include <map>
+#include <string>
+#include <utility>
 
 using namespace LAMMPS_NS;
 using namespace MCA;
@@ -621,7 +622,11 @@ void PairMCA::check_stable_strain()
   if (bad != MAXTAGINT) {
     const std::string element =
         fmt::format("Pair style mca: element {} (the first by atom ID)", bad);
-    if (std::isnan(dmean[atom->map(bad)]))
+    // the owned element of that ID (atom->map() may give a periodic image among the ghosts,
+    // whose increment is not sent yet)
+    int owned = 0;
+    while (tag[owned] != bad) owned++;
+    if (std::isnan(dmean[owned]))
       store->defer_error(bad,
                          element +
                              fmt::format(" has a strain that is not a number in step {}: a "
