@@ -75,5 +75,53 @@ for entry in "${cases[@]}"; do
   echo "| $name | $best | $margin | $change |" >>"$out"
   echo "[mca] $name: stable up to C = $best" >&2
 done
-rm -f bench/in.dt.mca bench/in.stability_case.mca
+
+# (3) The drift of the mean stress in a vibrating body (bench/in.drift) at dt, dt/2, dt/4, and over
+# ten times the time at dt; BEFORE=BUILD_DIR adds the pressures of another build (a checkout from
+# before the mid-step stiffness, b1ad3b0) in a column.
+drift() {    # build dt T -> "p(T/2) p(T) max|p| energy-change"
+  (cd bench && "$1/lmp" -in in.drift -var dt "$2" -var T "$3" -log none -echo none 2>/dev/null) |
+    awk -v T="$3" '/^pressure/ {n++; p[n] = $3; if ($3 * $3 > m * m) m = $3 < 0 ? -$3 : $3}
+                   /^energy/ {e = 100 * ($3 - $2) / $2}
+                   END {printf "%.3g %.3g %.3g %+.2g%%", p[6], p[11], m, e}'
+}
+{
+  echo
+  echo "## Drift of the mean stress"
+  echo
+  echo "Scene \`bench/in.drift\`: a free periodic fcc block of 256 steel elements (d = 1 mm, E = 200 GPa,"
+  echo "nu = 0.3) with random velocities of about 0.07 m/s rms, which vibrate with stresses of the order"
+  echo "of rho c_p v = 3 MPa. The mean element pressure (\`compute mca/atom p\`, averaged over the"
+  echo "elements) at half the run and at its end, its largest magnitude over the run (sampled ten"
+  echo "times), and the change of the total energy from the start. The pair's stiffness is taken at"
+  echo "the middle of each step (second order in dt); taken at the end of the step it gained"
+  echo "-G dr^2/r^2 every step, a pressure growing in time at a rate proportional to dt."
+  echo
+  if [ -n "${BEFORE:-}" ]; then
+    echo "| dt (s) | run (s) | p at half (Pa) | p at end (Pa) | max abs p (Pa) | energy change | p at end, stiffness at the step's end (Pa) |"
+    echo "|---|---|---|---|---|---|---|"
+  else
+    echo "| dt (s) | run (s) | p at half (Pa) | p at end (Pa) | max abs p (Pa) | energy change |"
+    echo "|---|---|---|---|---|---|"
+  fi
+} >>"$out"
+for run in "5e-8 5e-5" "2.5e-8 5e-5" "1.25e-8 5e-5" "5e-8 5e-4"; do
+  read -r dt T <<<"$run"
+  read -r half end peak change <<<"$(drift "$MCA_BUILD_DIR" "$dt" "$T")"
+  row="| $dt | $T | $half | $end | $peak | $change |"
+  if [ -n "${BEFORE:-}" ]; then
+    read -r _ before_end _ _ <<<"$(drift "$BEFORE" "$dt" "$T")"
+    row="$row $before_end |"
+  fi
+  echo "$row" >>"$out"
+  echo "[mca] drift at dt = $dt over $T s: p = $end Pa" >&2
+done
+{
+  echo
+  echo "The pressure neither grows with time nor depends on the step: what remains is a second-order"
+  echo "effect of the vibration's amplitude (the pair lengths enter the averaged stress (4)). The"
+  echo "energy change is the bounded O(dt^2) error of the velocity-Verlet step (fix nve/sphere),"
+  echo "reached within the first vibration."
+} >>"$out"
+rm -f bench/in.dt.mca bench/in.stability_case.mca bench/in.drift.mca
 cat "$out"

@@ -282,7 +282,8 @@ TEST(PairStep, TranslationAndRotationAddNoStressAStretchAddsTheSplit)
     // third order in the angle: the rotation's own error
     for (int k = 0; k < 3; k++) EXPECT_NEAR(h[H_TAU + k], 0.0, 1e-8 * G * a);
   }
-  // a stretch dr: sigma grows by 2G dr / r, and the stored work is sigma dr / 2 S
+  // a stretch dr: sigma grows by 2G dr / r at the middle of the step, and the stored work is
+  // sigma dr / 2 S
   {
     double hs[H_SIZE] = {};
     hs[H_STATE] = BONDED;
@@ -296,8 +297,37 @@ TEST(PairStep, TranslationAndRotationAddNoStressAStretchAddsTheSplit)
     PairStep step;
     advance_pair(hs, g, {G, 0.0, still}, {G, 0.0, still}, dt, step);
     add_bond_work(hs, step);
-    EXPECT_NEAR(hs[H_SIGMA], 2 * G * dr / (2 * R + dr), 1e-9 * hs[H_SIGMA]);
+    EXPECT_NEAR(hs[H_SIGMA], 2 * G * dr / (2 * R + 0.5 * dr), 1e-9 * hs[H_SIGMA]);
     EXPECT_NEAR(hs[H_WORK], 0.5 * hs[H_SIGMA] * dr * hs[H_AREA], 1e-6 * hs[H_WORK]);
+  }
+}
+
+TEST(PairStep, ABondStretchedAndReleasedThroughTheSameLengthsCarriesNoStress)
+{
+  // the stiffness at the middle of each step makes a step and its reverse cancel, for like and
+  // unlike elements: a bond that vibrates keeps no stress (taken at the step's end, the stiffness
+  // 2G/r left -G dr^2/r^2 per step, a pressure growing in any vibrating body)
+  const double still[3] = {0, 0, 0}, R = 1.0 / 2048, dr = 2e-9;
+  for (const bool alike : {true, false}) {
+    const double Rj = alike ? R : 1.5 * R, Gj = alike ? 8e10 : 2e10;
+    double h[H_SIZE] = {};
+    h[H_STATE] = BONDED;
+    h[H_AREA] = 4 * R * R;
+    h[H_ROLD] = R + Rj;
+    h[H_DOLD] = R + Rj;
+    const double xi[3] = {0, 0, 0};
+    double peak = 0.0;
+    for (int n = 1; n <= 200; n++) {
+      const int out = n <= 100 ? n : 200 - n;
+      const double xj[3] = {R + Rj + out * dr, 0, 0};
+      PairGeometry g(xi, xj);
+      g.finish(R, Rj, alike);
+      PairStep step;
+      advance_pair(h, g, {8e10, 0.0, still}, {Gj, 0.0, still}, 1e-8, step, nullptr, alike);
+      peak = std::max(peak, h[H_SIGMA]);
+    }
+    EXPECT_GT(peak, 5e6);
+    EXPECT_NEAR(h[H_SIGMA], 0.0, 1e-13 * peak) << (alike ? "alike" : "unlike");
   }
 }
 
@@ -366,7 +396,7 @@ TEST(PairStep, LikeElementsTakeTheSymmetricFormsToRoundOff)
       PairGeometry g(xi, xj);
       g.finish(R, R, alike);
       EXPECT_NEAR(g.qi, g.qj, 1e-15 * R);
-      strain_trace_shares(h[alike], g.rsq, g.r, R, R, M, M, share[alike][0], share[alike][1], 0.0,
+      strain_trace_shares(h[alike], g.r, R, R, M, M, share[alike][0], share[alike][1], 0.0,
                           alike);
       PairStep step;
       advance_pair(h[alike], g, {G, dmi, wi}, {G, dmj, wj}, dt, step, nullptr, alike);

@@ -125,18 +125,22 @@ MCA_HOT void finish_advanced_geometry(PairGeometry &g, const double *h, double R
 // (the kinematic coupling of doc/formalism.md): each side takes its share of the change dr of
 // the pair length as a spring of length q and p-wave modulus M in series with the other, q_i/r
 // of dr for like materials and little for a stiff side. The shares are taken in units of
-// 2 r q_i = r^2 + R_i^2 - R_j^2, which needs no 1/r. rsq, r: the pair length squared and the
-// pair length now; dr_offset: what the offset of a surface bond's contact point adds to the
-// change of the length (offset_motion()), as in its stresses.
-MCA_HOT void strain_trace_shares(const double *h, double rsq, double r, double Ri, double Rj,
-                                 double Mi, double Mj, double &share_i, double &share_j,
+// 2 r q_i = r^2 + R_i^2 - R_j^2, which needs no 1/r, at the middle of the step (mid_step_length()),
+// so that an element's strain trace follows the pair lengths to second order in the step.
+// r: the pair length now; dr_offset: what the offset of a surface bond's contact point adds to
+// the change of the length (offset_motion()), as in its stresses.
+MCA_HOT void strain_trace_shares(const double *h, double r, double Ri, double Rj, double Mi,
+                                 double Mj, double &share_i, double &share_j,
                                  double dr_offset = 0.0, bool alike = false)
 {
-  const double dr = r - h[H_ROLD] + dr_offset;
+  const double rold = h[H_ROLD];
+  const double dr = r - rold + dr_offset;
   if (alike) {
     share_i = share_j = 0.5 * h[H_AREA] * dr;
     return;
   }
+  const double rmid = 0.5 * (r + rold);
+  const double rsq = rmid * rmid;
   const double qi2r = rsq + Ri * Ri - Rj * Rj;
   const double ci = qi2r * Mj, cj = (2.0 * rsq - qi2r) * Mi;
   const double w = h[H_AREA] * dr / (ci + cj);
@@ -210,10 +214,17 @@ MCA_HOT void advance_pair(double *h, const PairGeometry &g, const PairSide &si, 
 
   step.sigma_old = h[H_SIGMA];
   for (int k = 0; k < 3; k++) step.tau_mid[k] = tau[k];
+  // The stiffness 2G/r (like elements) falls as the pair stretches: taken at the middle of the
+  // step, the stress follows the pair length to second order in the step; taken at its end, it
+  // gained -G dr^2 / r^2 every step, a mean pressure growing with time in any vibrating body at a
+  // rate proportional to dt. The distances to the interaction surface change with the length as
+  // dqi/dr = qj/r (surface_distance()), which gives them at the middle without a division.
+  const double half_dr_rinv = 0.5 * (g.r - rold) * g.rinv;
   h[H_SIGMA] += alike
-      ? split_alike_increment(step.dr, si.G, g.rinv, si.a_dmean, sj.a_dmean, step.stiffness)
-      : split_pair_increment(step.dr, si.G, g.qi, si.a_dmean, sj.G, g.qj, sj.a_dmean,
-                             step.stiffness);
+      ? split_alike_increment(step.dr, si.G, 2.0 / (g.r + rold), si.a_dmean, sj.a_dmean,
+                              step.stiffness)
+      : split_pair_increment(step.dr, si.G, g.qi - half_dr_rinv * g.qj, si.a_dmean, sj.G,
+                             g.qj - half_dr_rinv * g.qi, sj.a_dmean, step.stiffness);
   for (int k = 0; k < 3; k++) {
     tau[k] += step.stiffness * step.dut[k];
     step.tau_mid[k] = 0.5 * (step.tau_mid[k] + tau[k]);

@@ -64,8 +64,8 @@ inline double split_pair_increment(double dr, double Gi, double qi, double ai_dm
 }
 
 // The same for two like elements (one shear modulus G, one coefficient a, one radius: qi = qj =
-// r/2): the stiffness 2G/r and the increment 2G dr/r + (a dmi + a dmj)/2, without the division
-// (rinv: 1/r, which the force loop has at hand).
+// r/2): the stiffness 2G/r and the increment 2G dr/r + (a dmi + a dmj)/2 (rinv: 1/r), without
+// the division of the general form.
 inline double split_alike_increment(double dr, double G, double rinv, double ai_dmi, double aj_dmj,
                                     double &shear_stiffness)
 {

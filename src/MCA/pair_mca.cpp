@@ -402,8 +402,8 @@ template <int OFFSETS, int ALIKE> void PairMCA::strain_trace_pass()
             offset_motion(&h[H_OFFSET], omega[i], omega[j], dt_turn, moved);
             dr_offset = dot3(moved, g.d) / r;
           }
-          strain_trace_shares(h, g.rsq, r, radius[i], radius[j], pmod[type[i]], pmod[type[j]],
-                              share_i, share_j, dr_offset, ALIKE);
+          strain_trace_shares(h, r, radius[i], radius[j], pmod[type[i]], pmod[type[j]], share_i,
+                              share_j, dr_offset, ALIKE);
           trace[i] += share_i;
           trace[j] += share_j;
         });
