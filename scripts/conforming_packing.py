@@ -220,7 +220,7 @@ def write_data(path, xyz, diameter, dimension, size):
         f.write("\nAtoms # mca\n\n")
         for i, (p, dia) in enumerate(zip(xyz, diameter)):
             z = 0.0 if dimension == 2 else p[2]
-            f.write(f"{i + 1} 1 {dia!r} 1.0 0 0 0 0 {p[0]!r} {p[1]!r} {z!r}\n")
+            f.write(f"{i + 1} 1 {dia!r} 1.0 0 0 0 0 0 {p[0]!r} {p[1]!r} {z!r}\n")
 
 
 def main(argv):

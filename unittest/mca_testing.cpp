@@ -115,7 +115,8 @@ MCAFields::MCAFields(LAMMPS_NS::LAMMPS *lmp) :
     volume((double *) peratom_field(lmp, "mca_volume")),
     damage((double *) peratom_field(lmp, "mca_damage")),
     szz((double *) peratom_field(lmp, "mca_szz")),
-    trace_scale((double *) peratom_field(lmp, "mca_trace_scale"))
+    trace_scale((double *) peratom_field(lmp, "mca_trace_scale")),
+    ptrace((double *) peratom_field(lmp, "mca_ptrace"))
 {
 }
 

@@ -50,7 +50,7 @@ void *peratom_field(LAMMPS_NS::LAMMPS *lmp, const std::string &name);
 // The MCA per-atom arrays of atom_style mca, looked up by their registered names.
 struct MCAFields {
   explicit MCAFields(LAMMPS_NS::LAMMPS *lmp);
-  double **stress, *dmean, *epl, *volume, *damage, *szz, *trace_scale;
+  double **stress, *dmean, *epl, *volume, *damage, *szz, *trace_scale, *ptrace;
 };
 
 // A number written for an input line without loss (std::to_string keeps 6 decimals only).

@@ -16,8 +16,8 @@ using namespace mca_test;
 
 namespace {
 
-// x v omega radius rmass stress[6] dmean epl volume damage type szz
-constexpr int NCOLS = 3 + 3 + 3 + 1 + 1 + 6 + 1 + 1 + 1 + 1 + 1 + 1 + 1;
+// x v omega radius rmass stress[6] dmean epl volume damage type szz trace_scale ptrace
+constexpr int NCOLS = 3 + 3 + 3 + 1 + 1 + 6 + 1 + 1 + 1 + 1 + 1 + 1 + 1 + 1;
 
 // A deterministic, non-round value for field c of atom t: bit-exact comparisons are meaningful.
 double field_value(long t, int c)
@@ -50,6 +50,7 @@ void build_system(Lammps &L)
     avec->damage[i] = std::fabs(field_value(t, 20)) / 10.0;
     avec->szz[i] = field_value(t, 22);
     avec->trace_scale[i] = 0.5 + std::fabs(field_value(t, 23));
+    avec->ptrace[i] = field_value(t, 24);
   }
 }
 
@@ -73,6 +74,7 @@ std::vector<double> pack_fields(LAMMPS_NS::LAMMPS *lmp, int n)
     out.push_back((double) a->type[i]);
     out.push_back(avec->szz[i]);
     out.push_back(avec->trace_scale[i]);
+    out.push_back(avec->ptrace[i]);
   }
   return out;
 }
@@ -83,11 +85,11 @@ std::map<long, std::vector<double>> snapshot(Lammps &L)
 }
 
 // columns of the state derived from bonds, which data files do not carry, and the cell (volume
-// and trace scale): a data file without pair records (no "MCA Pairs" section) makes its elements
-// new ones (volume 0), which bond afresh
+// and trace scale) with the pressure's strain trace: a data file without pair records (no "MCA
+// Pairs" section) makes its elements new ones (volume 0), which bond afresh
 bool derived_column(int c)
 {
-  return (c >= 11 && c <= 17) || c == 19 || c == 20 || c == 23;
+  return (c >= 11 && c <= 17) || c == 19 || c == 20 || c == 23 || c == 24;
 }
 
 void expect_bitwise_equal(const std::map<long, std::vector<double>> &a,
@@ -149,13 +151,13 @@ TEST(AtomVecMCA, RestartRoundTripIsBitExact)
 TEST(AtomVecMCA, RestartOfAnEarlierFieldLayoutIsAnError)
 {
   // unittest/data/before_trace_scale.restart: 8 bonded sc elements written by an earlier version
-  // of the plugin, whose elements had no mca_trace_scale; LAMMPS alone reads it shifted by one
-  // field without an error. error->one on the ranks that own atoms: checked serially
+  // of the plugin, whose elements had neither mca_trace_scale nor mca_ptrace; LAMMPS alone reads
+  // it shifted without an error. error->one on the ranks that own atoms: checked serially
   if (nranks() > 1) return;
   Lammps L;
   EXPECT_LAMMPS_ERROR(L, "read_restart " MCA_SOURCE_DIR "/unittest/data/before_trace_scale.restart",
                       "Restart file holds 121 values for atom [0-9]+, which do not split into "
-                      "the 28 of atom_style mca");
+                      "the 29 of atom_style mca");
 }
 
 TEST(AtomVecMCA, FieldsMigrateWithAtomsAndReachGhosts)
@@ -205,11 +207,11 @@ TEST(AtomVecMCA, DataFileWithBadValuesIsAnError)
     const char *line, *message;
   };
   const Case cases[] = {
-      {"1 1 -1.0 1.0 1.0 1 0 0 0.5 0.5 0.5", "Invalid diameter -1"},
-      {"1 1 1.0 0.0 1.0 1 0 0 0.5 0.5 0.5", "Invalid mass 0"},
-      {"1 1 1.0 1.0 -2 1 0 0 0.5 0.5 0.5", "Invalid volume -2"},
-      {"1 1 1.0 1.0 1.0 0 0 0 0.5 0.5 0.5", "Invalid trace scale 0"},
-      {"1 1 1.0 1.0 1.0 1 -0.1 0 0.5 0.5 0.5", "Invalid plastic strain -0.1"},
+      {"1 1 -1.0 1.0 1.0 1 0 0 0 0.5 0.5 0.5", "Invalid diameter -1"},
+      {"1 1 1.0 0.0 1.0 1 0 0 0 0.5 0.5 0.5", "Invalid mass 0"},
+      {"1 1 1.0 1.0 -2 1 0 0 0 0.5 0.5 0.5", "Invalid volume -2"},
+      {"1 1 1.0 1.0 1.0 0 0 0 0 0.5 0.5 0.5", "Invalid trace scale 0"},
+      {"1 1 1.0 1.0 1.0 1 -0.1 0 0 0.5 0.5 0.5", "Invalid plastic strain -0.1"},
   };
   int n = 0;
   for (const auto &c : cases) {

@@ -148,8 +148,8 @@ TEST(Pressure, ThePressureTheElementsCarryGoesThroughARestart)
 
 TEST(Pressure, ADataFileContinuesWithThePressureItsElementsCarry)
 {
-  // data files do not hold the fix's state: `carried P` says what the elements carry, and run 0
-  // after read_data then gives the stresses before write_data
+  // the elements carry the strain trace of their pressure in the data file (column ptrace):
+  // run 0 after read_data with the fix defined again gives the stresses before write_data
   const std::string file = temp_path("pressure.data");
   double before;
   {
@@ -165,10 +165,56 @@ TEST(Pressure, ADataFileContinuesWithThePressureItsElementsCarry)
           "neighbor 1e-5 bin", "pair_style mca", "pair_coeff * * " + material_file(E, NU) + " m",
           "fix 1 all nve/sphere"});
   L.cmds(FACE_GROUPS);
-  L.cmds({"fix p faces mca/pressure " + num(PRESSURE) + " carried " + num(PRESSURE),
-          "compute s all mca/atom syy", "compute smin all reduce min c_s",
-          "thermo_style custom step c_smin", "run 0 post no"});
+  L.cmds({"fix p faces mca/pressure " + num(PRESSURE), "compute s all mca/atom syy",
+          "compute smin all reduce min c_s", "thermo_style custom step c_smin", "run 0 post no"});
   EXPECT_NEAR(equal(L, "c_smin") / before, 1.0, 1e-9);
+}
+
+// The stresses of a slab whose pressure (variable ramp) rises over 40 steps and then stays, by the
+// fixes of `ramp`, with the commands `hold` between the ramp and 60 more steps: the least and
+// largest syy and sxx.
+using Commands = std::vector<std::string>;
+std::vector<double> ramp_then_hold(const Commands &ramp, const Commands &hold)
+{
+  Lammps L;
+  pressed_slab(L, false, "",
+               "variable ramp equal " + num(PRESSURE) + "*((step<40)*step/40+(step>=40))");
+  L.cmds(ramp);
+  L.cmds({"compute s all mca/atom syy sxx", "compute smin all reduce min c_s[1] c_s[2]",
+          "compute smax all reduce max c_s[1] c_s[2]",
+          "thermo_style custom step c_smin[1] c_smin[2] c_smax[1] c_smax[2]", "run 40 post no"});
+  L.cmds(hold);
+  L.cmd("run 60 post no");
+  return {equal(L, "c_smin[1]"), equal(L, "c_smin[2]"), equal(L, "c_smax[1]"),
+          equal(L, "c_smax[2]")};
+}
+
+void expect_same_stresses(const std::vector<double> &a, const std::vector<double> &b,
+                          const std::string &what)
+{
+  for (int k = 0; k < 4; k++) EXPECT_NEAR(b[k] / a[k], 1.0, 1e-12) << what << ": value " << k;
+}
+
+TEST(Pressure, ThePressureLivesWithTheElements)
+{
+  // ramped by one fix and held by a new one, or split between fixes on overlapping groups: the
+  // stresses of one fix throughout (a fix is a load; the elements keep what it gave them)
+  const Commands one_fix = {"fix p faces mca/pressure v_ramp"};
+  const std::vector<double> one = ramp_then_hold(one_fix, {});
+  const std::string held = "fix hold faces mca/pressure " + num(PRESSURE);
+  expect_same_stresses(one, ramp_then_hold(one_fix, {"unfix p", held}), "held by a new fix");
+  expect_same_stresses(one, ramp_then_hold(one_fix, {"unfix p", held, "run 0 post no"}),
+                       "held by a new fix after run 0");
+  const Commands halves = {"variable half equal 0.5*v_ramp", "fix a faces mca/pressure v_half",
+                           "fix b faces mca/pressure v_half"};
+  expect_same_stresses(one, ramp_then_hold(halves, {}), "two fixes of half the pressure");
+  const Commands overlapping = {"variable half equal 0.5*v_ramp", "fix a faces mca/pressure v_half",
+                                "fix b top mca/pressure v_half",
+                                "fix c bottom mca/pressure v_half"};
+  expect_same_stresses(one, ramp_then_hold(overlapping, {}), "fixes on overlapping groups");
+  // removed, the fix takes its share of the strain trace with it: as its pressure set to 0
+  expect_same_stresses(ramp_then_hold(one_fix, {"variable ramp equal 0"}),
+                       ramp_then_hold(one_fix, {"unfix p"}), "removed");
 }
 
 TEST(Pressure, OnlyCellsWithAnOpenSideAreLoaded)
@@ -270,6 +316,8 @@ TEST(Pressure, BadInputIsAnError)
   EXPECT_LAMMPS_ERROR(L, "fix p faces mca/pressure", "Illegal fix mca/pressure command");
   EXPECT_LAMMPS_ERROR(L, "fix p faces mca/pressure 1e7 held 0",
                       "Unknown fix mca/pressure keyword: held");
+  EXPECT_LAMMPS_ERROR(L, "fix p faces mca/pressure 1e7 carried 0",
+                      "keyword 'carried' is obsolete: the elements carry the strain trace");
   L.cmd("fix p faces mca/pressure v_missing");
   EXPECT_LAMMPS_ERROR(L, "run 0", "Variable missing for fix mca/pressure does not exist");
   L.cmd("fix p faces mca/pressure v_atomic");

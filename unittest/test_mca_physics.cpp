@@ -396,8 +396,7 @@ TEST(PairStep, LikeElementsTakeTheSymmetricFormsToRoundOff)
       PairGeometry g(xi, xj);
       g.finish(R, R, alike);
       EXPECT_NEAR(g.qi, g.qj, 1e-15 * R);
-      strain_trace_shares(h[alike], g.r, R, R, M, M, share[alike][0], share[alike][1], 0.0,
-                          alike);
+      strain_trace_shares(h[alike], g.r, R, R, M, M, share[alike][0], share[alike][1], 0.0, alike);
       PairStep step;
       advance_pair(h[alike], g, {G, dmi, wi}, {G, dmj, wj}, dt, step, nullptr, alike);
       double *f[2] = {force[alike][0], force[alike][1]}, *t[2] = {force[alike][2], force[alike][3]};

@@ -14,7 +14,7 @@ head, atoms = text.split("Atoms # mca")
 lo, hi = [float(v) for v in [l for l in head.splitlines() if "xlo" in l][0].split()[:2]]
 box = hi - lo
 a = np.array([[float(v) for v in l.split()] for l in atoms.strip().splitlines()])
-x, r, n = a[:, 8:11] - lo, a[:, 2] / 2, len(a)
+x, r, n = a[:, 9:12] - lo, a[:, 2] / 2, len(a)
 phi = (4 / 3 * np.pi * r**3).sum() / box**3
 
 # periodic images within 0.3 box of the faces, then the weighted Delaunay (regular) triangulation

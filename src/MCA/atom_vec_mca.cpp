@@ -16,14 +16,15 @@
 
 using namespace LAMMPS_NS;
 
-static constexpr const char *MCA_FIELDS[] = {
-    "mca_stress", "mca_dmean", "mca_epl", "mca_volume", "mca_damage", "mca_szz", "mca_trace_scale"};
+static constexpr const char *MCA_FIELDS[] = {"mca_stress",      "mca_dmean",  "mca_epl",
+                                             "mca_volume",      "mca_damage", "mca_szz",
+                                             "mca_trace_scale", "mca_ptrace"};
 
 /* ---------------------------------------------------------------------- */
 
 AtomVecMCA::AtomVecMCA(LAMMPS *lmp) :
     AtomVec(lmp), stress(nullptr), dmean(nullptr), epl(nullptr), volume(nullptr), damage(nullptr),
-    szz(nullptr), trace_scale(nullptr)
+    szz(nullptr), trace_scale(nullptr), ptrace(nullptr)
 {
   mass_type = PER_ATOM;
   molecular = Atom::ATOMIC;
@@ -36,13 +37,14 @@ AtomVecMCA::AtomVecMCA(LAMMPS *lmp) :
   register_field("mca_damage", &damage, 0);
   register_field("mca_szz", &szz, 0);
   register_field("mca_trace_scale", &trace_scale, 0);
+  register_field("mca_ptrace", &ptrace, 0);
 
   // Ghosts need geometry and stress (fracture criteria read the partner's averaged stress);
   // per-step values the pair style needs on ghosts are communicated inside its compute().
-  fields_grow = {"radius",  "rmass",      "omega",      "torque",  "mca_stress",     "mca_dmean",
-                 "mca_epl", "mca_volume", "mca_damage", "mca_szz", "mca_trace_scale"};
-  fields_copy = {"radius",  "rmass",      "omega",      "mca_stress", "mca_dmean",
-                 "mca_epl", "mca_volume", "mca_damage", "mca_szz",    "mca_trace_scale"};
+  fields_grow = {"radius",  "rmass",      "omega",      "torque",  "mca_stress",      "mca_dmean",
+                 "mca_epl", "mca_volume", "mca_damage", "mca_szz", "mca_trace_scale", "mca_ptrace"};
+  fields_copy = {"radius",     "rmass",      "omega",   "mca_stress",      "mca_dmean", "mca_epl",
+                 "mca_volume", "mca_damage", "mca_szz", "mca_trace_scale", "mca_ptrace"};
   fields_comm_vel = {"omega"};
   fields_reverse = {"torque"};
   fields_border = {"radius", "rmass", "mca_stress", "mca_volume"};
@@ -51,11 +53,12 @@ AtomVecMCA::AtomVecMCA(LAMMPS *lmp) :
   fields_restart = fields_copy;
   fields_create = fields_copy;
   // Data files hold what is not derived: geometry, mass, the cell (volume and trace scale),
-  // plastic strain, the out-of-plane stress of 2d elements. The averaged stress, its increment
+  // plastic strain, the out-of-plane stress of 2d elements, the strain trace that surface
+  // pressures have given the element (fix mca/pressure). The averaged stress, its increment
   // and the damage follow from the bond state, which the pair style keeps; and read_data's
   // 256-character line limit leaves no room for them at full precision anyway.
-  fields_data_atom = {"id",      "type",    "radius", "rmass", "mca_volume", "mca_trace_scale",
-                      "mca_epl", "mca_szz", "x"};
+  fields_data_atom = {"id",      "type",    "radius",     "rmass", "mca_volume", "mca_trace_scale",
+                      "mca_epl", "mca_szz", "mca_ptrace", "x"};
   fields_data_vel = {"id", "v", "omega"};
 }
 
@@ -118,6 +121,7 @@ AtomVecMCA::~AtomVecMCA()
   memory->destroy(damage);
   memory->destroy(szz);
   memory->destroy(trace_scale);
+  memory->destroy(ptrace);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -151,7 +155,7 @@ void AtomVecMCA::create_atom_post(int ilocal)
 }
 
 /* ----------------------------------------------------------------------
-   Atoms section: atom-ID atom-type diameter mass volume trace_scale epl szz x y z
+   Atoms section: atom-ID atom-type diameter mass volume trace_scale epl szz ptrace x y z
 ------------------------------------------------------------------------- */
 
 void AtomVecMCA::data_atom_post(int ilocal)

@@ -20,7 +20,8 @@ namespace LAMMPS_NS {
 
 // Finite-size elements (spheres or discs) carrying the many-body state of the MCA formalism:
 // the averaged element stress, its mean-stress increment, accumulated plastic strain, cell
-// volume and trace scale, damage and (2d plane strain) out-of-plane stress. The per-bond state
+// volume and trace scale, damage, (2d plane strain) out-of-plane stress and the strain trace of
+// the surface pressure it carries. The per-bond state
 // lives in the records of fix MCA/PAIRS (fix_mca_pairs.h).
 class AtomVecMCA : public AtomVec {
  public:
@@ -45,6 +46,7 @@ class AtomVecMCA : public AtomVec {
   double *damage;         // number of the element's bonds that have broken
   double *szz;            // out-of-plane stress of a 2d element (plane strain), else 0
   double *trace_scale;    // factor on the kinematic strain trace of a surface cell (1 inside)
+  double *ptrace;         // the strain trace the surface pressures on its open sides give it
 
  private:
   double *radius, *rmass;

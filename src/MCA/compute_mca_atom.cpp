@@ -24,18 +24,31 @@
 using namespace LAMMPS_NS;
 
 static const std::map<std::string, ComputeMCAAtom::Quantity> KEYWORDS = {
-    {"sxx", ComputeMCAAtom::SXX},       {"syy", ComputeMCAAtom::SYY},
-    {"szz", ComputeMCAAtom::SZZ},       {"sxy", ComputeMCAAtom::SXY},
-    {"sxz", ComputeMCAAtom::SXZ},       {"syz", ComputeMCAAtom::SYZ},
-    {"p", ComputeMCAAtom::PRESSURE},    {"sint", ComputeMCAAtom::SINT},
-    {"s1", ComputeMCAAtom::S1},         {"s2", ComputeMCAAtom::S2},
-    {"s3", ComputeMCAAtom::S3},         {"n1x", ComputeMCAAtom::N1X},
-    {"n1y", ComputeMCAAtom::N1Y},       {"n1z", ComputeMCAAtom::N1Z},
-    {"vol", ComputeMCAAtom::VOLUME},    {"tscale", ComputeMCAAtom::TRACE_SCALE},
-    {"nbond", ComputeMCAAtom::NBOND},   {"nbroken", ComputeMCAAtom::NBROKEN},
-    {"energy", ComputeMCAAtom::ENERGY}, {"epl", ComputeMCAAtom::EPL},
-    {"damage", ComputeMCAAtom::DAMAGE}, {"dmean", ComputeMCAAtom::DMEAN},
-    {"resid", ComputeMCAAtom::RESID},   {"yviol", ComputeMCAAtom::YVIOL}};
+    {"sxx", ComputeMCAAtom::SXX},
+    {"syy", ComputeMCAAtom::SYY},
+    {"szz", ComputeMCAAtom::SZZ},
+    {"sxy", ComputeMCAAtom::SXY},
+    {"sxz", ComputeMCAAtom::SXZ},
+    {"syz", ComputeMCAAtom::SYZ},
+    {"p", ComputeMCAAtom::PRESSURE},
+    {"sint", ComputeMCAAtom::SINT},
+    {"s1", ComputeMCAAtom::S1},
+    {"s2", ComputeMCAAtom::S2},
+    {"s3", ComputeMCAAtom::S3},
+    {"n1x", ComputeMCAAtom::N1X},
+    {"n1y", ComputeMCAAtom::N1Y},
+    {"n1z", ComputeMCAAtom::N1Z},
+    {"vol", ComputeMCAAtom::VOLUME},
+    {"tscale", ComputeMCAAtom::TRACE_SCALE},
+    {"nbond", ComputeMCAAtom::NBOND},
+    {"nbroken", ComputeMCAAtom::NBROKEN},
+    {"energy", ComputeMCAAtom::ENERGY},
+    {"epl", ComputeMCAAtom::EPL},
+    {"damage", ComputeMCAAtom::DAMAGE},
+    {"dmean", ComputeMCAAtom::DMEAN},
+    {"resid", ComputeMCAAtom::RESID},
+    {"yviol", ComputeMCAAtom::YVIOL},
+    {"ptrace", ComputeMCAAtom::PRESSURE_TRACE}};
 
 ComputeMCAAtom::ComputeMCAAtom(LAMMPS *lmp, int narg, char **arg) :
     Compute(lmp, narg, arg), nmax(0), vector(nullptr), array(nullptr), bonds(nullptr),
@@ -141,6 +154,9 @@ void ComputeMCAAtom::compute_peratom()
             break;
           case TRACE_SCALE:
             v = avec->trace_scale[i];
+            break;
+          case PRESSURE_TRACE:
+            v = avec->ptrace[i];
             break;
           case NBOND:
             v = bonds[i];

@@ -51,6 +51,7 @@ class ComputeMCAAtom : public Compute {
     N1Z,
     VOLUME,
     TRACE_SCALE,
+    PRESSURE_TRACE,
     NBOND,
     NBROKEN,
     ENERGY,

@@ -130,7 +130,7 @@ void FixMCAPairs::set_arrays(int i)
   }
   double *volume = mca_field(atom, "mca_volume");
   if (!data_section_read && volume && volume[i] > 0.0) {
-    volume[i] = mca_field(atom, "mca_trace_scale")[i] = 0.0;
+    volume[i] = mca_field(atom, "mca_trace_scale")[i] = mca_field(atom, "mca_ptrace")[i] = 0.0;
     unbonded_from_data++;
   }
   if (i == atom->nlocal - 1) data_section_read = false;

@@ -32,30 +32,28 @@ using namespace FixConst;
 using namespace MCA;
 
 FixMCAPressure::FixMCAPressure(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), pair(nullptr), store(nullptr), avec(nullptr), pressure(0.0), applied(0.0),
+    Fix(lmp, narg, arg), pair(nullptr), store(nullptr), avec(nullptr), pressure(0.0),
     pressure_ivar(-1), nmax(0), side_sums(nullptr), stress_per_pressure(nullptr),
     trace_per_pressure(nullptr), total_force{0.0, 0.0, 0.0}, total_force_all{0.0, 0.0, 0.0},
     total_known(false)
 {
-  if (narg != 4 && narg != 6)
+  if (narg > 4 && strcmp(arg[4], "carried") == 0)
+    error->all(FLERR,
+               "Fix mca/pressure keyword 'carried' is obsolete: the elements carry the strain "
+               "trace of their pressure themselves (atom_style mca, column ptrace of data files)");
+  if (narg > 4) error->all(FLERR, "Unknown fix mca/pressure keyword: {}", arg[4]);
+  if (narg != 4)
     error->all(FLERR,
                "Illegal fix mca/pressure command: expected fix ID group mca/pressure P "
-               "[carried P0] (P a number or v_name of an equal-style variable)");
+               "(P a number or v_name of an equal-style variable)");
   if (utils::strmatch(arg[3], "^v_"))
     pressure_var = arg[3] + 2;
   else
     pressure = utils::numeric(FLERR, arg[3], false, lmp);
-  // the pressure the elements' pair stresses already carry (a state from a data file)
-  if (narg == 6) {
-    if (strcmp(arg[4], "carried") != 0)
-      error->all(FLERR, "Unknown fix mca/pressure keyword: {}", arg[4]);
-    applied = utils::numeric(FLERR, arg[5], false, lmp);
-  }
   vector_flag = 1;
   size_vector = 3;
   global_freq = 1;
   extvector = 1;
-  restart_global = 1;
   comm_reverse = 9;
 }
 
@@ -113,7 +111,7 @@ void FixMCAPressure::pre_force(int)
 
 // Each element's open sides in the current geometry (they turn and deform with the body); pair
 // style mca calls it in every force evaluation once its pair records know their partners, before
-// it reads trace_increment() and add_averaged_stress() (collective).
+// it reads pressure_trace() and add_averaged_stress() (collective).
 void FixMCAPressure::update_open_sides()
 {
   if (atom->nmax > nmax) {
@@ -206,9 +204,9 @@ bool FixMCAPressure::open_side_response(int i, const double *sums, double *stres
   return true;
 }
 
-double FixMCAPressure::trace_increment(int i) const
+double FixMCAPressure::pressure_trace(int i) const
 {
-  return (atom->mask[i] & groupbit) ? trace_per_pressure[i] * (pressure - applied) : 0.0;
+  return (atom->mask[i] & groupbit) ? trace_per_pressure[i] * pressure : 0.0;
 }
 
 void FixMCAPressure::add_averaged_stress(int i, double *stress) const
@@ -223,8 +221,7 @@ void FixMCAPressure::setup(int vflag)
 }
 
 // The open sides close the cell: their area vector is minus that of the bonded faces, and the
-// pressure pushes along sum_j S_ij n_ij (into the body). The elements carry this pressure from
-// now on.
+// pressure pushes along sum_j S_ij n_ij (into the body).
 void FixMCAPressure::post_force(int)
 {
   double **f = atom->f;
@@ -239,7 +236,6 @@ void FixMCAPressure::post_force(int)
     }
   }
   total_known = false;
-  applied = pressure;
 }
 
 // the total force of the pressure on the group
@@ -250,20 +246,6 @@ double FixMCAPressure::compute_vector(int n)
     total_known = true;
   }
   return total_force_all[n];
-}
-
-// the pressure the elements' pair stresses carry
-void FixMCAPressure::write_restart(FILE *fp)
-{
-  if (comm->me != 0) return;
-  const int size = sizeof(double);
-  fwrite(&size, sizeof(int), 1, fp);
-  fwrite(&applied, sizeof(double), 1, fp);
-}
-
-void FixMCAPressure::restart(char *buf)
-{
-  std::memcpy(&applied, buf, sizeof(double));
 }
 
 double FixMCAPressure::memory_usage()

@@ -37,15 +37,13 @@ class FixMCAPressure : public Fix, public MCA::SurfaceLoad {
   void setup(int) override;
   void post_force(int) override;
   double compute_vector(int) override;
-  void write_restart(FILE *) override;
-  void restart(char *) override;
   double memory_usage() override;
   int pack_reverse_comm(int, int, double *) override;
   void unpack_reverse_comm(int, int *, double *) override;
 
   // MCA::SurfaceLoad
   void update_open_sides() override;
-  double trace_increment(int i) const override;
+  double pressure_trace(int i) const override;
   void add_averaged_stress(int i, double *stress) const override;
 
  private:
@@ -53,7 +51,6 @@ class FixMCAPressure : public Fix, public MCA::SurfaceLoad {
   class FixMCAPairs *store;
   class AtomVecMCA *avec;
   double pressure;    // this step's pressure
-  double applied;     // the pressure the elements carry from earlier steps
   std::string pressure_var;
   int pressure_ivar;
   int nmax;
@@ -70,8 +67,7 @@ class FixMCAPressure : public Fix, public MCA::SurfaceLoad {
   void sum_bonded_sides();
   // what a pressure on the open sides of owned element i adds, from its sums: the averaged
   // stress per unit pressure, -(I - F) (Voigt; F the fabric), and the strain trace per unit
-  // pressure increment (pressure_trace_coefficient()); false (and zeros) if its cell has no
-  // open side
+  // pressure (pressure_trace_coefficient()); false (and zeros) if its cell has no open side
   bool open_side_response(int i, const double *sums, double *stress_per_pressure,
                           double &trace_per_pressure) const;
   // net area vector of an element's bonded faces, relative to V/R, above which it has an open

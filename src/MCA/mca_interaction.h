@@ -26,8 +26,9 @@ class SurfaceLoad {
  public:
   // once the pair records know their partners, before the passes (collective)
   virtual void update_open_sides() = 0;
-  // owned element i: the strain-trace increment of this step's load increment
-  virtual double trace_increment(int i) const = 0;
+  // owned element i: the strain trace this step's load gives it (the whole, not an increment:
+  // the element carries what it had, so that a load defined again takes only its change)
+  virtual double pressure_trace(int i) const = 0;
   // owned element i: the load's part of the averaged stress, added to stress (Voigt)
   virtual void add_averaged_stress(int i, double *stress) const = 0;
 

@@ -437,7 +437,8 @@ template <int ALIKE> void PairMCA::mean_stress_increments()
     const double *volume = avec->volume;
     const double *Kmean = table.Kmean.data(), *lambda_zz = table.lambda_zz.data();
     const double *trace_scale = free_surface_trace ? avec->trace_scale : nullptr;
-    double *szz = avec->szz;
+    double *szz = avec->szz, *ptrace = avec->ptrace;
+    const bool loaded = !surface_loads.empty();
     for_atoms(0, nlocal, [=](int first, int last) {
       for (int i = first; i < last; i++) {
         const int t = type[i];
@@ -446,7 +447,14 @@ template <int ALIKE> void PairMCA::mean_stress_increments()
           continue;
         }
         double trace = (trace_scale ? trace_scale[i] : 1.0) * trace_sum[i] / volume[i];
-        for (const SurfaceLoad *load : surface_loads) trace += load->trace_increment(i);
+        // the surface loads' share of the trace is state of the element (a data file, a
+        // restart, a fix defined again or removed: the trace takes only its change)
+        if (loaded || ptrace[i] != 0.0) {
+          double now = 0.0;
+          for (const SurfaceLoad *load : surface_loads) now += load->pressure_trace(i);
+          trace += now - ptrace[i];
+          ptrace[i] = now;
+        }
         if (coupling == KINEMATIC) dmean[i] = Kmean[t] * trace;
         if (planar) szz[i] += lambda_zz[t] * trace;
       }
