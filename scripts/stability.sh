@@ -76,52 +76,61 @@ for entry in "${cases[@]}"; do
   echo "[mca] $name: stable up to C = $best" >&2
 done
 
-# (3) The drift of the mean stress in a vibrating body (bench/in.drift) at dt, dt/2, dt/4, and over
-# ten times the time at dt; BEFORE=BUILD_DIR adds the pressures of another build (a checkout from
-# before the mid-step stiffness, b1ad3b0) in a column.
-drift() {    # build dt T -> "p(T/2) p(T) max|p| energy-change"
-  (cd bench && "$1/lmp" -in in.drift -var dt "$2" -var T "$3" -log none -echo none 2>/dev/null) |
-    awk -v T="$3" '/^pressure/ {n++; p[n] = $3; if ($3 * $3 > m * m) m = $3 < 0 ? -$3 : $3}
-                   /^energy/ {e = 100 * ($3 - $2) / $2}
-                   END {printf "%.3g %.3g %.3g %+.2g%%", p[6], p[11], m, e}'
+# (3) The drift of the mean stress in vibrating bodies (bench/in.drift: fcc, 2d hexagonal discs,
+# the polydisperse packing of examples/packing) at dt, dt/2, dt/4, and over ten times the time at
+# dt; BEFORE=BUILD_DIR adds the end pressures of another build (a checkout from before the
+# mid-step stiffness, b1ad3b0, whose data files lack the ptrace column: the packing shows "-").
+drift() {    # build case dt T -> "p(T/2) p(T) mean(p) max|p| energy-change" (or "- ...")
+  (cd bench && "$1/lmp" -in in.drift -var case "$2" -var dt "$3" -var T "$4" -log none \
+     -echo none 2>/dev/null) |
+    awk '/^pressure/ {n++; p[n] = $3; if (n > 1) {sum += $3; a = $3 < 0 ? -$3 : $3; if (a > m) m = a}}
+         /^energy/ {e = 100 * ($3 - $2) / $2; done = 1}
+         END {if (!done) {print "- - - - -"; exit}
+              printf "%.3g %.3g %.3g %.3g %+.2g%%", p[6], p[11], sum / (n - 1), m, e}'
 }
 {
   echo
   echo "## Drift of the mean stress"
   echo
-  echo "Scene \`bench/in.drift\`: a free periodic fcc block of 256 steel elements (d = 1 mm, E = 200 GPa,"
-  echo "nu = 0.3) with random velocities of about 0.07 m/s rms, which vibrate with stresses of the order"
-  echo "of rho c_p v = 3 MPa. The mean element pressure (\`compute mca/atom p\`, averaged over the"
-  echo "elements) at half the run and at its end, its largest magnitude over the run (sampled ten"
-  echo "times), and the change of the total energy from the start. The pair's stiffness is taken at"
-  echo "the middle of each step (second order in dt); taken at the end of the step it gained"
-  echo "-G dr^2/r^2 every step, a pressure growing in time at a rate proportional to dt."
+  echo "Scene \`bench/in.drift\`: a free periodic body of steel elements (E = 200 GPa, nu = 0.3) with"
+  echo "random velocities of about 0.07 m/s rms, which vibrate with stresses of the order of"
+  echo "rho c_p v = 3 MPa: fcc, 256 like elements of d = 1 mm; hex, 160 like discs (2d plane strain);"
+  echo "poly, the 2000 spheres of examples/packing (diameters 0.7-1.3 mm: unlike pairs). The mean"
+  echo "element pressure (\`compute mca/atom p\` averaged over the elements) at half the run and at"
+  echo "its end, its mean and largest magnitude over ten samples of the run, and the change of the"
+  echo "total energy from the start. A pair's stiffness is taken at the middle of each step (second"
+  echo "order in dt); taken at the end of the step it gained -G dr^2/r^2 every step, a pressure"
+  echo "growing in time at a rate proportional to dt."
   echo
   if [ -n "${BEFORE:-}" ]; then
-    echo "| dt (s) | run (s) | p at half (Pa) | p at end (Pa) | max abs p (Pa) | energy change | p at end, stiffness at the step's end (Pa) |"
-    echo "|---|---|---|---|---|---|---|"
+    echo "| body | dt (s) | run (s) | p at half (Pa) | p at end (Pa) | mean p (Pa) | max abs p (Pa) | energy change | p at end, stiffness at the step's end (Pa) |"
+    echo "|---|---|---|---|---|---|---|---|---|"
   else
-    echo "| dt (s) | run (s) | p at half (Pa) | p at end (Pa) | max abs p (Pa) | energy change |"
-    echo "|---|---|---|---|---|---|"
+    echo "| body | dt (s) | run (s) | p at half (Pa) | p at end (Pa) | mean p (Pa) | max abs p (Pa) | energy change |"
+    echo "|---|---|---|---|---|---|---|---|"
   fi
 } >>"$out"
-for run in "5e-8 5e-5" "2.5e-8 5e-5" "1.25e-8 5e-5" "5e-8 5e-4"; do
-  read -r dt T <<<"$run"
-  read -r half end peak change <<<"$(drift "$MCA_BUILD_DIR" "$dt" "$T")"
-  row="| $dt | $T | $half | $end | $peak | $change |"
-  if [ -n "${BEFORE:-}" ]; then
-    read -r _ before_end _ _ <<<"$(drift "$BEFORE" "$dt" "$T")"
-    row="$row $before_end |"
-  fi
-  echo "$row" >>"$out"
-  echo "[mca] drift at dt = $dt over $T s: p = $end Pa" >&2
+for body in fcc hex poly; do
+  for run in "4e-8 5e-5" "2e-8 5e-5" "1e-8 5e-5" "4e-8 5e-4"; do
+    read -r dt T <<<"$run"
+    read -r half end mean peak change <<<"$(drift "$MCA_BUILD_DIR" "$body" "$dt" "$T")"
+    row="| $body | $dt | $T | $half | $end | $mean | $peak | $change |"
+    if [ -n "${BEFORE:-}" ]; then
+      read -r _ before_end _ _ _ <<<"$(drift "$BEFORE" "$body" "$dt" "$T")"
+      row="$row $before_end |"
+    fi
+    echo "$row" >>"$out"
+    echo "[mca] drift of $body at dt = $dt over $T s: p = $end Pa" >&2
+  done
 done
 {
   echo
   echo "The pressure neither grows with time nor depends on the step: what remains is a second-order"
-  echo "effect of the vibration's amplitude (the pair lengths enter the averaged stress (4)). The"
-  echo "energy change is the bounded O(dt^2) error of the velocity-Verlet step (fix nve/sphere),"
-  echo "reached within the first vibration."
+  echo "effect of the vibration's amplitude (the pair lengths enter the averaged stress (4)) and, in"
+  echo "the polydisperse packing, its breathing modes, which the random velocities excite and which"
+  echo "oscillate about zero. The total energy has no secular drift either (the runs of 5e-5 s and"
+  echo "5e-4 s): in the 3d bodies its change falls as dt^2 (the velocity-Verlet step of fix"
+  echo "nve/sphere); in 2d it stays within about 1% at every step."
 } >>"$out"
 rm -f bench/in.dt.mca bench/in.stability_case.mca bench/in.drift.mca
 cat "$out"
