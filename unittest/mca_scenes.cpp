@@ -92,6 +92,9 @@ static std::string block_data()
              " hardening linear 1e9\n"
              "material f\n density 7800\n E 2e11\n nu 0.35\n yield 2e7\n"
              " fracture drucker 4e7 4e8\n friction dieterich 0.6 0.01 0.015 0.1 1e-7\n"
+             " bond/form 1e6 1e-7 1e-2\n"
+             "material g\n density 7800\n E 2e11\n nu 0.35\n yield 2e7\n"
+             " fracture drucker 4e7 4e8 energy 20\n friction dieterich 0.6 0.01 0.015 0.1 1e-7\n"
              " bond/form 1e6 1e-7 1e-2\n");
   if (rank() == 0) {
     Lammps L(true, MPI_COMM_SELF);

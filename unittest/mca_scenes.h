@@ -35,7 +35,8 @@ double mean_of(Lammps &L, const std::string &quantity);
 
 // A block with free surfaces in y (periodic in x and z), bonded, then perturbed so that the
 // motion is not homogeneous: random displacements, a smooth velocity field and spins. Materials
-// (block_material()): m elastic, p elastic-plastic, f with fracture, friction and welding.
+// (block_material()): m elastic, p elastic-plastic, f with fracture, friction and welding, g as
+// f with a fracture energy (softening bonds).
 // before_box: commands before read_data (e.g. package omp).
 void perturbed_block(Lammps &L, const std::string &newton, const std::string &material = "m",
                      const std::vector<std::string> &before_box = {},

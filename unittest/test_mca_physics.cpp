@@ -1143,6 +1143,140 @@ TEST(Materials, FractureFrictionAndBondFormKeywords)
   expect_rejected(cases);
 }
 
+TEST(Materials, FractureEnergyOfEveryCriterion)
+{
+  const auto lib = parse_materials(
+      "material a\n density 1\n E 1e9\n nu 0.3\n fracture drucker 1e6 1e7 energy 20\n"
+      "material b\n density 1\n E 1e9\n nu 0.3\n fracture normal 2e6 3e6 energy 5\n"
+      "material c\n density 1\n E 1e9\n nu 0.3\n fracture mises 4e6\n"
+      "interface a b\n fracture mises 5e6 energy 0.5\n");
+  EXPECT_EQ(lib.find("a")->fracture.kind, FractureCriterion::DRUCKER);
+  EXPECT_EQ(lib.find("a")->fracture.compressive, 1e7);
+  EXPECT_EQ(lib.find("a")->fracture.energy, 20.0);
+  EXPECT_EQ(lib.find("b")->fracture.shear, 3e6);
+  EXPECT_EQ(lib.find("b")->fracture.energy, 5.0);
+  EXPECT_EQ(lib.find("c")->fracture.energy, 0.0);
+  EXPECT_EQ(lib.find_interface("a", "b")->fracture.energy, 0.5);
+  const std::string m = "material a\n density 1\n E 1\n nu 0.3\n";
+  const RejectedCase cases[] = {
+      {m + " fracture mises 1 energy 0\n", "line 5: fracture energy must be > 0, got 0"},
+      {m + " fracture mises 1 energy -2\n", "fracture energy must be > 0"},
+      {m + " fracture mises 1 energy\n", "unknown fracture criterion 'mises' or wrong number"},
+      {m + " fracture mises 1 energy 2 energy 3\n", "one 'energy GF'"},
+      {m + " fracture energy 2\n", "expected 'fracture mises SC'"},
+  };
+  expect_rejected(cases);
+}
+
+// A bond of a 1d spring (stiffness k, no mean-stress terms) pulled past its criterion in steps,
+// in tension, in shear and mixed: the work stored in it when its strength is spent is its
+// fracture energy GF S whatever the step; unloading keeps the strength, and compression across
+// the crack is not limited while the shear with it is.
+struct SpringBond {
+  double h[H_SIZE] = {};
+  double k, dir[2];
+  SpringBond(double stiffness, double angle) : k(stiffness), dir{std::cos(angle), std::sin(angle)}
+  {
+    h[H_STATE] = BONDED;
+    h[H_AREA] = 1e-6;
+  }
+  // one step of displacement du along dir (the normal and tangential parts)
+  void step(double du, bool soften)
+  {
+    PairStep st;
+    st.sigma_old = h[H_SIGMA];
+    st.dr = du * dir[0];
+    st.dut[0] = 0.0;
+    st.dut[1] = du * dir[1];
+    st.dut[2] = 0.0;
+    st.stiffness = k;
+    for (int c = 0; c < 3; c++) st.tau_mid[c] = h[H_TAU + c];
+    h[H_SIGMA] += k * st.dr;
+    h[H_TAU + 1] += k * st.dut[1];
+    for (int c = 0; c < 3; c++) st.tau_mid[c] = 0.5 * (st.tau_mid[c] + h[H_TAU + c]);
+    if (soften && softening(h)) soften_bond(h, st);
+    add_bond_work(h, st);
+  }
+};
+
+TEST(Fracture, CohesiveLawStoresTheFractureEnergyWhenItsStrengthIsSpent)
+{
+  const double k = 1e14, t0 = 1e7, GF = 20.0;    // stiffness (Pa/m), onset traction, J/m^2
+  FractureCriterion c;
+  c.kind = FractureCriterion::NORMAL;
+  c.energy = GF;
+  const double n[3] = {1, 0, 0};
+  for (const double angle : {0.0, 0.7, 1.5707963267948966})
+    for (const int steps : {20, 100, 1000}) {
+      SpringBond b(k, angle);
+      const double onset = t0 / k;
+      for (int s = 0; s < 10; s++) b.step(0.1 * onset, false);
+      ASSERT_TRUE(start_softening(b.h, c, n, n));
+      EXPECT_NEAR(b.h[H_STRENGTH], t0, 1e-6 * t0);
+      const double du = 2.0 * 2 * GF / t0 / steps;    // twice the crack's opening
+      double peak = 0.0;
+      int n_steps = 0;
+      for (; n_steps < 2 * steps && b.h[H_STRENGTH] > 0.0; n_steps++) {
+        b.step(du, true);
+        peak = std::max(peak, pair_traction(b.h[H_SIGMA], &b.h[H_TAU]));
+        if (b.h[H_STRENGTH] > 0.0) {
+          EXPECT_LE(pair_traction(b.h[H_SIGMA], &b.h[H_TAU]), b.h[H_STRENGTH] * (1 + 1e-12));
+        }
+      }
+      EXPECT_EQ(b.h[H_STRENGTH], 0.0) << angle << " " << steps;
+      EXPECT_LT(n_steps, 2 * steps);
+      EXPECT_LE(peak, t0 * (1 + 1e-12));
+      // the work of the last step overshoots by less than that step's share
+      EXPECT_NEAR(b.h[H_WORK] / (GF * b.h[H_AREA]), 1.0, 2.0 / steps) << angle << " " << steps;
+      EXPECT_NEAR(pair_traction(b.h[H_SIGMA], &b.h[H_TAU]), 0.0, 1e-9 * t0);
+    }
+  // unloading is elastic and keeps the strength; compression is free, its shear limited
+  SpringBond b(k, 0.0);
+  for (int s = 0; s < 10; s++) b.step(0.1 * t0 / k, false);
+  ASSERT_TRUE(start_softening(b.h, c, n, n));
+  b.step(0.2 * GF / t0, true);
+  const double kept = b.h[H_STRENGTH];
+  EXPECT_LT(kept, t0);
+  EXPECT_NEAR(b.h[H_SIGMA], kept, 1e-9 * t0);
+  b.step(-3.0 * kept / k, true);
+  EXPECT_NEAR(b.h[H_SIGMA], -2.0 * kept, 1e-6 * t0);
+  EXPECT_EQ(b.h[H_STRENGTH], kept);
+  SpringBond shear(k, 1.5707963267948966);
+  shear.h[H_SIGMA] = -5 * t0;
+  shear.h[H_SLOPE] = 1.0;
+  shear.h[H_STRENGTH] = kept;
+  shear.step(2.0 * kept / k, true);
+  EXPECT_EQ(shear.h[H_SIGMA], -5 * t0);
+  EXPECT_LE(std::fabs(shear.h[H_TAU + 1]), kept);
+}
+
+// The onset: the fracture energy counts per area of the face projected on the crack; a bond that
+// stores its fracture energy already, or lies along the crack, cannot soften.
+TEST(Fracture, SofteningStartsWithTheProjectedFaceArea)
+{
+  double h[H_SIZE] = {};
+  h[H_STATE] = BONDED;
+  h[H_AREA] = 1e-6;
+  h[H_SIGMA] = 1e7;
+  h[H_WORK] = 1e-6;
+  FractureCriterion c;
+  c.kind = FractureCriterion::NORMAL;
+  c.energy = 20.0;
+  const double n[3] = {std::sqrt(0.5), std::sqrt(0.5), 0.0}, m[3] = {1.0, 0.0, 0.0};
+  ASSERT_TRUE(start_softening(h, c, n, m));
+  EXPECT_TRUE(softening(h));
+  EXPECT_EQ(h[H_STRENGTH], 1e7);
+  EXPECT_NEAR(h[H_SLOPE] / (1e14 / (20.0 * std::sqrt(0.5) * 1e-6 - 1e-6)), 1.0, 1e-12);
+  double hp[H_SIZE] = {};
+  hp[H_AREA] = 1e-6;
+  hp[H_SIGMA] = 1e7;
+  const double along[3] = {0.0, 1.0, 0.0};
+  EXPECT_FALSE(start_softening(hp, c, along, m));
+  hp[H_WORK] = 20.0 * 1e-6;
+  EXPECT_FALSE(start_softening(hp, c, m, m));
+  EXPECT_FALSE(softening(hp));
+}
+
 int main(int argc, char **argv)
 {
   ::testing::InitGoogleMock(&argc, argv);

@@ -7,6 +7,7 @@
 // array kept compact while contacts start.
 #include "mca_scenes.h"
 
+#include "domain.h"
 #include "fix.h"
 #include "input.h"
 #include "lammps.h"
@@ -356,6 +357,127 @@ TEST(BondFormation, PressedElementsWeldAndThenCarryTensionUpToTheStrength)
     EXPECT_GE(br.sigma / SN, 1.0);
     EXPECT_LT(br.sigma / SN, 1.01);
   }
+}
+
+namespace {
+
+// A bar of one steel in two halves (types 1 and 2) whose interface has the strength SN and the
+// fracture energy GF, periodic across (3d: fcc, 2 cells in y and z; 2d: hexagonal discs, 4 rows
+// in y), pulled apart by its end layers moving at -+V until it has separated: the crack's work
+// (the 'work' of the rows of its bonds' cracks), the section, the work of the grips, and the
+// change of the kinetic and pair energy; the numbers of bonds that softened, whose cracks opened
+// through, and that broke at once.
+struct PulledBar {
+  double cracks, section, grips, stored;
+  long softened, opened, instant;
+};
+
+constexpr double SN = 1e8, GF = 100.0, V = 0.05;
+
+PulledBar pull_bar_apart(bool planar, double d, const std::string &newton = "on")
+{
+  Lammps L;
+  const double a = planar ? d : std::sqrt(2.0) * d;
+  const int cells = static_cast<int>(std::lround(6e-3 / a));
+  const std::string file = temp_path("bar.mca");
+  write_file(file,
+             "# UNITS: si\nmaterial left\n" + STEEL + "material right\n" + STEEL +
+                 "interface left right\n fracture normal " + num(SN) + " " + num(SN) + " energy " +
+                 num(GF) + "\n");
+  // separated by the onset strain (about SN/E over the bar) and the crack's opening 2 GF/SN,
+  // three times over, at 2 V; steps of 0.2 d/c_p
+  const double c_p = 5875.1, dt = 0.2 * d / c_p;
+  const int steps = static_cast<int>(3.0 * (SN / 2e11 * 6e-3 + 2 * GF / SN) / (2 * V) / dt);
+  if (planar) L.cmd("dimension 2");
+  L.cmds({"units si",
+          "atom_style mca",
+          "atom_modify map array",
+          "newton " + newton,
+          "boundary s p p",
+          "comm_modify vel yes",
+          planar ? "lattice hex " + num(a) : "lattice fcc " + num(a),
+          planar ? "region box block 0 " + std::to_string(cells) + " 0 4 -0.5 0.5"
+                 : "region box block 0 " + std::to_string(cells) + " 0 2 0 2",
+          "create_box 2 box",
+          "create_atoms 1 box",
+          "set type 1 diameter " + num(d),
+          "variable mid equal 0.5*(bound(all,xmin)+bound(all,xmax))",
+          "region right block $(v_mid) INF INF INF INF INF units box",
+          "set region right type 2",
+          "neighbor " + num(0.1 * d) + " bin",
+          "pair_style mca" + std::string(planar ? " plane stress" : "") + " store/local brk " +
+              std::to_string(steps) + " mode work",
+          "pair_coeff * * " + file + " left right",
+          "region lgrip block INF $(bound(all,xmin)+0.3*" + num(d) + ") INF INF INF INF units box",
+          "region rgrip block $(bound(all,xmax)-0.3*" + num(d) + ") INF INF INF INF INF units box",
+          "group lgrip region lgrip",
+          "group rgrip region rgrip",
+          "group grips union lgrip rgrip",
+          "group body subtract all grips",
+          "timestep " + num(dt),
+          planar ? "fix nve body nve/sphere disc" : "fix nve body nve/sphere",
+          "fix lmove lgrip move linear " + num(-V) + " 0 0 units box",
+          "fix rmove rgrip move linear " + num(V) + " 0 0 units box",
+          "compute fl lgrip reduce sum fx",
+          "compute fr rgrip reduce sum fx",
+          "compute rot all erotate/sphere",
+          "variable power equal " + num(V) + "*(c_fl-c_fr)",
+          "fix work all ave/time 1 1 1 v_power ave running",
+          "variable stored equal ke+c_rot+pe",
+          "thermo_style custom step pe ke c_rot v_power",
+          "thermo 1000",
+          "run 0 post no"});
+  const double stored0 = L.lmp()->input->variable->compute_equal("v_stored");
+  L.cmd("run " + std::to_string(steps) + " post no");
+  PulledBar bar{};
+  bar.stored = L.lmp()->input->variable->compute_equal("v_stored") - stored0;
+  bar.grips = L.lmp()->input->variable->compute_equal("f_work") * steps * dt;
+  const auto *box = L.lmp()->domain;
+  bar.section = planar ? box->yprd : box->yprd * box->zprd;
+  auto *rows = L.lmp()->modify->get_fix_by_id("brk");
+  double local[5] = {0, 0, 0, 0, 0};    // crack work; softened, opened, instant
+  for (int r = 0; r < rows->size_local_rows; r++) {
+    const double mode = rows->array_local[r][0], work = rows->array_local[r][1];
+    if (mode == 3) local[1] += 1;
+    if (mode == 4) {
+      local[0] += work;
+      local[2] += 1;
+    }
+    if (mode == 1 || mode == 2) {
+      local[0] += work;
+      local[3] += 1;
+    }
+  }
+  double total[5];
+  MPI_Allreduce(local, total, 5, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+  bar.cracks = total[0];
+  bar.softened = std::lround(total[1]);
+  bar.opened = std::lround(total[2]);
+  bar.instant = std::lround(total[3]);
+  return bar;
+}
+
+}    // namespace
+
+TEST(Fracture, ABarPulledApartDissipatesTheFractureEnergyOfItsSection)
+{
+  // the crack's work is GF times the section at every element size, 2d and 3d, and the energy
+  // balance closes: work of the grips = change of kinetic and pair energy + crack work
+  for (const bool planar : {false, true})
+    for (const double d : {1e-3, 0.5e-3, 0.25e-3}) {
+      const PulledBar bar = pull_bar_apart(planar, d);
+      const std::string what = std::string(planar ? "2d" : "3d") + " d = " + num(d);
+      EXPECT_GT(bar.softened, 0) << what;
+      EXPECT_EQ(bar.opened, bar.softened) << what;
+      EXPECT_EQ(bar.instant, 0) << what;
+      EXPECT_NEAR(bar.cracks / (GF * bar.section), 1.0, 0.02) << what;
+      EXPECT_NEAR((bar.stored + bar.cracks) / bar.grips, 1.0, 0.01) << what;
+      if (rank() == 0)
+        std::printf("%s: crack work / (GF section) %.5f, (stored + cracks) / grips %.5f, "
+                    "bonds softened %ld\n",
+                    what.c_str(), bar.cracks / (GF * bar.section),
+                    (bar.stored + bar.cracks) / bar.grips, bar.softened);
+    }
 }
 
 TEST(Fracture, BadInputIsAClearError)

@@ -115,17 +115,23 @@ TEST(PairMCAParallel, RestartInPlasticFlowContinuesTheRun)
 
 TEST(PairMCAParallel, FractureAndContactsOnRanksGiveTheSerialTrajectory)
 {
-  std::vector<double> counts_serial, counts_parallel, counts_off;
-  const auto serial = run_block(MPI_COMM_SELF, "on", 200, "f", &counts_serial);
-  // the run breaks bonds, and some broken bonds are contacts
-  EXPECT_GT(counts_serial[1], 10.0);
-  EXPECT_GT(counts_serial[2], 0.0);
-  const auto parallel = run_block(MPI_COMM_WORLD, "on", 200, "f", &counts_parallel);
-  expect_same_trajectory(serial, parallel, 1e-9, "fracture, ranks vs serial");
-  EXPECT_EQ(counts_parallel, counts_serial);
-  const auto off = run_block(MPI_COMM_WORLD, "off", 200, "f", &counts_off);
-  expect_same_trajectory(serial, off, 1e-9, "fracture, newton off vs serial");
-  EXPECT_EQ(counts_off, counts_serial);
+  // f: bonds break at their strength; g: they soften (a fracture energy)
+  for (const char *material : {"f", "g"}) {
+    const std::string what = std::string("fracture ") + material;
+    std::vector<double> counts_serial, counts_parallel, counts_off;
+    const auto serial = run_block(MPI_COMM_SELF, "on", 200, material, &counts_serial);
+    if (std::string(material) == "f") {
+      // the run breaks bonds, and some broken bonds are contacts
+      EXPECT_GT(counts_serial[1], 10.0);
+      EXPECT_GT(counts_serial[2], 0.0);
+    }
+    const auto parallel = run_block(MPI_COMM_WORLD, "on", 200, material, &counts_parallel);
+    expect_same_trajectory(serial, parallel, 1e-9, what + ", ranks vs serial");
+    EXPECT_EQ(counts_parallel, counts_serial) << what;
+    const auto off = run_block(MPI_COMM_WORLD, "off", 200, material, &counts_off);
+    expect_same_trajectory(serial, off, 1e-9, what + ", newton off vs serial");
+    EXPECT_EQ(counts_off, counts_serial) << what;
+  }
 }
 
 TEST(PairMCAParallel, RestartWithBrokenBondsAndContactsContinuesTheRun)
@@ -134,35 +140,44 @@ TEST(PairMCAParallel, RestartWithBrokenBondsAndContactsContinuesTheRun)
   const auto file = temp_path("fracture.restart");
   std::map<long, std::vector<double>> straight, restarted;
   std::vector<double> counts_straight, counts_restarted;
+  // and so do the cohesive laws of softening bonds (material g)
   const std::vector<std::string> output = {
-      "compute b all mca/bonds", "compute d all mca/atom damage", "compute ds all reduce sum c_d",
-      "thermo_style custom step c_b[1] c_b[2] c_b[3] c_ds"};
+      "compute b all mca/bonds", "compute d all mca/atom damage nsoft",
+      "compute ds all reduce sum c_d[1]", "compute ns all reduce sum c_d[2]",
+      "thermo_style custom step c_b[1] c_b[2] c_b[3] c_ds c_ns"};
   auto counts = [](Lammps &L) {
     std::vector<double> c;
-    for (const char *v : {"c_b[1]", "c_b[2]", "c_b[3]", "c_ds"})
+    for (const char *v : {"c_b[1]", "c_b[2]", "c_b[3]", "c_ds", "c_ns"})
       c.push_back(L.lmp()->input->variable->compute_equal(v));
     return c;
   };
-  {
-    Lammps L;
-    perturbed_block(L, "on", "f");
-    L.cmds(output);
-    L.cmds({"run 100 post no", "write_restart " + file, "run 100 post no"});
-    straight = trajectory_state(L.lmp());
-    counts_straight = counts(L);
+  for (const char *material : {"f", "g"}) {
+    const std::string what = std::string("fracture ") + material;
+    {
+      Lammps L;
+      perturbed_block(L, "on", material);
+      L.cmds(output);
+      L.cmds({"run 100 post no", "write_restart " + file, "run 100 post no"});
+      straight = trajectory_state(L.lmp());
+      counts_straight = counts(L);
+    }
+    if (std::string(material) == "f") {
+      ASSERT_GT(counts_straight[1], 0.0);
+    } else {
+      ASSERT_GT(counts_straight[4], 0.0);    // bonds soften
+    }
+    {
+      Lammps L;
+      L.cmds({"read_restart " + file, "neighbor 1e-5 bin", "pair_style mca",
+              "pair_coeff * * " + block_material() + " " + material, "fix nve all nve/sphere"});
+      L.cmds(output);
+      L.cmd("run 100 post no");
+      restarted = trajectory_state(L.lmp());
+      counts_restarted = counts(L);
+    }
+    expect_same_trajectory(straight, restarted, 1e-9, what + ", restarted vs straight run");
+    EXPECT_EQ(counts_restarted, counts_straight) << what;
   }
-  ASSERT_GT(counts_straight[1], 0.0);
-  {
-    Lammps L;
-    L.cmds({"read_restart " + file, "neighbor 1e-5 bin", "pair_style mca",
-            "pair_coeff * * " + block_material() + " f", "fix nve all nve/sphere"});
-    L.cmds(output);
-    L.cmd("run 100 post no");
-    restarted = trajectory_state(L.lmp());
-    counts_restarted = counts(L);
-  }
-  expect_same_trajectory(straight, restarted, 1e-9, "fracture, restarted vs straight run");
-  EXPECT_EQ(counts_restarted, counts_straight);
   if (rank() == 0) std::remove(file.c_str());
 }
 
@@ -176,32 +191,43 @@ TEST(PairMCAParallel, DataFileWithPairRecordsContinuesTheRun)
   std::vector<double> counts_straight, counts_continued;
   auto counts = [](Lammps &L) {
     std::vector<double> c;
-    for (const char *v : {"c_b[1]", "c_b[3]"})
+    for (const char *v : {"c_b[1]", "c_b[3]", "c_ns"})
       c.push_back(L.lmp()->input->variable->compute_equal(v));
     return c;
   };
-  {
-    Lammps L;
-    perturbed_block(L, "on", "f");
-    L.cmds({"compute b all mca/bonds", "thermo_style custom step c_b[1] c_b[2] c_b[3]",
-            "run 100 post no", "write_data " + file, "run 100 post no"});
-    straight = trajectory_state(L.lmp());
-    counts_straight = counts(L);
+  const std::vector<std::string> output = {
+      "compute b all mca/bonds", "compute s all mca/atom nsoft", "compute ns all reduce sum c_s",
+      "thermo_style custom step c_b[1] c_b[2] c_b[3] c_ns"};
+  // g: softening bonds, whose cohesive laws go through the file too
+  for (const char *material : {"f", "g"}) {
+    const std::string what = std::string("continued from a data file vs straight, ") + material;
+    {
+      Lammps L;
+      perturbed_block(L, "on", material);
+      L.cmds(output);
+      L.cmds({"run 100 post no", "write_data " + file, "run 100 post no"});
+      straight = trajectory_state(L.lmp());
+      counts_straight = counts(L);
+    }
+    {
+      Lammps L;
+      L.cmds({"units si", "atom_style mca",
+              "read_data " + file + " fix MCA_PAIRS \"mca pairs\" \"MCA Pairs\"",
+              "comm_modify vel yes", "neighbor 1e-5 bin", "pair_style mca",
+              "pair_coeff * * " + block_material() + " " + material, "fix nve all nve/sphere",
+              "timestep 2e-8"});
+      L.cmds(output);
+      L.cmd("run 100 post no");
+      continued = trajectory_state(L.lmp());
+      counts_continued = counts(L);
+    }
+    ASSERT_GT(counts_straight[1], 0.0);    // contacts went through the file too
+    if (std::string(material) == "g") {
+      ASSERT_GT(counts_straight[2], 0.0);    // and softening bonds
+    }
+    expect_same_trajectory(straight, continued, 1e-9, what);
+    EXPECT_EQ(counts_continued, counts_straight) << what;
   }
-  {
-    Lammps L;
-    L.cmds({"units si", "atom_style mca",
-            "read_data " + file + " fix MCA_PAIRS \"mca pairs\" \"MCA Pairs\"",
-            "comm_modify vel yes", "neighbor 1e-5 bin", "pair_style mca",
-            "pair_coeff * * " + block_material() + " f", "fix nve all nve/sphere", "timestep 2e-8",
-            "compute b all mca/bonds", "thermo_style custom step c_b[1] c_b[2] c_b[3]",
-            "run 100 post no"});
-    continued = trajectory_state(L.lmp());
-    counts_continued = counts(L);
-  }
-  ASSERT_GT(counts_straight[1], 0.0);    // contacts went through the file too
-  expect_same_trajectory(straight, continued, 1e-9, "continued from a data file vs straight");
-  EXPECT_EQ(counts_continued, counts_straight);
   if (rank() == 0) std::remove(file.c_str());
 }
 

@@ -68,7 +68,7 @@ void expect_same_globals(const BlockRun &a, const BlockRun &b, double rtol, cons
 
 TEST(PairMCAOMP, OneThreadIsTheSerialStyleBitForBit)
 {
-  for (const char *material : {"m", "f"}) {
+  for (const char *material : {"m", "f", "g"}) {
     const BlockRun serial = run_block(MPI_COMM_WORLD, 0, material, 100);
     const BlockRun threaded = run_block(MPI_COMM_WORLD, 1, material, 100);
     expect_same_trajectory(serial.state, threaded.state, 0.0, std::string("1 thread, ") + material);
@@ -78,8 +78,9 @@ TEST(PairMCAOMP, OneThreadIsTheSerialStyleBitForBit)
 
 TEST(PairMCAOMP, TwoThreadsGiveTheSerialTrajectory)
 {
-  // elastic, elastic-plastic, fracture with contacts and welding; on this test's ranks
-  for (const char *material : {"m", "p", "f"}) {
+  // elastic, elastic-plastic, fracture with contacts and welding, and with softening bonds; on
+  // this test's ranks
+  for (const char *material : {"m", "p", "f", "g"}) {
     const BlockRun serial = run_block(MPI_COMM_SELF, 0, material, 200);
     if (std::string(material) == "f") {
       EXPECT_GT(serial.globals[1], 10.0);    // bonds broke

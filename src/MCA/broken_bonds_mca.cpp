@@ -42,10 +42,17 @@ void BrokenBondsMCA::reset()
 
 int BrokenBondsMCA::parse(int narg, char **arg, int iarg)
 {
-  static const std::map<std::string, int> VALUES = {
-      {"id1", ID1},     {"id2", ID2}, {"time", TIME},           {"x", X},
-      {"y", Y},         {"z", Z},     {"criterion", CRITERION}, {"mode", MODE},
-      {"sigma", SIGMA}, {"tau", TAU}};
+  static const std::map<std::string, int> VALUES = {{"id1", ID1},
+                                                    {"id2", ID2},
+                                                    {"time", TIME},
+                                                    {"x", X},
+                                                    {"y", Y},
+                                                    {"z", Z},
+                                                    {"criterion", CRITERION},
+                                                    {"mode", MODE},
+                                                    {"sigma", SIGMA},
+                                                    {"tau", TAU},
+                                                    {"work", WORK}};
   if (iarg + 4 > narg)
     error->all(FLERR,
                "Illegal pair_style mca store/local: expected FIX_ID N and at least one value");
@@ -63,7 +70,7 @@ int BrokenBondsMCA::parse(int narg, char **arg, int iarg)
   if (values.empty())
     error->all(FLERR,
                "Illegal pair_style mca store/local: no value given (id1 id2 time x y z criterion "
-               "mode sigma tau)");
+               "mode sigma tau work)");
   return iarg;
 }
 
@@ -126,6 +133,9 @@ void BrokenBondsMCA::record(Rows &rows, int i, int j, const double *h, const Pai
         break;
       case TAU:
         out = std::sqrt(dot3(&h[H_TAU], &h[H_TAU]));
+        break;
+      case WORK:
+        out = h[H_WORK];    // the work stored in the bond (energy)
         break;
     }
     rows.values.push_back(out);

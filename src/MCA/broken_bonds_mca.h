@@ -19,7 +19,7 @@ namespace LAMMPS_NS {
 
 // A row per broken bond in a fix STORE/LOCAL, as the BPM bond styles keep theirs, which dump
 // local outputs: pair_style mca store/local FIX_ID N value ... (id1 id2 time x y z criterion
-// mode sigma tau). The fix is created unless the user defined it.
+// mode sigma tau work). The fix is created unless the user defined it.
 class BrokenBondsMCA : protected Pointers {
  public:
   // the rows of one pass (or one thread of it), with the elements of each
@@ -51,7 +51,7 @@ class BrokenBondsMCA : protected Pointers {
   bool created;    // by the pair style (a user's own fix is left alone)
   int every;
   std::vector<int> values;
-  enum { ID1, ID2, TIME, X, Y, Z, CRITERION, MODE, SIGMA, TAU };
+  enum { ID1, ID2, TIME, X, Y, Z, CRITERION, MODE, SIGMA, TAU, WORK };
 };
 
 }    // namespace LAMMPS_NS

@@ -48,11 +48,12 @@ static const std::map<std::string, ComputeMCAAtom::Quantity> KEYWORDS = {
     {"dmean", ComputeMCAAtom::DMEAN},
     {"resid", ComputeMCAAtom::RESID},
     {"yviol", ComputeMCAAtom::YVIOL},
-    {"ptrace", ComputeMCAAtom::PRESSURE_TRACE}};
+    {"ptrace", ComputeMCAAtom::PRESSURE_TRACE},
+    {"nsoft", ComputeMCAAtom::NSOFT}};
 
 ComputeMCAAtom::ComputeMCAAtom(LAMMPS *lmp, int narg, char **arg) :
     Compute(lmp, narg, arg), nmax(0), vector(nullptr), array(nullptr), bonds(nullptr),
-    resid(nullptr), avec(nullptr), pair(nullptr), store(nullptr)
+    softening(nullptr), resid(nullptr), avec(nullptr), pair(nullptr), store(nullptr)
 {
   if (narg < 4) error->all(FLERR, "Illegal compute mca/atom command: no quantity given");
   for (int iarg = 3; iarg < narg; iarg++) {
@@ -69,6 +70,7 @@ ComputeMCAAtom::~ComputeMCAAtom()
   memory->destroy(vector);
   memory->destroy(array);
   memory->destroy(bonds);
+  memory->destroy(softening);
   memory->destroy(resid);
 }
 
@@ -89,8 +91,10 @@ void ComputeMCAAtom::compute_peratom()
     memory->destroy(vector);
     memory->destroy(array);
     memory->destroy(bonds);
+    memory->destroy(softening);
     memory->destroy(resid);
     memory->create(bonds, nmax, "mca/atom:bonds");
+    memory->create(softening, nmax, "mca/atom:softening");
     memory->create(resid, nmax, "mca/atom:resid");
     if (size_peratom_cols == 0)
       memory->create(vector, nmax, "mca/atom:vector");
@@ -100,15 +104,17 @@ void ComputeMCAAtom::compute_peratom()
     array_atom = array;
   }
   bool need_bonds = false, need_stress = false, need_resid = false, need_principal = false;
-  bool need_violations = false;
+  bool need_violations = false, need_softening = false;
   for (int q : quantities) {
     need_principal |= (q >= S1 && q <= N1Z);
     need_bonds |= (q == NBOND || q == DAMAGE);
+    need_softening |= (q == NSOFT);
     need_resid |= (q == RESID);
     need_stress |= (q <= N1Z || q == ENERGY);
     need_violations |= (q == YVIOL);
   }
   if (need_bonds) store->count_bonds(bonds);
+  if (need_softening) store->count_bonds(softening, true);
   if (need_stress) pair->update_averaged_stress();
   if (need_resid) pair->fabric_residual(resid);
   // collective, before the loop over the owned atoms
@@ -161,6 +167,9 @@ void ComputeMCAAtom::compute_peratom()
           case NBOND:
             v = bonds[i];
             break;
+          case NSOFT:
+            v = softening[i];
+            break;
           case ENERGY:
             v = types.has_material(type[i]) ? avec->volume[i] *
                     MCA::elastic_energy_density(s, types.G[type[i]], types.K[type[i]])
@@ -196,5 +205,5 @@ void ComputeMCAAtom::compute_peratom()
 
 double ComputeMCAAtom::memory_usage()
 {
-  return (double) nmax * sizeof(double) * (quantities.size() + 2);
+  return (double) nmax * sizeof(double) * (quantities.size() + 3);
 }

@@ -59,13 +59,14 @@ class ComputeMCAAtom : public Compute {
     DAMAGE,
     DMEAN,
     RESID,
-    YVIOL
+    YVIOL,
+    NSOFT
   };
 
  private:
   std::vector<int> quantities;
   int nmax;
-  double *vector, **array, *bonds, *resid;
+  double *vector, **array, *bonds, *softening, *resid;
   class AtomVecMCA *avec;
   MCA::Interaction *pair;
   class FixMCAPairs *store;

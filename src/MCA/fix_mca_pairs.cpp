@@ -179,8 +179,10 @@ void FixMCAPairs::add_file_record(int i, tagint partner, const double *file_valu
   int needed = 0;
   if (values[H_STATE] != BONDED)
     needed = values[H_THETA] != 0.0 ? H_STATEFUL_CONTACT_SIZE : H_CONTACT_SIZE;
-  else if (e[0] != 0.0 || e[1] != 0.0 || e[2] != 0.0)
+  else if (softening(values))
     needed = H_SIZE;
+  else if (e[0] != 0.0 || e[1] != 0.0 || e[2] != 0.0)
+    needed = H_OFFSET_SIZE;
   if (needed > stride) set_record_size(needed);
   std::copy(values, values + stride, add_record(i, partner, -1));
 }
@@ -228,11 +230,12 @@ bool FixMCAPairs::owns_pair(tagint ti, tagint tj, const double *d)
 
 // The records keep the values their scene reads: less memory, and less for every pass to move.
 // Bonds without offsets read H_BOND_SIZE, contacts H_CONTACT_SIZE (H_STATEFUL_CONTACT_SIZE with
-// a friction law that has a state), bonds with offsets H_SIZE.
-void FixMCAPairs::fit_record_size(bool contacts, bool friction_state)
+// a friction law that has a state), bonds with offsets H_OFFSET_SIZE, and bonds that can soften
+// (a fracture energy) H_SIZE.
+void FixMCAPairs::fit_record_size(bool contacts, bool friction_state, bool softening)
 {
   int kinds[2] = {0, 0};    // unbonded records, bonds with an offset
-  const bool wide = stride == H_SIZE;
+  const bool wide = has_offsets();
   for (int i = 0; i < atom->nlocal; i++)
     for (int k = first[i]; k < first[i] + count[i]; k++) {
       const double *h = record(k);
@@ -243,7 +246,10 @@ void FixMCAPairs::fit_record_size(bool contacts, bool friction_state)
     }
   MPI_Allreduce(MPI_IN_PLACE, kinds, 2, MPI_INT, MPI_MAX, world);
   const int contact_size = friction_state ? H_STATEFUL_CONTACT_SIZE : H_CONTACT_SIZE;
-  set_record_size(kinds[1] ? H_SIZE : contacts || kinds[0] ? contact_size : H_BOND_SIZE);
+  if (softening)
+    set_record_size(H_SIZE);
+  else
+    set_record_size(kinds[1] ? H_OFFSET_SIZE : contacts || kinds[0] ? contact_size : H_BOND_SIZE);
 }
 
 void FixMCAPairs::compact_if_fragmented()
@@ -490,12 +496,14 @@ void FixMCAPairs::remember_bonds()
   for (int i = 0; i < atom->nlocal; i++) known_tag[i] = ubuf(atom->tag[i]).d;
 }
 
-void FixMCAPairs::count_bonds(double *bonds)
+void FixMCAPairs::count_bonds(double *bonds, bool softening_only)
 {
   const int nlocal = atom->nlocal;
   bond_count.assign(nlocal + atom->nghost, 0.0);
+  // only records of all H_SIZE values hold a cohesive law
+  const bool cohesive = stride == H_SIZE;
   for_each_pair(0, nlocal, [&](int i, int j, const double *h) {
-    if (h[H_STATE] != BONDED) return;
+    if (h[H_STATE] != BONDED || (softening_only && !(cohesive && softening(h)))) return;
     bond_count[i] += 1.0;
     bond_count[j] += 1.0;
   });

@@ -18,6 +18,7 @@ FixStyle(MCA/PAIRS,FixMCAPairs);
 
 #include "mca_pair.h"
 
+#include <algorithm>
 #include <functional>
 #include <map>
 #include <string>
@@ -113,15 +114,16 @@ class FixMCAPairs : public Fix {
   // of an element and its own periodic image the image ahead
   static bool owns_pair(tagint ti, tagint tj, const double *d);
 
-  // Values held per record (mca_pair.h): H_SIZE with surface bonds' offsets, else with contacts
+  // Values held per record (mca_pair.h): H_SIZE with softening bonds, else H_OFFSET_SIZE with
+  // surface bonds' offsets, else with contacts
   // H_STATEFUL_CONTACT_SIZE if a friction law has a state and H_CONTACT_SIZE if not, else
   // H_BOND_SIZE; restart and data files always hold H_SIZE. Whether the records hold offsets:
-  bool has_offsets() const { return stride == MCA::H_SIZE; }
-  // the surface bonds now made get offsets: every record takes all values
-  void hold_offsets() { set_record_size(MCA::H_SIZE); }
+  bool has_offsets() const { return stride >= MCA::H_OFFSET_SIZE; }
+  // the surface bonds now made get offsets: every record takes their values
+  void hold_offsets() { set_record_size(std::max(stride, static_cast<int>(MCA::H_OFFSET_SIZE))); }
   // the values this scene's records need (collective): with contacts (unbonded pairs interact),
-  // with a friction law that has a state; offsets if some bond has one
-  void fit_record_size(bool contacts, bool friction_state);
+  // with a friction law that has a state, for bonds that can soften; offsets if some bond has one
+  void fit_record_size(bool contacts, bool friction_state, bool softening);
   // counts the changes of the records' layout (records added, removed or moved, partners
   // resolved anew, elements moved): what is derived from the layout is valid while it stays
   bigint layout_version() const { return layout_changes; }
@@ -148,8 +150,8 @@ class FixMCAPairs : public Fix {
   {
     if (bonds_expected[i] >= 0.0) bonds_expected[i] += formed - broken;
   }
-  // intact bonds per owned element, both sides counted (collective)
-  void count_bonds(double *bonds);
+  // intact bonds per owned element, both sides counted, or only the softening ones (collective)
+  void count_bonds(double *bonds, bool softening_only = false);
   // intact bonds, broken bonds (half the elements' damage) and contacts, over all ranks
   void bond_totals(double *totals);
 

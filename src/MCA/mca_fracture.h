@@ -9,8 +9,10 @@
 #ifndef LMP_MCA_FRACTURE_H
 #define LMP_MCA_FRACTURE_H
 
+#include "mca_pair.h"
 #include "mca_physics.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace MCA {
@@ -51,6 +53,9 @@ struct FractureCriterion {
   double tensile = 0.0;        // MISES: sigma_c; DRUCKER: sigma_t; NORMAL: sigma_n
   double compressive = 0.0;    // DRUCKER: sigma_c
   double shear = 0.0;          // NORMAL: tau_s
+  // fracture energy per face area: a bond that reaches the criterion softens (soften_bond())
+  // instead of breaking at once; 0: it breaks at once
+  double energy = 0.0;
   // MISES and DRUCKER read the invariants of the pair-frame stress (pair_frame_invariants())
   bool needs_invariants() const { return kind == MISES || kind == DRUCKER; }
 };
@@ -58,7 +63,9 @@ struct FractureCriterion {
 // How a bond failed, for crack pictures: TENSILE if the pair's normal stress was at least its
 // tangential stress (an opening crack; for NORMAL, if the normal stress was nearer its strength),
 // SHEAR otherwise. Asked only of bonds that break.
-enum BreakMode { TENSILE = 1, SHEAR = 2 };
+// A softening bond has two records: when it starts to soften (SOFTENING_STARTS) and when its
+// crack opens through (CRACK_OPENED).
+enum BreakMode { TENSILE = 1, SHEAR = 2, SOFTENING_STARTS = 3, CRACK_OPENED = 4 };
 
 inline int break_mode(const FractureCriterion &c, double sigma, const double *tau)
 {
@@ -166,6 +173,68 @@ inline bool bond_fails(const FractureCriterion &ci, const FractureCriterion &cj,
     pair_frame_invariants_of_sides(si, sj, si_sint2, sj_sint2, n, sigma, tau, sint2, I1);
   return fails_by_invariants(ci, sint2[0], I1[0], sigma, tau) ||
       fails_by_invariants(cj, sint2[1], I1[1], sigma, tau);
+}
+
+// The cohesive law of a softening bond (a criterion with fracture energy GF per face area). From
+// the step it reaches its criterion, at the traction t0 = |(max(sigma, 0), tau)|
+// (pair_traction()), the bond holds its traction to a strength s whose square falls, from t0^2
+// to 0, in proportion to the work done on the bond while it is loaded at its strength:
+// d(s^2) = -kappa dW, kappa = t0^2 / (GF A - W0), with W0 the work the bond had stored at the
+// onset and A its face area projected on the crack (start_softening()). For a crack that opens
+// by w at the strength, that is the linear law s = t0 (1 - w/wc); and the work stored in the bond
+// when s reaches 0, and it breaks, is GF A whatever the element size and the mean-stress terms of
+// its stresses: the energy its breaking takes from the body. Unloading is elastic (s keeps its
+// value; reloaded, the bond is elastic up to it); compression across the crack is not limited,
+// the shear with it is (by s).
+inline double pair_traction(double sigma, const double *tau)
+{
+  const double tn = sigma > 0.0 ? sigma : 0.0;
+  return std::sqrt(tn * tn + dot3(tau, tau));
+}
+
+// The return of a softening bond after its elastic step (advance_pair()): its traction scaled to
+// the strength left after the step, from the step's work with the returned stress (W = W_a +
+// f W_b for the tension and the shear scaled by f = s'/t, and s'^2 = s^2 - kappa W: a quadratic
+// in s'); the mid-step tangential stress of the step follows, for its work (add_bond_work()).
+inline void soften_bond(double *h, PairStep &step)
+{
+  double *tau = &h[H_TAU];
+  double &strength = h[H_STRENGTH];
+  const double sigma = h[H_SIGMA];
+  const double traction = pair_traction(sigma, tau);
+  if (traction <= strength) return;
+  const double tension = sigma > 0.0 ? sigma : 0.0, kappa = h[H_SLOPE], S = h[H_AREA];
+  double tau_old[3];
+  for (int k = 0; k < 3; k++) tau_old[k] = 2.0 * step.tau_mid[k] - tau[k];
+  const double fixed =
+      0.5 * S * ((step.sigma_old + sigma - tension) * step.dr + dot3(tau_old, step.dut));
+  const double scaled = 0.5 * S * (tension * step.dr + dot3(tau, step.dut));
+  const double b = kappa * scaled / traction, c = strength * strength - kappa * fixed;
+  double left = c > 0.0 ? 0.5 * (std::sqrt(b * b + 4.0 * c) - b) : 0.0;
+  left = std::max(0.0, std::min(left, strength));    // it never regains strength
+  const double f = left / traction;
+  h[H_SIGMA] = sigma - tension + f * tension;
+  for (int k = 0; k < 3; k++) {
+    tau[k] *= f;
+    step.tau_mid[k] = 0.5 * (tau_old[k] + tau[k]);
+  }
+  strength = left;
+}
+
+// A bond that reaches its criterion c now, at the traction t0, with face area S: its fracture
+// energy counts per area of the face projected on the crack, normal to m, the direction of the
+// largest principal stress of its elements (the faces along a plane crack then dissipate GF times
+// the plane's area on any packing: a face inclined to the crack opens a part of it). Sets
+// H_SLOPE and H_STRENGTH; false if the bond cannot soften (no traction, or the work it stores
+// already at least its fracture energy: elements too coarse for it), and breaks at once.
+inline bool start_softening(double *h, const FractureCriterion &c, const double *n, const double *m)
+{
+  const double t0 = pair_traction(h[H_SIGMA], &h[H_TAU]);
+  const double budget = c.energy * std::fabs(dot3(n, m)) * h[H_AREA] - h[H_WORK];
+  if (!(t0 > 0.0) || !(budget > 0.0)) return false;
+  h[H_SLOPE] = t0 * t0 / budget;
+  h[H_STRENGTH] = t0;
+  return true;
 }
 
 }    // namespace MCA

@@ -128,6 +128,18 @@ bool parse_contact_keyword(const std::vector<std::string> &w, int line, Fracture
   if (w[0] == "fracture") {
     if (fracture.kind != FractureCriterion::NONE)
       fail(line, "a block takes one fracture criterion");
+    // an optional fracture energy at the end: the bonds soften instead of breaking at once
+    if (w.size() >= 2 && w[w.size() - 2] == "energy") {
+      fracture.energy = positive(w.size() - 1, "fracture energy");
+      std::vector<std::string> criterion(w.begin(), w.end() - 2);
+      if (std::find(criterion.begin(), criterion.end(), "energy") != criterion.end())
+        fail(line, "a fracture line takes one 'energy GF'");
+      FractureCriterion parsed;
+      parse_contact_keyword(criterion, line, parsed, friction, forming, interface);
+      parsed.energy = fracture.energy;
+      fracture = parsed;
+      return true;
+    }
     if (w.size() < 2)
       fail(line,
            "expected 'fracture mises SC', 'fracture drucker ST SC' or 'fracture normal SN TS'");
@@ -148,7 +160,7 @@ bool parse_contact_keyword(const std::vector<std::string> &w, int line, Fracture
       fail(line,
            "unknown fracture criterion '" + w[1] +
                "' or wrong number of values (mises SC, "
-               "drucker ST SC, normal SN TS)");
+               "drucker ST SC, normal SN TS, each with an optional 'energy GF' at the end)");
     }
     return true;
   }

@@ -21,8 +21,8 @@ namespace MCA {
 // step, normal and tangential stress, stored work (bonds) or elastic energy (contacts); for
 // unbonded pairs the centre distance of zero normal stress, the time held under bond-forming
 // conditions and the Dieterich state; for a bond at a free surface, in their place, the offset of
-// its contact point (surface_offset()). The strain-trace pass reads only the first three, which
-// sit together in memory.
+// its contact point (surface_offset()); then the cohesive law of a softening bond. The
+// strain-trace pass reads only the first three, which sit together in memory.
 enum PairRecord {
   H_STATE = 0,
   H_AREA = 1,
@@ -35,7 +35,11 @@ enum PairRecord {
   H_CLOCK = 12,
   H_THETA = 13,
   H_OFFSET = 12,
-  H_SIZE = 15,
+  // a softening bond (fracture energy): the slope and the strength left of its cohesive law
+  // (soften_bond()): strength per work, strength; 0 for a bond that has not reached its criterion
+  H_SLOPE = 15,
+  H_STRENGTH = 16,
+  H_SIZE = 17,
   // a bond has no contact distance: in its place the strain-trace pass leaves the pair's length
   // of this step for the force pass
   H_LENGTH_NOW = H_RZERO,
@@ -43,7 +47,9 @@ enum PairRecord {
   // a friction law that has a state reads: scenes keep no more than they read (fix MCA/PAIRS)
   H_BOND_SIZE = H_LENGTH_NOW + 1,
   H_CONTACT_SIZE = H_CLOCK + 1,
-  H_STATEFUL_CONTACT_SIZE = H_THETA + 1
+  H_STATEFUL_CONTACT_SIZE = H_THETA + 1,
+  // bonds with an offset; all H_SIZE values: softening bonds
+  H_OFFSET_SIZE = H_OFFSET + 3
 };
 
 // a bond, an unbonded pair in contact, an unbonded pair apart
@@ -65,6 +71,13 @@ inline void swap_file_order(double *values)
 inline bool interacts(const double *h)
 {
   return h[H_STATE] != SEPARATED;
+}
+
+// a bond past its criterion, carrying the cohesive law of its fracture energy (records of
+// H_SIZE values only)
+inline bool softening(const double *h)
+{
+  return h[H_SLOPE] > 0.0;
 }
 
 // A pair as it is now: the minimum-image vector d from i to j and its square; then (finish())

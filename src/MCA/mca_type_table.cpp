@@ -115,6 +115,8 @@ TypeTable MCA::build_type_table(MaterialLibrary library, const std::vector<std::
       if (t.side_criterion[ij].kind != FractureCriterion::NONE ||
           t.side_criterion[ji].kind != FractureCriterion::NONE)
         t.any_fracture = true;
+      if (t.side_criterion[ij].energy > 0.0 || t.side_criterion[ji].energy > 0.0)
+        t.any_softening = true;
       if (fr.kind != FrictionLaw::NONE || bf.enabled || !t.bondable[ij]) t.unbonded_physics = true;
       if (bf.enabled) t.any_forming = true;
       if (fr.has_state()) t.any_friction_state = true;

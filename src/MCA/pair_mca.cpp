@@ -28,6 +28,7 @@
 #include "mca_fracture.h"
 #include "mca_physics.h"
 #include "mca_plasticity.h"
+#include "mca_principal_stress.h"
 
 #include <algorithm>
 #include <atomic>
@@ -180,7 +181,7 @@ void PairMCA::init_style()
                    "Pair style mca: plane and thickness apply to 2d runs; this 3d run "
                    "ignores them");
   store = FixMCAPairs::instance(lmp);
-  store->fit_record_size(any_contact, table.any_friction_state);
+  store->fit_record_size(any_contact, table.any_friction_state, table.any_softening);
   surface_offsets = store->has_offsets();
 
   // the records hold the bonds; a list every step only finds the unbonded pairs that touch,
@@ -735,6 +736,8 @@ template <int STRESS, int TRIAL, int CONTACTS, int OFFSETS, int ALIKE> void Pair
 
   const bool lengths_known = this->lengths_known();
   const int sums = (STRESS ? SUMS_STRESS : 0) | (CONTACTS && table.any_forming ? SUMS_EVENTS : 0);
+  // the trial pass of a fracture scene with fracture energies: softening bonds take their return
+  const bool cohesive = TRIAL && table.any_softening;
 
   run_pass(
       [=](int first, int last, const PassSink &sink) {
@@ -766,6 +769,7 @@ template <int STRESS, int TRIAL, int CONTACTS, int OFFSETS, int ALIKE> void Pair
               if (surface_offsets) std::fill(&h[H_OFFSET], &h[H_OFFSET] + 3, 0.0);
             }
           } else {
+            if (cohesive && softening(h)) soften_bond(h, step);
             add_bond_work(h, step);
           }
           if (eflag) tally_energy(sink, i, j, h[H_WORK]);
@@ -830,6 +834,7 @@ template <int ALIKE> void PairMCA::break_bonds_and_apply_forces()
   double *sint2 = intensity_squared;
   const FractureCriterion *criterion = table.side_criterion.data();
   const int stride = table.ntypes + 1;    // TypeTable::index()
+  const bool cohesive = table.any_softening;
   for_atoms(0, atom->nlocal + atom->nghost, [=](int first, int last) {
     for (int i = first; i < last; i++) sint2[i] = stress_intensity_squared(stress[i]);
   });
@@ -841,14 +846,22 @@ template <int ALIKE> void PairMCA::break_bonds_and_apply_forces()
           if (h[H_STATE] == BONDED) {
             const FractureCriterion &ci = criterion[type[i] * stride + type[j]];
             const FractureCriterion &cj = criterion[type[j] * stride + type[i]];
-            if (bond_fails(ci, cj, stress[i], stress[j], sint2[i], sint2[j], g.n, h[H_SIGMA],
-                           &h[H_TAU])) {
+            if (cohesive && softening(h)) {
+              // the cohesive law, not the criterion, holds a softening bond (eval())
+              if (!(h[H_STRENGTH] > 0.0)) {
+                break_bond(sink, i, j, h, g, (ci.energy > 0.0 ? ci : cj).kind, CRACK_OPENED);
+                if (h[H_STATE] == SEPARATED) return;
+              }
+            } else if (bond_fails(ci, cj, stress[i], stress[j], sint2[i], sint2[j], g.n, h[H_SIGMA],
+                                  &h[H_TAU])) {
               // the side further beyond its strength breaks it
               const double fi = failure_ratio(ci, stress[i], g.n, h[H_SIGMA], &h[H_TAU]);
               const double fj = failure_ratio(cj, stress[j], g.n, h[H_SIGMA], &h[H_TAU]);
               const FractureCriterion &c = fi >= fj ? ci : cj;
-              break_bond(sink, i, j, h, g, c.kind, break_mode(c, h[H_SIGMA], &h[H_TAU]));
-              if (h[H_STATE] == SEPARATED) return;
+              if (!(c.energy > 0.0 && start_cohesive_law(sink, i, j, h, g, c))) {
+                break_bond(sink, i, j, h, g, c.kind, break_mode(c, h[H_SIGMA], &h[H_TAU]));
+                if (h[H_STATE] == SEPARATED) return;
+              }
             }
           }
           apply_pair_force(sink, i, j, g, h, offset_of(h), ALIKE);
@@ -889,6 +902,32 @@ void PairMCA::break_bond(const PassSink &sink, int i, int j, double *h, const Pa
   const double stiffness = pair_stiffness(table.G[ti], g.qi, table.G[tj], g.qj);
   break_into_contact(h, g.r, stiffness, update->dt, !update->setupflag,
                      table.friction[table.index(ti, tj)]);
+  // a contact has no cohesive law (a bond it welds into starts intact)
+  if (table.any_softening) h[H_SLOPE] = h[H_STRENGTH] = 0.0;
+}
+
+// A bond that reaches its criterion c, which has a fracture energy: it starts to soften along its
+// cohesive law (start_softening(); the crack normal from the mean averaged stress of its
+// elements), with a record of its start; false if it cannot soften and breaks at once.
+bool PairMCA::start_cohesive_law(const PassSink &sink, int i, int j, double *h,
+                                 const PairGeometry &g, const FractureCriterion &c) const
+{
+  const double *si = avec->stress[i], *sj = avec->stress[j];
+  const double mean[6] = {0.5 * (si[0] + sj[0]), 0.5 * (si[1] + sj[1]), 0.5 * (si[2] + sj[2]),
+                          0.5 * (si[3] + sj[3]), 0.5 * (si[4] + sj[4]), 0.5 * (si[5] + sj[5])};
+  double principal[3], crack_normal[3];
+  if (domain->dimension == 2) {
+    // in the plane: the out-of-plane stress is no crack direction
+    const double angle = 0.5 * std::atan2(2.0 * mean[3], mean[0] - mean[1]);
+    crack_normal[0] = std::cos(angle);
+    crack_normal[1] = std::sin(angle);
+    crack_normal[2] = 0.0;
+  } else {
+    principal_stresses(mean, principal, crack_normal);
+  }
+  if (!start_softening(h, c, g.n, crack_normal)) return false;
+  if (broken_log.active()) broken_log.record(*sink.broken, i, j, h, g, c.kind, SOFTENING_STARTS);
+  return true;
 }
 
 // mean stress of each element before the step, for the lagged coupling's increment

@@ -207,6 +207,8 @@ class PairMCA : public Pair, public MCA::Interaction, protected SettingsMCA {
   template <int ALIKE> void break_bonds_and_apply_forces();
   void break_bond(const PassSink &sink, int i, int j, double *h, const MCA::PairGeometry &g,
                   int criterion, int mode) const;
+  bool start_cohesive_law(const PassSink &sink, int i, int j, double *h, const MCA::PairGeometry &g,
+                          const MCA::FractureCriterion &c) const;
   void remember_means();
   void set_lagged_mean_increments();
   void plastic_return();

@@ -137,6 +137,26 @@ void SettingsMCA::check_sizes(LAMMPS *lmp, const TypeTable &table, bool any_cont
                "the neighbor skin {}: pairs to be bonded would be missed; increase the skin "
                "(neighbor command) to at least {:.6g}",
                tolerance, dmax, neighbor->skin, needed);
+  // a softening bond can carry its fracture energy only if its law softens slower than the bond
+  // unloads: slope t0^2/(2 GF) below the pair stiffness, about 4 G / d (mca_fracture.h)
+  if (table.any_softening && lmp->comm->me == 0) {
+    double finest = 1e300;
+    for (int ti = 1; ti <= table.ntypes; ti++)
+      for (int tj = 1; tj <= table.ntypes; tj++) {
+        const FractureCriterion &c = table.side_criterion[table.index(ti, tj)];
+        if (c.energy > 0.0 && table.has_material(ti) && table.has_material(tj))
+          finest = std::min(finest,
+                            4.0 * std::min(table.G[ti], table.G[tj]) * c.energy /
+                                (c.tensile * c.tensile));
+      }
+    if (dmax > finest)
+      error->warning(FLERR,
+                     "Pair style mca: elements of diameter up to {:.6g} are too coarse for the "
+                     "fracture energy of some bonds, which then open at once (snap-back) "
+                     "instead of dissipating it: their process zone needs diameters below "
+                     "{:.6g} (4 G GF / tensile strength^2)",
+                     dmax, finest);
+  }
   // beyond half a diameter the contact list holds the second neighbours too (a bonded scene
   // without contacts has no list during a run)
   if (any_contact && neighbor->skin > 0.5 * dmin && lmp->comm->me == 0)
