@@ -10,8 +10,9 @@
 #      the DEM models: validation/in.plate_hole)
 #   5. the same MCA scenes with the unit of length scaled by 1000 (d = 1 m instead of 1 mm)
 #   6. uniaxial-stress hardening curves, linear and Ludwik hardening, with unloading (MCA)
-#   7. thick-walled cylinder (scripts/validate-cylinder.sh) and 8. Brazilian disc
-#      (scripts/validate-brazilian.sh), whose own pages the report summarises
+#   7. thick-walled cylinder (scripts/validate-cylinder.sh), 8. Brazilian disc
+#      (scripts/validate-brazilian.sh) and 9. centre-cracked plate with a fracture energy
+#      (scripts/validate-fracture.sh), whose own pages the report summarises
 # Writes doc/validation.md and doc/validation_*.png (validation/analyse.py); the logs go to
 # validation/runs/. Every run's CPU time (user + sys of mpirun and all ranks, /usr/bin/time) and
 # its wall time are recorded in validation/runs/times.txt.
@@ -43,12 +44,14 @@ run() {    # NAME DIR lammps-args... : one run, its log in $runs/NAME.log, its t
   rm -f "$runs/$name.time"
 }
 
-own_pages() {    # 7, 8: the studies with their own pages (ANALYSE_ONLY passes on to them)
+own_pages() {    # 7-9: the studies with their own pages (ANALYSE_ONLY passes on to them)
   [ -n "${SKIP_OWN_PAGES:-}" ] && return
   echo "[validate] thick-walled cylinder (scripts/validate-cylinder.sh)" >&2
   bash scripts/validate-cylinder.sh >/dev/null
   echo "[validate] Brazilian disc (scripts/validate-brazilian.sh)" >&2
   bash scripts/validate-brazilian.sh >/dev/null
+  echo "[validate] centre-cracked plate (scripts/validate-fracture.sh)" >&2
+  bash scripts/validate-fracture.sh >/dev/null
 }
 
 start=$(date +%s)

@@ -700,7 +700,9 @@ def first_table(path):
 for title, page, what in (("7. Thick-walled cylinder (elastic-perfectly plastic)", "validation_cylinder.md",
                            "`bash scripts/validate-cylinder.sh`: plane strain, internal pressure, against Hill's solution"),
                           ("8. Brazilian disc (fracture)", "validation_brazilian.md",
-                           "`bash scripts/validate-brazilian.sh`: Drucker-Prager bonds, flattened disc between rigid platens")):
+                           "`bash scripts/validate-brazilian.sh`: Drucker-Prager bonds, flattened disc between rigid platens"),
+                          ("9. Centre-cracked plate (fracture energy)", "validation_fracture.md",
+                           "`bash scripts/validate-fracture.sh`: the peak stress at up to five element sizes, with and without a fracture energy, against LEFM")):
     if not first_table(os.path.join(DOC, page)):
         continue
     w(f"## {title}")
@@ -772,6 +774,9 @@ if first_table(os.path.join(DOC, "validation_cylinder.md")):
 if first_table(os.path.join(DOC, "validation_brazilian.md")):
     summ.append("| Brazilian disc (fracture), sigma_t against the criterion's prediction | "
                 "[validation_brazilian.md](validation_brazilian.md) | - | - | - |")
+if first_table(os.path.join(DOC, "validation_fracture.md")):
+    summ.append("| centre-cracked plate (fracture energy), peak stress against LEFM and its convergence | "
+                "[validation_fracture.md](validation_fracture.md) | - | - | - |")
 if bar_rows:
     summ.append(f"| pulse in a free bar, speed / sqrt(E/rho) | {bar_rows[0][1] / bar.c0:.4f} ({bar_rows[0][3]:.0f} s) | - | - | - |")
 summ += ["", "MCA is exact for homogeneous deformation and waves (no free surface) on regular and random",
