@@ -568,6 +568,22 @@ TEST(Contact, BrokenBondsBecomeContactsOrOpen)
   EXPECT_EQ(t[H_TAU + 2], 0.0);
 }
 
+TEST(PrincipalStress, LargestDirectionInThePlaneOrInSpace)
+{
+  // 2d: the in-plane block only, even where the out-of-plane stress is the largest
+  const double pure_shear[6] = {-1e6, -1e6, 0.0, 3e6, 0.0, 0.0},
+               along_y[6] = {-2e6, 5e6, 9e6, 0, 0, 0};
+  double n[3];
+  largest_principal_direction(pure_shear, true, n);
+  EXPECT_NEAR(n[0], std::sqrt(0.5), 1e-15);
+  EXPECT_NEAR(n[1], std::sqrt(0.5), 1e-15);
+  EXPECT_EQ(n[2], 0.0);
+  largest_principal_direction(along_y, true, n);
+  EXPECT_NEAR(std::fabs(n[1]), 1.0, 1e-15);
+  largest_principal_direction(along_y, false, n);
+  EXPECT_NEAR(std::fabs(n[2]), 1.0, 1e-15);
+}
+
 TEST(PrincipalStress, AnalyticStates)
 {
   double v[3], n[3];

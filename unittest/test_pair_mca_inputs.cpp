@@ -88,8 +88,9 @@ TEST(Inputs, ElementsTooCoarseForTheFractureEnergyAreWarnedAbout)
 {
   // 4 G GF / ST^2 = 4 x 7.7e10 x 1 / 1e16 = 31 um: the 1 mm elements' bonds would open at once
   const std::string file = temp_path("coarse.mca");
-  write_file(file, "# UNITS: si\nmaterial m\n density 7800\n E 2e11\n nu 0.3\n"
-                   " fracture normal 1e8 1e8 energy 1\n");
+  write_file(file,
+             "# UNITS: si\nmaterial m\n density 7800\n E 2e11\n nu 0.3\n"
+             " fracture normal 1e8 1e8 energy 1\n");
   Lammps L;
   block(L);
   L.cmds({"pair_style mca", "pair_coeff * * " + file + " m"});

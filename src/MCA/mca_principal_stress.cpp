@@ -26,6 +26,19 @@ void MCA::principal_stresses(const double *s, double *values, double *direction1
   for (int k = 0; k < 3; k++) direction1[k] = n[k];
 }
 
+void MCA::largest_principal_direction(const double *s, bool planar, double *direction)
+{
+  if (planar) {
+    const double angle = 0.5 * std::atan2(2.0 * s[3], s[0] - s[1]);
+    direction[0] = std::cos(angle);
+    direction[1] = std::sin(angle);
+    direction[2] = 0.0;
+    return;
+  }
+  double values[3];
+  principal_stresses(s, values, direction);
+}
+
 void MCA::fabric_eigenvalues(const double *fabric, bool planar, double *ascending)
 {
   if (planar) {

@@ -14,6 +14,10 @@ namespace MCA {
 // one of its directions is returned.
 void principal_stresses(const double *s, double *values, double *direction1);
 
+// The direction of the largest principal stress of s; planar: of its in-plane block (the
+// out-of-plane stress of a 2d element is no direction a crack can open in).
+void largest_principal_direction(const double *s, bool planar, double *direction);
+
 // The eigenvalues of a fabric (Voigt) in ascending order; planar: the two of its in-plane block.
 void fabric_eigenvalues(const double *fabric, bool planar, double *ascending);
 

@@ -915,16 +915,8 @@ bool PairMCA::start_cohesive_law(const PassSink &sink, int i, int j, double *h,
   const double *si = avec->stress[i], *sj = avec->stress[j];
   const double mean[6] = {0.5 * (si[0] + sj[0]), 0.5 * (si[1] + sj[1]), 0.5 * (si[2] + sj[2]),
                           0.5 * (si[3] + sj[3]), 0.5 * (si[4] + sj[4]), 0.5 * (si[5] + sj[5])};
-  double principal[3], crack_normal[3];
-  if (domain->dimension == 2) {
-    // in the plane: the out-of-plane stress is no crack direction
-    const double angle = 0.5 * std::atan2(2.0 * mean[3], mean[0] - mean[1]);
-    crack_normal[0] = std::cos(angle);
-    crack_normal[1] = std::sin(angle);
-    crack_normal[2] = 0.0;
-  } else {
-    principal_stresses(mean, principal, crack_normal);
-  }
+  double crack_normal[3];
+  largest_principal_direction(mean, domain->dimension == 2, crack_normal);
   if (!start_softening(h, c, g.n, crack_normal)) return false;
   if (broken_log.active()) broken_log.record(*sink.broken, i, j, h, g, c.kind, SOFTENING_STARTS);
   return true;
