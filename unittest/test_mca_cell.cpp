@@ -123,6 +123,9 @@ TEST(Cell, FccSurfaceCellIsClosedByMirrors)
     EXPECT_NEAR(f.area, in_plane ? 1.5 * S : S, 1e-12 * d * d) << f.normal[2];
   }
   EXPECT_EQ(c.fabric_residual, 0.0);    // not reported for surface cells
+  // its contact points: SURFACE_OFFSET R along the outward normal
+  const double offset[3] = {0.0, 0.0, SURFACE_OFFSET * 0.5 * d};
+  for (int k = 0; k < 3; k++) EXPECT_NEAR(c.offset[k], offset[k], 1e-15 * d) << k;
 }
 
 TEST(Cell, FccSurfaceFabricHasHalfItsNormalComponent)
@@ -172,6 +175,9 @@ TEST(Cell, FccEdgeCellIsTheBulkCell)
     EXPECT_NEAR(f.area, f.normal[2] != 0.0 ? 2.0 * S : S, 1e-12 * d * d) << f.normal[2];
   const double expected[6] = {0.625, 0.625, 1.0, 0.125, 0.0, 0.0};
   for (int k = 0; k < 6; k++) EXPECT_NEAR(c.fabric[k], expected[k], 1e-12) << k;
+  // its contact points: EDGE_OFFSET R along each open axis (+x, +y), none along the edge
+  const double offset[3] = {EDGE_OFFSET * 0.5 * d, EDGE_OFFSET * 0.5 * d, 0.0};
+  for (int k = 0; k < 3; k++) EXPECT_NEAR(c.offset[k], offset[k], 1e-15 * d) << k;
 }
 
 TEST(Cell, CornerCellIsTheCube)

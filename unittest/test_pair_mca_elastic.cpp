@@ -367,9 +367,10 @@ TEST(ElasticEnergy, FreeBlockWithSurfaceBondsConservesEnergy)
 }
 
 // The cantilever of validation/in.cantilever, 5 atomic planes thick (m = 2, 513 elements): its tip
-// compliance w E a / P against the CalculiX reference of the same body, 719.286940 (Richardson,
-// doc/validation_fem.md): within 3%, the target of a beam this thin (2.5% measured; 11.7% too
-// compliant before the surface bonds acted at their offsets).
+// compliance w E a / P against the CalculiX reference of the same body, loaded where MCA's load
+// acts, 705.493353 (Richardson, doc/validation_fem.md): within 1.5% (1.0% measured; the target
+// of a beam this thin is 3%; 4.5% with the edges' offsets those of the faces, 13.8% with the
+// surface bonds on their axes).
 TEST(ElasticSurfaces, FivePlaneCantileverBendsAsItsFiniteElementBody)
 {
   Lammps L;
@@ -380,7 +381,7 @@ TEST(ElasticSurfaces, FivePlaneCantileverBendsAsItsFiniteElementBody)
   const double compliance =
       var->compute_equal("c_wtip") * var->compute_equal("v_E") * a / var->compute_equal("v_P");
   if (rank() == 0) std::printf("cantilever m = 2: w E a / P = %.6f\n", compliance);
-  EXPECT_NEAR(compliance / 719.286940, 1.0, 0.03);
+  EXPECT_NEAR(compliance / 705.493353, 1.0, 0.015);
 }
 
 TEST(PairMCAInput, BadInputIsAClearError)

@@ -155,10 +155,13 @@ constexpr double TANGENT_COS = 0.2;
 // a beam of a few planes is too compliant, by a term falling as 1/planes^2 (doc/
 // validation_fem.md, spring_layer_model() of validation/fem/report.py). A bond between two
 // surface elements therefore acts at a contact point offset outward (pair_offset(), mca_pair.h),
-// by SURFACE_OFFSET times the radius along the outward normal (along each open axis at the edges
-// of a block): for the (100) faces of fcc, whose bonds taken as springs at their midpoints show
-// the term, the offset 5/36 of the plane spacing sqrt2 R removes it.
+// by SURFACE_OFFSET times the radius along the outward normal: for the (100) faces of fcc, whose
+// bonds taken as springs at their midpoints show the term, the offset 5/36 of the plane spacing
+// sqrt2 R removes it. With it, the block's edges (the corners of a beam's section, farthest from
+// both axes) leave a term falling as 1/planes^3, which EDGE_OFFSET times the radius along each
+// open axis of an edge or corner element, 701/2268 of the plane spacing, removes.
 constexpr double SURFACE_OFFSET = 5.0 * 1.4142135623730951 / 36.0;
+constexpr double EDGE_OFFSET = 701.0 * 1.4142135623730951 / 2268.0;
 
 // nfaces faces with weights qS/V and unit normals n (3 per face); u: outward surface normal;
 // dimension: 2 or 3.

@@ -23,23 +23,25 @@ def timoshenko(m):
 # the free-surface area factors pair_style mca gives the bonds of a (100) fcc face in its tangent
 # plane and the bonds along an edge (mca_physics.h: surface_area_factor, edge_area_factor), and
 # the offset of a surface element's contact points, in half lattice constants (SURFACE_OFFSET R,
-# R = a / (2 sqrt2)) per open side
-FACE_FACTOR, EDGE_FACTOR, OFFSET = 1.5, 2.0, 5.0 / 36.0
+# R = a / (2 sqrt2)) per open side, and that of an edge element (EDGE_OFFSET R)
+FACE_FACTOR, EDGE_FACTOR, OFFSET, EDGE_OFFSET = 1.5, 2.0, 5.0 / 36.0, 701.0 / 2268.0
 
 
-def spring_layer_model(m, offsets=False):
+def spring_layer_model(m, offsets=False, edge_offset=EDGE_OFFSET):
     """Axial and bending stiffness, against the continuum of the same section, of the beam's fcc
     lattice taken as springs along the bonds, each carrying the axial strain at its midpoint with
     the area of its pair (the mean of its two faces, scaled as pair_style mca scales them at the
     faces and edges); with offsets, the bonds between surface elements carry it at their contact
-    points (mca_pair.h pair_offset()). Lengths in half lattice constants; bending about y.
+    points (mca_pair.h pair_offset()), edge_offset at the edges. Lengths in half lattice
+    constants; bending about y.
     Returns (EA, EI)."""
     n = 2 * m
     def edge_or_face(y, z):
         return (y in (0, n)) + (z in (0, n))
     def offset(y, z):
         """the element's offset: along each open side"""
-        return (OFFSET * ((y == n) - (y == 0)), OFFSET * ((z == n) - (z == 0)))
+        e = edge_offset if edge_or_face(y, z) == 2 else OFFSET
+        return (e * ((y == n) - (y == 0)), e * ((z == n) - (z == 0)))
     def face_factor(y, z, dy, dz):
         """the factor element (y, z) gives its face toward (y + dy, z + dz)"""
         open_sides = edge_or_face(y, z)
@@ -240,8 +242,8 @@ if mca:
              "against the FEM of the same body is the error of the method; the error against Timoshenko "
              "mixes it with beam theory's own (the table above).\n")
     ms = sorted(mca)
-    def model_errors(offsets, digits=1):
-        return " / ".join(f"{100 * (1 / spring_layer_model(m, offsets)[1] - 1):+.{digits}f}%"
+    def model_errors(offsets, digits=1, edge_offset=EDGE_OFFSET):
+        return " / ".join(f"{100 * (1 / spring_layer_model(m, offsets, edge_offset)[1] - 1):+.{digits}f}%"
                           for m in ms)
     L.append("Why the surface bonds act at offset contact points (`spring_layer_model()` of "
              "validation/fem/report.py): the beam's lattice taken as springs along its bonds, each "
@@ -258,10 +260,13 @@ if mca:
              "give both (larger tangent faces that give the moment overstiffen the bar in tension; "
              "smaller inner faces break the fabric identity (4) of the elements below). A bond between "
              "two surface elements therefore acts at a contact point offset outward by 5/36 of the "
-             "plane spacing per open side, the offset that removes the 1/planes^2 term from the "
-             "model (there: " + model_errors(True, 2) + "; at m = 8 "
-             f"{100 * (1 / spring_layer_model(8, True)[1] - 1):+.3f}% against "
-             f"{100 * (1 / spring_layer_model(8)[1] - 1):+.2f}% without): the contact point moves "
+             "plane spacing, the offset that removes the 1/planes^2 term from the model (there: "
+             + model_errors(True, 2, OFFSET) + "). The edges of the section, farthest from both axes, "
+             "then leave a term falling as 1/planes^3, which an offset of 701/2268 of the plane "
+             "spacing along each open axis of an edge element removes (there: "
+             + model_errors(True, 3) + "; at m = 8 "
+             f"{100 * (1 / spring_layer_model(8, True)[1] - 1):+.4f}% against "
+             f"{100 * (1 / spring_layer_model(8)[1] - 1):+.2f}% without offsets): the contact point moves "
              "with the relative rotation of the two elements, in the bond's stresses and in their "
              "strain traces, and its force gives them the matching torques (doc/pair_style_mca.md, "
              "keyword surface_offset). MCA: " + " / ".join(f"{100 * cost_cantilever[m][1]:+.2f}%" for m in ms)
