@@ -9,6 +9,11 @@
 #                                              others: n = 16 takes about 6 CPU minutes and 4 GB)
 #   RESUME=1 bash scripts/validate-fem.sh     (keep the cantilever FEM and MCA runs already done)
 #   ANALYSE_ONLY=1 bash scripts/validate-fem.sh  (redo the page from the runs there)
+#   CANTILEVER2D_ONLY=1 bash scripts/validate-fem.sh  (only the 2d cantilever's FEM and MCA runs
+#                                              not in runs/ yet, then the page from all runs there:
+#                                              delete runs/mca2d_* to redo its MCA runs)
+#   EMAX2D=N bash scripts/validate-fem.sh     (largest 2d cantilever mesh in elements, default
+#                                              65000: about a minute of ccx and 5 GB)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$PWD
@@ -34,8 +39,63 @@ ccx_run() {    # DIR: ccx on DIR/beam.inp, CPU user sys wall in DIR/time.txt
   if grep -q "ERROR" "$1/ccx.log"; then grep -A3 ERROR "$1/ccx.log" >&2; exit 1; fi
 }
 
+lmp_run() {    # NAME DIR lammps-args...: log in RUNS/NAME.log, CPU and wall in RUNS/NAME.time
+  local name=$1 dir=$2
+  shift 2
+  [ -s "$runs/$name.time" ] && return    # RESUME: done before (time -o makes the file at the start)
+  echo "[fem] MCA $name" >&2
+  (cd "$dir" && /usr/bin/time -o "$runs/$name.time" -f "%U %S %e" mpirun --bind-to none \
+    --mca mpi_yield_when_idle 1 -np "${NP:-2}" "$root/build/lmp" -log "$runs/$name.log" \
+    -screen none "$@") || { tail -n 20 "$runs/$name.log" >&2; exit 1; }
+}
+
+# 6. 2d cantilever, plane stress: the bodies of validation/in.cantilever2d (rows 3 .. 13), CPS8
+# meshes refined by 2 up to EMAX2D elements; and the 3-row beam's j = 4 mesh as a slab 1 d thick
+# (what ccx's expansion of plane-stress elements into a slab of their thickness changes)
+cantilever2d_fem() {
+  local rows j d
+  for rows in 3 5 7 9 13; do
+    for j in 1 2 4 8 16; do
+      [ "$($py "$fem/cantilever2d.py" elements "$rows" "$j")" -gt "${EMAX2D:-65000}" ] && continue
+      d=$runs/cantilever2d_rows${rows}_j${j}
+      [ -f "$d/tip.txt" ] && continue
+      mkdir -p "$d"
+      echo "[fem] cantilever2d rows=$rows j=$j" >&2
+      $py "$fem/cantilever2d.py" write "$rows" "$j" "$d" >"$d/info.txt"
+      ccx_run "$d"
+      $py "$fem/cantilever2d.py" read "$d" >"$d/tip.txt"
+      rm -f "$d"/beam.frd "$d"/beam.12d "$d"/spooles.out
+    done
+  done
+  d=$runs/cantilever2d_slab_rows3_j4
+  if [ ! -f "$d/tip.txt" ]; then
+    mkdir -p "$d"
+    $py "$fem/cantilever2d.py" write 3 4 "$d" 1.0 >"$d/info.txt"
+    ccx_run "$d"
+    $py "$fem/cantilever2d.py" read "$d" >"$d/tip.txt"
+    rm -f "$d"/beam.frd "$d"/beam.12d "$d"/spooles.out
+  fi
+}
+# its MCA runs, on 1 MPI rank
+cantilever2d_mca() {
+  local rows
+  grep -m1 "^variable *E equal" validation/in.cantilever2d | awk '{print $4}' >"$runs/mca2d_E.txt"
+  for rows in 3 5 7 9 13; do
+    NP=1 lmp_run "mca2d_rows$rows" validation -in in.cantilever2d -var vdir "$root/validation" \
+      -var rows "$rows"
+  done
+}
+
 start=$(date +%s)
-if [ -z "${ANALYSE_ONLY:-}" ]; then
+if [ -n "${CANTILEVER2D_ONLY:-}" ] && [ -z "${ANALYSE_ONLY:-}" ]; then
+  mkdir -p "$runs"
+  cantilever2d_fem
+  if [ -z "${SKIP_MCA:-}" ]; then
+    bash scripts/build.sh >/dev/null
+    export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+    cantilever2d_mca
+  fi
+elif [ -z "${ANALYSE_ONLY:-}" ]; then
   [ -z "${RESUME:-}" ] && rm -rf "$runs"
   mkdir -p "$runs"
   # 1. cantilever: the bodies of validation/in.cantilever (m = 1..4, scripts/validate.sh)
@@ -57,19 +117,11 @@ if [ -z "${ANALYSE_ONLY:-}" ]; then
   if [ -f "$fem/plate.py" ]; then
     $py "$fem/plate.py" all "$runs"
   fi
+  cantilever2d_fem
   if [ -z "${SKIP_MCA:-}" ]; then
     bash scripts/build.sh >/dev/null
     export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
     grep -m1 "^variable *E equal" validation/in.cantilever | awk '{print $4}' >"$runs/mca_E.txt"
-    lmp_run() {    # NAME DIR lammps-args...: log in RUNS/NAME.log, CPU and wall in RUNS/NAME.time
-      local name=$1 dir=$2
-      shift 2
-      [ -s "$runs/$name.time" ] && return    # RESUME: done before (time -o makes the file at the start)
-      echo "[fem] MCA $name" >&2
-      (cd "$dir" && /usr/bin/time -o "$runs/$name.time" -f "%U %S %e" mpirun --bind-to none \
-        --mca mpi_yield_when_idle 1 -np "${NP:-2}" "$root/build/lmp" -log "$runs/$name.log" \
-        -screen none "$@") || { tail -n 20 "$runs/$name.log" >&2; exit 1; }
-    }
     for m in 1 2 3 4; do
       per=(); [ "$m" -eq 1 ] && per=(-var periods 10)    # as scripts/validate.sh
       lmp_run "mca_m$m" validation -in in.cantilever -var vdir "$root/validation" -var method mca \
@@ -112,6 +164,7 @@ if [ -z "${ANALYSE_ONLY:-}" ]; then
       -var scripts "$root/scripts" -var geo "$root/examples/notched_bar/notched_conforming.geo"
     echo "[fem] notched bar" >&2
     $py "$fem/notched.py" all "$runs"
+    cantilever2d_mca
   fi
   echo "$(( $(date +%s) - start ))" >"$runs/elapsed.txt"
 fi

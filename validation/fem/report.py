@@ -645,10 +645,144 @@ if cost_cantilever or cost_plate:
         L.append("")
 
 
-def times(pattern):
-    """Sums of CPU (user + sys) and wall time of the runs whose time files match."""
+S3 = math.sqrt(3.0) / 2.0     # the row spacing of the 2d cantilever, in d
+KAPPA = 10 * (1 + NU) / (12 + 11 * NU)
+
+
+def timoshenko2d(rows, kappa=KAPPA):
+    """Compliance w E t / P of plane-stress Timoshenko beam theory for the 2d cantilever,
+    lengths in d: thickness h = rows s, lever L = (10 rows - 1) d from the centres of the last
+    clamped elements to the loaded ones."""
+    h, lever = rows * S3, 10.0 * rows - 1.0
+    return 4 * (lever / h) ** 3 + 2 * (1 + NU) * (lever / h) / kappa
+
+
+def cantilever2d_fem():
+    """Per rows, the meshes of validation/fem/cantilever2d.py (coarsest first)."""
+    out = {}
+    for d in glob.glob(f"{runs}/cantilever2d_rows*_j*"):
+        mm = re.search(r"_rows(\d+)_j(\d+)$", d)
+        if not mm or not os.path.exists(f"{d}/tip.txt"):
+            continue
+        info, tip = read_kv(f"{d}/info.txt"), read_kv(f"{d}/tip.txt")
+        out.setdefault(int(mm.group(1)), []).append(
+            dict(j=int(mm.group(2)), el=int(info["elements"]), nodes=int(info["nodes"]),
+                 dof=int(info["dof"]), cpu=cpu_of(f"{d}/time.txt"), w=float(tip["tip"])))
+    for rows in out:
+        out[rows].sort(key=lambda r: r["j"])
+    return out
+
+
+def mca2d_runs():
+    """CANTILEVER2D lines of validation/in.cantilever2d: rows natoms P tip h L tip80 t."""
+    out = {}
+    for f in glob.glob(f"{runs}/mca2d_rows*.log"):
+        for line in open(f):
+            if line.startswith("CANTILEVER2D "):
+                p = line.split()
+                out[int(p[1])] = dict(natoms=int(p[2]), P=float(p[3]), w=float(p[4]),
+                                      h=float(p[5]), L=float(p[6]), w80=float(p[7]),
+                                      t=float(p[8]), cpu=cpu_of(f[:-4] + ".time"))
+    return out
+
+
+res2d = cantilever2d_fem()
+if res2d:
+    L.append("## 6. 2d cantilever (validation/in.cantilever2d), plane stress\n")
+    L.append("Body (`validation/fem/cantilever2d.py`): the MCA beam of N rows of hexagonally packed "
+             "discs (spacing d, rows along x, s = sqrt3/2 d apart, alternately starting at x = 0 and "
+             "d/2, elements up to x = len = 10N d) as the union of its elements' cells, taken as "
+             "strips: row k owns y_k - s/2 .. y_k + s/2 (a hexagonal cell has the area d s; the "
+             "zigzag edges of the cells are not followed), thickness h = N s. The elements with "
+             "x <= 1.1 d are frozen (`fix freeze`): each row's strip starts at the centre of its last "
+             "frozen element (x = d, or d/2 in the rows that start at d/2) and ends d/2 beyond its "
+             "last element; the body's boundary with the frozen cells (those segments, and the steps "
+             "d/2 <= x <= d between rows) is clamped (u = 0). Load: P/N on the last element of each "
+             "row, as a uniform shear traction on the segment of its strip through that element's "
+             "centre (x = len, or len - d/2; consistent nodal forces). Tip deflection: the mean over "
+             "the rows of -uy along those segments (shape-function integration), MCA's mean over its "
+             "loaded elements. Plane stress, nu = 0.3: the compliance w E t / P (t the thickness) is "
+             "dimensionless.\n")
+    slab = f"{runs}/cantilever2d_slab_rows3_j4/tip.txt"
+    thin = [r for r in res2d.get(3, []) if r["j"] == 4]
+    slab_text = ""
+    if os.path.exists(slab) and thin:
+        slab_text = (f" (the mesh j = 4 of 3 rows as a slab 1 d thick: "
+                     f"{100 * (float(read_kv(slab)['tip']) / thin[0]['w'] - 1):+.2f}%)")
+    L.append("Mesh: CPS8 (8-node plane-stress quadrilaterals, full integration), structured, on a "
+             "grid of d/(2j) in x and s/j in y (every breakpoint of the body is a grid line), "
+             "refined by 2 up to 65000 elements (`EMAX2D`). ccx expands plane elements into one "
+             "layer of 20-node bricks of the section's thickness, a slab with free faces, in plane "
+             "stress as it gets thin: 0.01 d here" + slab_text + ". CPU and Richardson as in "
+             "section 1.\n")
+    ref2d = {}
+    for rows in sorted(res2d):
+        meshes = res2d[rows]
+        fin = meshes[-1]["w"]
+        L.append(f"### {rows} rows: {10 * rows} d long, h = {rows * S3:.4f} d\n")
+        L.append("| mesh j | elements | nodes | DOF | CPU (s) | tip compliance w E t / P | change against finest | against Richardson |")
+        L.append("|---|---|---|---|---|---|---|---|")
+        if len(meshes) < 3:
+            for r in meshes:
+                L.append(f"| {r['j']} | {r['el']} | {r['nodes']} | {r['dof']} | {r['cpu']:.2f} | "
+                         f"{r['w']:.6f} | {100 * (r['w'] / fin - 1):+.4f}% | |")
+            L.append("")
+            continue
+        p, wext = richardson([r["w"] for r in meshes])
+        ref2d[rows] = wext
+        for r in meshes:
+            L.append(f"| {r['j']} | {r['el']} | {r['nodes']} | {r['dof']} | {r['cpu']:.2f} | {r['w']:.6f} | "
+                     f"{100 * (r['w'] / fin - 1):+.4f}% | {100 * (r['w'] / wext - 1):+.4f}% |")
+        L.append(f"| Richardson (p = {p:.2f}) | | | | | {wext:.6f} | {100 * (wext / fin - 1):+.4f}% | |")
+        if len(meshes) >= 4:
+            p0, w0 = richardson([r["w"] for r in meshes[:-1]])
+            L.append(f"\nRichardson from the three meshes before (j = {meshes[-4]['j']}, "
+                     f"{meshes[-3]['j']}, {meshes[-2]['j']}): {w0:.6f} (p = {p0:.2f}), "
+                     f"{100 * (w0 / wext - 1):+.4f}% against the one above.")
+        L.append("")
+    mca2d = mca2d_runs()
+    if mca2d and ref2d:
+        E2d = float(open(f"{runs}/mca2d_E.txt").read())
+        shear_5_6 = max(abs(timoshenko2d(r, 5.0 / 6.0) / timoshenko2d(r) - 1) for r in mca2d)
+        L.append("### MCA against FEM\n")
+        L.append("MCA: `cd validation && ../build/lmp -in in.cantilever2d -var vdir $PWD -var rows N` "
+                 f"(1 MPI rank; target material nu030: E = {E2d:g} Pa, nu = 0.3, `pair_style mca "
+                 "plane stress thickness` d; load P giving 1.4 MPa bending stress at the clamp; "
+                 "relaxed as validation/in.cantilever). Compliance: MCA's tip deflection times E t / P. "
+                 "FEM: the Richardson value above. Timoshenko: plane stress, h = N s, lever L = "
+                 "(10N - 1) d from the centres of the last clamped elements to the loaded ones (the "
+                 "same in every row), shear coefficient 10(1 + nu)/(12 + 11 nu) as in section 1 (5/6: "
+                 f"at most {100 * shear_5_6:.2f}% more); it knows neither the steps of the clamp nor "
+                 "those of the loaded end.\n")
+        L.append("| rows | elements | P (N) | MCA tip (m) | MCA compliance | FEM compliance | MCA / FEM - 1 | Timoshenko | MCA / Timoshenko - 1 | Timoshenko / FEM - 1 | last 20% | CPU (s) |")
+        L.append("|---|---|---|---|---|---|---|---|---|---|---|---|")
+        for rows in sorted(mca2d):
+            r = mca2d[rows]
+            c = r["w"] * E2d * r["t"] / r["P"]
+            wf = ref2d.get(rows, float("nan"))
+            wt = timoshenko2d(rows)
+            L.append(f"| {rows} | {r['natoms']} | {r['P']:.5g} | {r['w']:.5e} | {c:.1f} | {wf:.1f} | "
+                     f"{100 * (c / wf - 1):+.2f}% | {wt:.1f} | {100 * (c / wt - 1):+.2f}% | "
+                     f"{100 * (wt / wf - 1):+.2f}% | {100 * (r['w'] / r['w80'] - 1):+.2f}% | "
+                     f"{r['cpu']:.1f} |")
+        L.append("")
+        scaled = " / ".join(
+            f"{(mca2d[r]['w'] * E2d * mca2d[r]['t'] / mca2d[r]['P'] / ref2d[r] - 1) * r * r:.2f}"
+            for r in sorted(mca2d) if r in ref2d)
+        L.append("'last 20%': as in section 1. (MCA / FEM - 1) x rows^2 = " + scaled + " at rows = "
+                 + " / ".join(str(r) for r in sorted(mca2d) if r in ref2d) + ": the error falls as "
+                 "1/rows^2. 2d discs have no offset contact points (`surface_offset` is 3d only, "
+                 "doc/pair_style_mca.md): the bonds of the surface rows act on their axes, as those of "
+                 "the 3d beam in the last column of section 1's table.\n")
+
+
+def times(pattern, exclude=None):
+    """Sums of CPU (user + sys) and wall time of the runs whose time files match (and whose
+    names do not start with exclude)."""
     cpu = wall = 0.0
     for f in glob.glob(pattern):
+        if exclude and os.path.basename(f).startswith(exclude):
+            continue
         v = [float(x) for x in open(f).read().split()[:3]]
         cpu, wall = cpu + v[0] + v[1], wall + v[2]
     return cpu, wall
@@ -657,13 +791,19 @@ def times(pattern):
 fc, fw = times(f"{runs}/*_n*/time.txt")
 pc, pw = times(f"{runs}/plate_a*_N*/time.txt")
 nc, nw = times(f"{runs}/notched*_h*/time.txt")
-mc, mw = times(f"{runs}/*.time")
+mc, mw = times(f"{runs}/*.time", exclude="mca2d_")
 L.append("## Runtime\n")
 L.append(f"`bash scripts/validate-fem.sh` on this machine (2 cores, shared with other jobs), the sums over "
          f"its runs: cantilever FEM {fc:.0f} s CPU, {fw:.0f} s wall; plate FEM {pc:.0f} s CPU, {pw:.0f} s "
          f"wall; notched bar FEM {nc:.0f} s CPU, {nw:.0f} s wall; MCA (2 MPI ranks) {mc:.0f} s CPU, "
          f"{mw:.0f} s wall; in all {(fw + pw + nw + mw) / 60:.0f} minutes "
          "wall, most of it the finest cantilever mesh.\n")
+c2c, c2w = times(f"{runs}/cantilever2d_*/time.txt")
+m2c, m2w = times(f"{runs}/mca2d_*.time")
+if c2w or m2w:
+    L.append(f"The 2d cantilever (section 6): FEM {c2c:.0f} s CPU, {c2w:.0f} s wall; MCA (1 MPI rank) "
+             f"{m2c:.0f} s CPU, {m2w:.0f} s wall; {(c2w + m2w) / 60:.0f} minutes wall more "
+             "(`CANTILEVER2D_ONLY=1` runs that stage alone).\n")
 L.append("""## Not done yet
 
 - The plate with the staircase hole the lattice cuts (the union of the remaining elements'
