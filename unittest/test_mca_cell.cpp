@@ -230,6 +230,25 @@ TEST(Cell, PlanarCellIsAPrism)
   EXPECT_LT(c.fabric_residual, 1e-12);
 }
 
+TEST(Cell, PlanarSurfaceCellIsTheBulkHexagonWithItsContactPointsOffset)
+{
+  // 2d: a disc of the top row of a hexagonal packing (rows along x), its 2 in-row and 2 lower
+  // neighbours. The mirrors close it as the bulk hexagon; its in-row faces carry the force of
+  // the bulk along the row (factor 5/4: (2 x 5/4 + 2 x 1/4) / 3 = 1), and its contact points lie
+  // PLANAR_SURFACE_OFFSET R above its centre (1/10 of the row spacing)
+  const double d = 1e-3, t = 5e-3;
+  std::vector<std::array<double, 3>> v;
+  for (int k : {0, 3, 4, 5}) v.push_back({std::cos(k * M_PI / 3), std::sin(k * M_PI / 3), 0.0});
+  const ElementCell c = laguerre_cell(0.5 * d, partners_at(v, d), 2, t);
+  EXPECT_TRUE(c.surface);
+  EXPECT_NEAR(c.volume, SQ3 / 2 * d * d * t, 1e-12 * d * d * t);
+  ASSERT_EQ(c.faces.size(), 4u);
+  for (const auto &f : c.faces)
+    EXPECT_NEAR(f.area, (std::fabs(f.normal[1]) < 1e-12 ? 1.25 : 1.0) * d / SQ3 * t, 1e-12 * d * t);
+  const double offset[3] = {0.0, 0.1 * SQ3 / 2 * d, 0.0};
+  for (int k = 0; k < 3; k++) EXPECT_NEAR(c.offset[k], offset[k], 1e-15 * d) << k;
+}
+
 TEST(Cell, PeriodicImagesOfOnePartnerAreFacesOfTheirOwn)
 {
   // A periodic fcc box of one unit cell: the 12 neighbours of an atom are 4 images each of the

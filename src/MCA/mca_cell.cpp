@@ -120,9 +120,12 @@ ElementCell unit_cell(double Ri, const std::vector<CellPartner> &partners, int d
     for (int k = 0; k < 3; k++) u[k] = -s[k] / slen;
   int open_side[3] = {0, 0, 0};
   const int nopen = dimension == 3 ? open_axis_sides(partners, open_side) : 0;
-  if (result.surface && dimension == 3)
+  if (result.surface)
     for (int k = 0; k < 3; k++)
-      result.offset[k] = Ri * (nopen >= 2 ? EDGE_OFFSET * open_side[k] : SURFACE_OFFSET * u[k]);
+      result.offset[k] = Ri *
+          (dimension == 2   ? PLANAR_SURFACE_OFFSET * u[k]
+               : nopen >= 2 ? EDGE_OFFSET * open_side[k]
+                            : SURFACE_OFFSET * u[k]);
   if (result.surface && nopen >= 2) {
     // an edge or corner of an axis-aligned block: the mean normal is a diagonal, and its mirror
     // plane would give the cell the wrong volume (7/6 of the bulk cell at an fcc edge); the

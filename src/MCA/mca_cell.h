@@ -39,8 +39,9 @@ struct ElementCell {
   double fabric_residual = 0.0;     // max |(1/V) sum q S n n - I| (interior cells only, else 0)
   double fabric[6] = {0, 0, 0, 0, 0, 0};    // (1/V) sum q S n n of the faces (Voigt), as scaled
   double normal[3] = {0, 0, 0};    // a surface cell's outward normal: minus the mean bond direction
-  // 3d surface cells: SURFACE_OFFSET R along the outward normal, or EDGE_OFFSET R along each
-  // open axis at the edges and corners of a block (mca_physics.h)
+  // the offset of a surface cell's contact points: SURFACE_OFFSET R along the outward normal, or
+  // EDGE_OFFSET R along each open axis at the edges and corners of a block; in 2d
+  // PLANAR_SURFACE_OFFSET R along the normal (mca_physics.h)
   double offset[3] = {0, 0, 0};
   std::vector<CellFace> faces;
 };

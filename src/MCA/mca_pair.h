@@ -322,6 +322,14 @@ MCA_HOT void add_pair_force(const Accumulators &acc, int i, int j, const PairGeo
   }
 }
 
+// Whether a record is a bond whose contact point is offset from its axis (a bond at a free
+// surface; records with offsets).
+inline bool bond_has_offset(const double *h)
+{
+  return h[H_STATE] == BONDED &&
+      (h[H_OFFSET] != 0.0 || h[H_OFFSET + 1] != 0.0 || h[H_OFFSET + 2] != 0.0);
+}
+
 // The offset of the contact point of a bond between two elements at a free surface: the mean of
 // their offsets oi, oj (surface_offset()), without its component along the pair direction n;
 // zero unless both have one.

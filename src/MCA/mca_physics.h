@@ -159,9 +159,12 @@ constexpr double TANGENT_COS = 0.2;
 // bonds taken as springs at their midpoints show the term, the offset 5/36 of the plane spacing
 // sqrt2 R removes it. With it, the block's edges (the corners of a beam's section, farthest from
 // both axes) leave a term falling as 1/planes^3, which EDGE_OFFSET times the radius along each
-// open axis of an edge or corner element, 701/2268 of the plane spacing, removes.
+// open axis of an edge or corner element, 701/2268 of the plane spacing, removes. In 2d the
+// (10) rows of a hexagonal packing show the 1/rows^2 term alike, and PLANAR_SURFACE_OFFSET times
+// the radius along the outward normal, 1/10 of the row spacing sqrt3 R, removes it.
 constexpr double SURFACE_OFFSET = 5.0 * 1.4142135623730951 / 36.0;
 constexpr double EDGE_OFFSET = 701.0 * 1.4142135623730951 / 2268.0;
+constexpr double PLANAR_SURFACE_OFFSET = 1.7320508075688772 / 10.0;
 
 // nfaces faces with weights qS/V and unit normals n (3 per face); u: outward surface normal;
 // dimension: 2 or 3.

@@ -398,7 +398,7 @@ template <int OFFSETS, int ALIKE> void PairMCA::strain_trace_pass()
           // a bond has no use for the contact distance: it keeps the length for the force pass
           if (h[H_STATE] == BONDED) h[H_LENGTH_NOW] = r;
           double share_i, share_j, dr_offset = 0.0;
-          if (OFFSETS && h[H_STATE] == BONDED) {
+          if (OFFSETS && bond_has_offset(h)) {
             double moved[3];
             offset_motion(&h[H_OFFSET], omega[i], omega[j], dt_turn, moved);
             dr_offset = dot3(moved, g.d) / r;

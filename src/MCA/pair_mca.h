@@ -164,14 +164,15 @@ class PairMCA : public Pair, public MCA::Interaction, protected SettingsMCA {
   static constexpr double UNSTABLE_STEP_STRAIN = 0.5;
   void check_stable_strain();
   std::string most_moved_bond();
-  // the offset of a bond's contact point, or nullptr (on the pair axis)
+  // the offset of a bond's contact point, or nullptr (on the pair axis: the bonds inside a body
+  // skip the offsets' kinematics and torques)
   double *offset_of(double *h) const
   {
-    return surface_offsets && h[MCA::H_STATE] == MCA::BONDED ? &h[MCA::H_OFFSET] : nullptr;
+    return surface_offsets && MCA::bond_has_offset(h) ? &h[MCA::H_OFFSET] : nullptr;
   }
   const double *offset_of(const double *h) const
   {
-    return surface_offsets && h[MCA::H_STATE] == MCA::BONDED ? &h[MCA::H_OFFSET] : nullptr;
+    return surface_offsets && MCA::bond_has_offset(h) ? &h[MCA::H_OFFSET] : nullptr;
   }
   void sum_bond_events();
   void reverse_ghost_forces();
