@@ -10,7 +10,10 @@ section stress). Half model (x >= xc, ux = 0 on x = xc), mapped mesh of three bl
 hole, graded towards it. Kt: sxx / S at the top of the hole (x = xc, y = yc + a), the node
 value ccx extrapolates from the integration points (and averages over the elements there).
   plate.py all RUNS      meshes, runs ccx (one at a time), writes RUNS/plate.md
-Lengths in units of d, E = 1, S = 1.
+Lengths in units of d, E = 1, S = 1. ccx expands plane-stress elements into one layer of 20-node
+bricks of the section's thickness, a slab with free faces, which is in plane stress only as its
+thickness goes to 0 (1 d thick, Kt came out 0.66% higher at a = 3 and 0.19% at a = 12, mesh N =
+16): the section is THICK = 0.01 d thin, the end loads scaled with it.
 """
 import math
 import os
@@ -20,6 +23,7 @@ import numpy as np
 
 NU = 0.3
 S3 = math.sqrt(3.0)
+THICK = 0.01                   # the section's thickness / d (plane stress: thin)
 
 
 def geometry(a, stretch=1.0):
@@ -91,7 +95,7 @@ def write(a, N, path, stretch=1.0, field=False):
     L.append("*NSET, NSET=NTOP")
     L.append(f"{top[0]},")
     L += ["*MATERIAL, NAME=EL", "*ELASTIC", f"1.0, {NU}",
-          "*SOLID SECTION, ELSET=EALL, MATERIAL=EL", "1.0",
+          "*SOLID SECTION, ELSET=EALL, MATERIAL=EL", f"{THICK:g}",
           "*BOUNDARY", "NSYM, 1, 1, 0.0", f"{bottom}, 2, 2, 0.0",
           "*STEP", "*STATIC"]
     # traction S = 1 on x = X: consistent nodal forces of the 3-node edges (1/6, 2/3, 1/6)
@@ -102,7 +106,7 @@ def write(a, N, path, stretch=1.0, field=False):
             if abs(xy[n0 - 1][0] - X) < 1e-9 and abs(xy[n1 - 1][0] - X) < 1e-9:
                 le = abs(xy[n1 - 1][1] - xy[n0 - 1][1])
                 for v, w in ((n0, 1 / 6), (n1, 1 / 6), (nm, 2 / 3)):
-                    f[v] = f.get(v, 0.0) + w * le
+                    f[v] = f.get(v, 0.0) + w * le * THICK
     L.append("*CLOAD")   # ccx reads at most 20 characters per field
     L += [f"{v}, 1, {w:.12e}" for v, w in sorted(f.items())]
     if field:    # the stress at every integration point, for averages over MCA cells
@@ -159,7 +163,9 @@ def run_all(runs):
            "in.plate_hole, one row below the plate's middle) with the nominal circular hole of radius "
            "a d; uniform traction S on both ends (the gross-section stress of `plate_load.lmp`), "
            "free top and bottom edges, nu = 0.3. Half model (ux = 0 on the hole's vertical axis), "
-           "CPS8R (8-node plane stress quadrilaterals, reduced integration), a mapped mesh of three "
+           "CPS8R (8-node plane stress quadrilaterals, reduced integration; a section 0.01 d thin, "
+           "since ccx solves plane stress as a slab of the section's thickness: 1 d thick, Kt came "
+           "out 0.66% higher at a = 3), a mapped mesh of three "
            "blocks around the hole (2N + N + N elements along the half hole, 2N outwards, graded "
            "towards the hole as t^2), refined by 2. Kt = sxx / S at the top of the hole (x = xc, "
            "y = yc + a d): the nodal stress ccx extrapolates from the integration points. Heywood: "
