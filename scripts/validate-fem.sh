@@ -83,6 +83,9 @@ cantilever2d_mca() {
   for rows in 3 5 7 9 13; do
     NP=1 lmp_run "mca2d_rows$rows" validation -in in.cantilever2d -var vdir "$root/validation" \
       -var rows "$rows"
+    # the same beam with its surface bonds on their axes (what the offsets do)
+    NP=1 lmp_run "mca2d_axial_rows$rows" validation -in in.cantilever2d \
+      -var vdir "$root/validation" -var rows "$rows" -var mcaoptions "surface_offset no"
   done
 }
 

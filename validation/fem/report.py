@@ -654,6 +654,26 @@ S3 = math.sqrt(3.0) / 2.0     # the row spacing of the 2d cantilever, in d
 KAPPA = 10 * (1 + NU) / (12 + 11 * NU)
 
 
+def hex_spring_layer_model(rows, offset=0.0):
+    """spring_layer_model() of the 2d cantilever: N rows of hexagonally packed discs (rows along
+    x), each bond carrying the axial strain at its midpoint with its pair's area and the x
+    component of its force, per period d along x the in-row bond (weight 1) and the two bonds to
+    the next row (1/4 each: half the x component, crossing the section every other period); the
+    in-row bonds of the two surface rows scaled by 5/4 as pair_style mca scales them (the factor
+    that gives the surface row the bulk's force along it), acting at offset (in row spacings)
+    outward of their axes. Returns (EA, EI) against the continuum of the strip N s thick."""
+    centre = (rows - 1) / 2.0
+    EA = EI = 0.0
+    for k in range(rows):
+        surface = k in (0, rows - 1)
+        w = 1.25 if surface else 1.0
+        lever = abs(k - centre) + (offset if surface else 0.0)
+        EA, EI = EA + w, EI + w * lever * lever
+    for k in range(rows - 1):
+        EA, EI = EA + 0.5, EI + 0.5 * (k + 0.5 - centre) ** 2
+    return EA / (1.5 * rows), EI / (1.5 * rows ** 3 / 12.0)
+
+
 def timoshenko2d(rows, kappa=KAPPA):
     """Compliance w E t / P of plane-stress Timoshenko beam theory for the 2d cantilever,
     lengths in d: thickness h = rows s, lever L = (10 rows - 1) d from the centres of the last
@@ -678,10 +698,10 @@ def cantilever2d_fem():
     return out
 
 
-def mca2d_runs():
+def mca2d_runs(prefix="mca2d_rows"):
     """CANTILEVER2D lines of validation/in.cantilever2d: rows natoms P tip h L tip80 t."""
     out = {}
-    for f in glob.glob(f"{runs}/mca2d_rows*.log"):
+    for f in glob.glob(f"{runs}/{prefix}*.log"):
         for line in open(f):
             if line.startswith("CANTILEVER2D "):
                 p = line.split()
@@ -759,26 +779,40 @@ if res2d:
                  "same in every row), shear coefficient 10(1 + nu)/(12 + 11 nu) as in section 1 (5/6: "
                  f"at most {100 * shear_5_6:.2f}% more); it knows neither the steps of the clamp nor "
                  "those of the loaded end.\n")
-        L.append("| rows | elements | P (N) | MCA tip (m) | MCA compliance | FEM compliance | MCA / FEM - 1 | Timoshenko | MCA / Timoshenko - 1 | Timoshenko / FEM - 1 | last 20% | CPU (s) |")
-        L.append("|---|---|---|---|---|---|---|---|---|---|---|---|")
+        axial2d = mca2d_runs("mca2d_axial_rows")
+        L.append("| rows | elements | P (N) | MCA tip (m) | MCA compliance | FEM compliance | MCA / FEM - 1 | Timoshenko | MCA / Timoshenko - 1 | Timoshenko / FEM - 1 | last 20% | CPU (s) | surface bonds on their axes: MCA / FEM - 1, CPU (s) |")
+        L.append("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+        def compliance(r):
+            return r["w"] * E2d * r["t"] / r["P"]
+        error2d, error2d_axial = {}, {}
         for rows in sorted(mca2d):
             r = mca2d[rows]
-            c = r["w"] * E2d * r["t"] / r["P"]
+            c = compliance(r)
             wf = ref2d.get(rows, float("nan"))
             wt = timoshenko2d(rows)
+            error2d[rows] = c / wf - 1
+            a = axial2d.get(rows)
+            error2d_axial[rows] = compliance(a) / wf - 1 if a else float("nan")
             L.append(f"| {rows} | {r['natoms']} | {r['P']:.5g} | {r['w']:.5e} | {c:.1f} | {wf:.1f} | "
-                     f"{100 * (c / wf - 1):+.2f}% | {wt:.1f} | {100 * (c / wt - 1):+.2f}% | "
+                     f"{100 * error2d[rows]:+.2f}% | {wt:.1f} | {100 * (c / wt - 1):+.2f}% | "
                      f"{100 * (wt / wf - 1):+.2f}% | {100 * (r['w'] / r['w80'] - 1):+.2f}% | "
-                     f"{r['cpu']:.1f} |")
+                     f"{r['cpu']:.1f} | {100 * error2d_axial[rows]:+.2f}%, "
+                     f"{a['cpu'] if a else float('nan'):.1f} |")
         L.append("")
-        scaled = " / ".join(
-            f"{(mca2d[r]['w'] * E2d * mca2d[r]['t'] / mca2d[r]['P'] / ref2d[r] - 1) * r * r:.2f}"
-            for r in sorted(mca2d) if r in ref2d)
-        L.append("'last 20%': as in section 1. (MCA / FEM - 1) x rows^2 = " + scaled + " at rows = "
-                 + " / ".join(str(r) for r in sorted(mca2d) if r in ref2d) + ": the error falls as "
-                 "1/rows^2. 2d discs have no offset contact points (`surface_offset` is 3d only, "
-                 "doc/pair_style_mca.md): the bonds of the surface rows act on their axes, as those of "
-                 "the 3d beam in the last column of section 1's table.\n")
+        rs = sorted(mca2d)
+        def pct(values, digits=2):
+            return " / ".join(f"{100 * v:+.{digits}f}%" for v in values)
+        L.append("'last 20%': as in section 1. Why the bonds of the surface rows act at offset contact "
+                 "points (`hex_spring_layer_model()` of validation/fem/report.py): the spring model of "
+                 "section 1 on the hexagonal rows, the in-row bonds of the surface rows scaled by 5/4 as "
+                 "pair_style mca scales them. Its axial stiffness is exact; its bending stiffness is "
+                 "short by 1/EI - 1 = " + pct([1 / hex_spring_layer_model(r)[1] - 1 for r in rs], 1)
+                 + " at " + " / ".join(str(r) for r in rs) + " rows, as MCA with the surface bonds "
+                 "on their axes (" + pct([error2d_axial[r] for r in rs], 1) + "), a term in "
+                 "1/rows^2 (exactly: the model's EI lacks (rows/4 - 1/8) of the bonds' weight times "
+                 "the row spacing squared); an offset of 1/10 of the row spacing outward removes it "
+                 "(there: " + pct([1 / hex_spring_layer_model(r, 0.1)[1] - 1 for r in rs])
+                 + "). MCA with it: " + pct([error2d[r] for r in rs]) + ".\n")
 
 
 def times(pattern, exclude=None):
