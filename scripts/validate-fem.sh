@@ -49,32 +49,31 @@ lmp_run() {    # NAME DIR lammps-args...: log in RUNS/NAME.log, CPU and wall in 
     -screen none "$@") || { tail -n 20 "$runs/$name.log" >&2; exit 1; }
 }
 
+# SCRIPT DIR SIZE MESH [MORE]: one cantilever mesh (validation/fem/SCRIPT write SIZE MESH DIR
+# [MORE]), solved and its tip read into DIR/tip.txt, unless that is there (RESUME)
+beam_fem() {
+  local script=$1 d=$2
+  shift 2
+  [ -f "$d/tip.txt" ] && return
+  mkdir -p "$d"
+  echo "[fem] ${script%.py} $*" >&2
+  $py "$fem/$script" write "$1" "$2" "$d" "${@:3}" >"$d/info.txt"
+  ccx_run "$d"
+  $py "$fem/$script" read "$d" >"$d/tip.txt"
+  rm -f "$d"/beam.frd "$d"/beam.12d "$d"/spooles.out
+}
 # 6. 2d cantilever, plane stress: the bodies of validation/in.cantilever2d (rows 3 .. 13), CPS8
 # meshes refined by 2 up to EMAX2D elements; and the 3-row beam's j = 4 mesh as a slab 1 d thick
 # (what ccx's expansion of plane-stress elements into a slab of their thickness changes)
 cantilever2d_fem() {
-  local rows j d
+  local rows j
   for rows in 3 5 7 9 13; do
     for j in 1 2 4 8 16; do
       [ "$($py "$fem/cantilever2d.py" elements "$rows" "$j")" -gt "${EMAX2D:-65000}" ] && continue
-      d=$runs/cantilever2d_rows${rows}_j${j}
-      [ -f "$d/tip.txt" ] && continue
-      mkdir -p "$d"
-      echo "[fem] cantilever2d rows=$rows j=$j" >&2
-      $py "$fem/cantilever2d.py" write "$rows" "$j" "$d" >"$d/info.txt"
-      ccx_run "$d"
-      $py "$fem/cantilever2d.py" read "$d" >"$d/tip.txt"
-      rm -f "$d"/beam.frd "$d"/beam.12d "$d"/spooles.out
+      beam_fem cantilever2d.py "$runs/cantilever2d_rows${rows}_j${j}" "$rows" "$j"
     done
   done
-  d=$runs/cantilever2d_slab_rows3_j4
-  if [ ! -f "$d/tip.txt" ]; then
-    mkdir -p "$d"
-    $py "$fem/cantilever2d.py" write 3 4 "$d" 1.0 >"$d/info.txt"
-    ccx_run "$d"
-    $py "$fem/cantilever2d.py" read "$d" >"$d/tip.txt"
-    rm -f "$d"/beam.frd "$d"/beam.12d "$d"/spooles.out
-  fi
+  beam_fem cantilever2d.py "$runs/cantilever2d_slab_rows3_j4" 3 4 1.0
 }
 # its MCA runs, on 1 MPI rank
 cantilever2d_mca() {
@@ -106,14 +105,7 @@ elif [ -z "${ANALYSE_ONLY:-}" ]; then
     nmax=${NMAX:-$([ "$m" -eq 3 ] && echo 16 || echo 8)}
     for n in 1 2 4 8 16; do
       [ "$n" -gt "$nmax" ] && continue
-      d=$runs/cantilever_m${m}_n${n}
-      [ -f "$d/tip.txt" ] && continue
-      mkdir -p "$d"
-      echo "[fem] cantilever m=$m n=$n" >&2
-      $py "$fem/cantilever.py" write "$m" "$n" "$d" >"$d/info.txt"
-      ccx_run "$d"
-      $py "$fem/cantilever.py" read "$d" >"$d/tip.txt"
-      rm -f "$d"/beam.frd "$d"/beam.12d "$d"/spooles.out
+      beam_fem cantilever.py "$runs/cantilever_m${m}_n${n}" "$m" "$n"
     done
   done
   # 3. plate with a hole, 2d plane stress

@@ -117,12 +117,12 @@ def write(m, n, path):
 
 
 def read_dat(path):
-    """Displacements of the *NODE PRINT block: {node: (ux, uy, uz)}."""
+    """Displacements of the *NODE PRINT block: {node: (ux, uy[, uz])}."""
     u = {}
     with open(path) as fh:
         for line in fh:
             p = line.split()
-            if len(p) == 4:
+            if len(p) in (3, 4):
                 try:
                     u[int(p[0])] = tuple(float(v) for v in p[1:])
                 except ValueError:
@@ -130,13 +130,19 @@ def read_dat(path):
     return u
 
 
-def read(path):
+def print_tip(path, component, scale=1.0):
+    """The tip deflection, minus the displacement component of the nodes of DIR/tip_weights.txt,
+    their weighted mean and their plain mean, times scale."""
     u = read_dat(f"{path}/beam.dat")
     wt = np.loadtxt(f"{path}/tip_weights.txt")
-    uz = np.array([u[int(v)][2] for v in wt[:, 0]])
-    mean_int = -(wt[:, 1] * uz).sum() / wt[:, 1].sum()
-    mean_nodes = -uz.mean()
+    uc = np.array([u[int(v)][component] for v in wt[:, 0]])
+    mean_int = -(wt[:, 1] * uc).sum() / wt[:, 1].sum() * scale
+    mean_nodes = -uc.mean() * scale
     print(f"tip {mean_int:.10e} nodemean {mean_nodes:.10e}")
+
+
+def read(path):
+    print_tip(path, 2)
 
 
 if __name__ == "__main__":

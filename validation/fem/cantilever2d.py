@@ -38,6 +38,7 @@ mesh 1 d thick, to show what a thick slab changes).
 import math
 import sys
 import numpy as np
+from cantilever import print_tip    # this folder: the same tip mean as the 3d beam
 
 NU = 0.3
 S = math.sqrt(3.0) / 2.0       # row spacing / d
@@ -144,28 +145,9 @@ def write(n, j, path, thick=THICK):
     print(f"elements {len(elems)} nodes {cnt} dof {2 * (cnt - len(clamp))}")
 
 
-def read_dat(path):
-    """Displacements of the *NODE PRINT block: {node: (ux, uy[, uz])}."""
-    u = {}
-    with open(path) as fh:
-        for line in fh:
-            p = line.split()
-            if len(p) in (3, 4):
-                try:
-                    u[int(p[0])] = tuple(float(v) for v in p[1:])
-                except ValueError:
-                    pass
-    return u
-
-
 def read(path):
-    u = read_dat(f"{path}/beam.dat")
     thick = float(open(f"{path}/tip_weights.txt").readline().split()[-1])
-    wt = np.loadtxt(f"{path}/tip_weights.txt")
-    uy = np.array([u[int(v)][1] for v in wt[:, 0]])
-    mean_int = -(wt[:, 1] * uy).sum() / wt[:, 1].sum() * thick
-    mean_nodes = -uy.mean() * thick
-    print(f"tip {mean_int:.10e} nodemean {mean_nodes:.10e}")
+    print_tip(path, 1, thick)
 
 
 if __name__ == "__main__":
