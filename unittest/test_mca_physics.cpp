@@ -188,25 +188,59 @@ TEST(Physics, SurfaceTraceScaleGivesTheTraceOfTheSurfaceStrain)
 {
   for (double nu : {-0.3, 0.0, 0.25, 0.3, 0.45}) {
     const double bulk[3] = {1, 1, 1}, corner[3] = {0.5, 0.5, 0.5};
-    EXPECT_EQ(surface_trace_scale(bulk, nu), 1.0);
-    EXPECT_EQ(surface_trace_scale(corner, nu), 1.0);
+    EXPECT_EQ(surface_trace_scale(bulk, 0, nu), 1.0);
+    EXPECT_EQ(surface_trace_scale(corner, 3, nu), 1.0);
     // a face with the normal fabric l0: plane stress, equal strains e in the plane; its fabric
     // weighs the normal contraction -2 nu/(1 - nu) e by l0
     for (double l0 : {0.5, 0.7}) {
       const double l[3] = {l0, 1.0, 1.0}, e = 1e-3;
       const double ezz = -2.0 * nu / (1.0 - nu) * e;
-      EXPECT_NEAR(surface_trace_scale(l, nu) * (l[1] * e + l[2] * e + l0 * ezz), 2 * e + ezz, 1e-15)
+      EXPECT_NEAR(surface_trace_scale(l, 1, nu) * (l[1] * e + l[2] * e + l0 * ezz), 2 * e + ezz,
+                  1e-15)
           << nu << " " << l0;
     }
     // an edge with fabric (1/2, 3/4) across it and 1 along it, stretched along it (uniaxial)
     const double l[3] = {0.5, 0.75, 1.0}, e = 1e-3;
-    EXPECT_NEAR(surface_trace_scale(l, nu) * (l[2] * e - nu * e * (l[0] + l[1])), (1 - 2 * nu) * e,
-                1e-15)
+    EXPECT_NEAR(surface_trace_scale(l, 2, nu) * (l[2] * e - nu * e * (l[0] + l[1])),
+                (1 - 2 * nu) * e, 1e-15)
         << nu;
   }
   // the (100) fcc face at nu = 0.3: the measured trace is 1.375 times the true one
   const double face[3] = {0.5, 1.0, 1.0};
-  EXPECT_NEAR(surface_trace_scale(face, 0.3), 1.0 / 1.375, 1e-14);
+  EXPECT_NEAR(surface_trace_scale(face, 1, 0.3), 1.0 / 1.375, 1e-14);
+}
+
+TEST(Physics, SurfaceFabricCountsTheOpenDirectionsFromTheNormal)
+{
+  // the fabric of an fcc block's elements (Voigt, as pair_style mca scales their areas): an edge
+  // along x with its outward diagonal normal, a corner, a (001) face
+  const double r = 1.0 / std::sqrt(2.0), s = 1.0 / std::sqrt(3.0);
+  const double edge[6] = {0.875, 0.5625, 0.5625, 0, 0, 0.0625}, edge_u[3] = {0, -r, -r};
+  const double corner[6] = {0.3125, 0.3125, 0.3125, 0.078125, 0.078125, 0.078125};
+  const double corner_u[3] = {-s, -s, -s};
+  const double face[6] = {1.0625, 1.0625, 0.5, 0, 0, 0}, face_u[3] = {0, 0, -1};
+  double l[3];
+  ASSERT_EQ(surface_fabric(edge, edge_u, l), 2);
+  EXPECT_NEAR(l[0], 0.625, 1e-15);
+  EXPECT_NEAR(l[1], 0.5, 1e-15);
+  EXPECT_NEAR(l[2], 0.875, 1e-15);
+  EXPECT_EQ(surface_fabric(corner, corner_u, l), 3);
+  ASSERT_EQ(surface_fabric(face, face_u, l), 1);
+  EXPECT_NEAR(l[0], 0.5, 1e-15);
+  EXPECT_NEAR(l[1] + l[2], 2.125, 1e-15);
+  // an irregular face of a conforming packing, tilted: tangential fabric 0.8 and 1.2, normal
+  // 0.6, all in a frame turned about z; its eigenvalues 0.6 and 0.8 would make it an edge
+  const double c = std::cos(0.3), n = std::sin(0.3);
+  const double u[3] = {0, -c, -n}, t[3] = {0, -n, c}, w[3] = {1, 0, 0};
+  double irregular[6];
+  for (int k = 0; k < 6; k++) {
+    const int a[6] = {0, 1, 2, 0, 0, 1}, b[6] = {0, 1, 2, 1, 2, 2};
+    irregular[k] = 0.6 * u[a[k]] * u[b[k]] + 0.8 * t[a[k]] * t[b[k]] + 1.2 * w[a[k]] * w[b[k]];
+  }
+  ASSERT_EQ(surface_fabric(irregular, u, l), 1);
+  EXPECT_NEAR(l[0], 0.6, 1e-14);
+  EXPECT_NEAR(l[1], 0.8, 1e-14);
+  EXPECT_NEAR(l[2], 1.2, 1e-14);
 }
 
 TEST(Physics, PlanarSurfaceTraceScaleGivesTheInPlaneTraceOfTheEdgeStrain)

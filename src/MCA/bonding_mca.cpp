@@ -255,10 +255,14 @@ double BondingMCA::cell_trace_scale(const ElementCell &cell, const TypeTable &ty
                                     const std::vector<double> &others) const
 {
   if (!at_free_surface(cell, others)) return 1.0;
-  double ascending[3];
-  fabric_eigenvalues(cell.fabric, domain->dimension == 2, ascending);
-  if (domain->dimension == 2) return planar_surface_trace_scale(ascending, types.surface_nu[itype]);
-  return surface_trace_scale(ascending, types.surface_nu[itype]);
+  if (domain->dimension == 2) {
+    double ascending[3];
+    fabric_eigenvalues(cell.fabric, true, ascending);
+    return planar_surface_trace_scale(ascending, types.surface_nu[itype]);
+  }
+  double l[3];
+  const int open = surface_fabric(cell.fabric, cell.normal, l);
+  return surface_trace_scale(l, open, types.surface_nu[itype]);
 }
 
 // The volume, offset and faces of the new cells to the ghosts (the bonds of a pair with a ghost

@@ -186,21 +186,29 @@ bool FixMCAPressure::open_side_response(int i, const double *sums, double *stres
   double fabric[6];
   for (int k = 0; k < 6; k++) fabric[k] = sums[3 + k] / V;
   const bool planar = domain->dimension == 2;
-  const int dims = planar ? 2 : 3;
   // the bonded faces of a closed cell have no net area vector (to round-off); an open side has
   // one of about 0.6 V/R (an fcc (100) face 0.71, a hexagonal edge 0.58). The fabric does not
   // tell: the cells of an irregular packing deviate from I by up to 0.2 without an open side.
-  if (!(std::sqrt(dot3(sums, sums)) > OPEN_SIDE_AREA * V / atom->radius[i])) return false;
-  double ascending[3];
-  fabric_eigenvalues(fabric, planar, ascending);
+  const double area = std::sqrt(dot3(sums, sums));
+  if (!(area > OPEN_SIDE_AREA * V / atom->radius[i])) return false;
+  // the fabric along the open directions first: in 3d seen from the open side's normal (the
+  // bonded faces' net area vector), in 2d its eigenvalues below PARTIAL_FABRIC
+  double l[3];
+  int open;
+  if (planar) {
+    fabric_eigenvalues(fabric, true, l);
+    open = (l[0] < PARTIAL_FABRIC) + (l[1] < PARTIAL_FABRIC);
+  } else {
+    const double u[3] = {sums[0] / area, sums[1] / area, sums[2] / area};
+    open = surface_fabric(fabric, u, l);
+  }
   for (int k = 0; k < 6; k++) {
     // 2d: the in-plane stress only (szz is the element's own)
     if (planar && (k == 2 || k == 4 || k == 5)) continue;
     stress_per_pressure[k] = (k < 3 ? fabric[k] - 1.0 : fabric[k]);
   }
   const double s = pair->surface_trace_scaled() ? avec->trace_scale[i] : 1.0;
-  trace_per_pressure =
-      pressure_trace_coefficient(ascending, dims, s, types.lambda_in_plane[t], types.G[t]);
+  trace_per_pressure = pressure_trace_coefficient(l, open, s, types.lambda_in_plane[t], types.G[t]);
   return true;
 }
 

@@ -209,18 +209,57 @@ inline double edge_area_factor(int nfaces, const double *weight, const double *n
 // traction, and the strain normal to them is the Poisson contraction, which F weighs by less
 // than 1 (a (100) fcc face: F = diag(1, 1, 1/2), the trace 1.375 times too large at nu = 0.3).
 // The factor on F:deps that gives the true trace for the stress state of the surface, from the
-// eigenvalues l0 <= l1 <= l2 of F (an eigenvalue below PARTIAL_FABRIC is an open direction):
-// one open direction (a face, plane stress in the l1-l2 plane, equibiaxial weighting)
+// fabric l0, l1, l2 along its open directions first (surface_fabric()): one open direction (a
+// face, plane stress in the l1-l2 plane, equibiaxial weighting)
 // 2 (1 - 2 nu) / ((1 - nu)(l1 + l2) - 2 nu l0); two (an edge, uniaxial stress along l2)
 // (1 - 2 nu) / (l2 - nu (l0 + l1)); none (the bulk, F = I) and three (a corner) 1.
-constexpr double PARTIAL_FABRIC = 0.9;
-
-inline double surface_trace_scale(const double *l, double nu)
+inline double surface_trace_scale(const double *l, int open, double nu)
 {
-  const int open = (l[0] < PARTIAL_FABRIC) + (l[1] < PARTIAL_FABRIC) + (l[2] < PARTIAL_FABRIC);
   if (open == 1) return 2.0 * (1.0 - 2.0 * nu) / ((1.0 - nu) * (l[1] + l[2]) - 2.0 * nu * l[0]);
   if (open == 2) return (1.0 - 2.0 * nu) / (l[2] - nu * (l[0] + l[1]));
   return 1.0;
+}
+
+// An eigenvalue of a 2d fabric below PARTIAL_FABRIC is an open direction (1/2 across the edges
+// of hexagonal packings).
+constexpr double PARTIAL_FABRIC = 0.9;
+// 3d: a direction in the tangent plane of a surface cell is open where the fabric along it is
+// below OPEN_TANGENT_FABRIC: 1/2 across the edges and at the corners of sc and fcc blocks. On an
+// irregular face (a conforming packing) the tangential fabric scatters down to about 0.8, which
+// an eigenvalue threshold of 0.9 would count as an edge for half of its elements.
+constexpr double OPEN_TANGENT_FABRIC = 0.7;
+
+// 3d: the fabric of a surface cell (Voigt) seen from its outward normal u: l[0] = u.F.u, then
+// the two eigenvalues of F in the plane normal to u, ascending. Returns the number of open
+// directions, u and the tangential ones below OPEN_TANGENT_FABRIC (which come first in l).
+inline int surface_fabric(const double *fabric, const double *u, double *l)
+{
+  const double F[3][3] = {{fabric[0], fabric[3], fabric[4]},
+                          {fabric[3], fabric[1], fabric[5]},
+                          {fabric[4], fabric[5], fabric[2]}};
+  // an orthonormal basis t, w of the tangent plane
+  const int least = (std::fabs(u[0]) <= std::fabs(u[1]) && std::fabs(u[0]) <= std::fabs(u[2]))
+      ? 0
+      : (std::fabs(u[1]) <= std::fabs(u[2]) ? 1 : 2);
+  double axis[3] = {0.0, 0.0, 0.0};
+  axis[least] = 1.0;
+  double t[3], w[3];
+  cross3(u, axis, t);
+  const double tlen = std::sqrt(dot3(t, t));
+  for (double &c : t) c /= tlen;
+  cross3(u, t, w);
+  auto along = [&F](const double *a, const double *b) {
+    double sum = 0.0;
+    for (int i = 0; i < 3; i++)
+      for (int j = 0; j < 3; j++) sum += a[i] * F[i][j] * b[j];
+    return sum;
+  };
+  const double tt = along(t, t), ww = along(w, w), tw = along(t, w);
+  const double mean = 0.5 * (tt + ww), half = std::sqrt(0.25 * (tt - ww) * (tt - ww) + tw * tw);
+  l[0] = along(u, u);
+  l[1] = mean - half;
+  l[2] = mean + half;
+  return 1 + (l[1] < OPEN_TANGENT_FABRIC) + (l[2] < OPEN_TANGENT_FABRIC);
 }
 
 // 2d, the in-plane trace: an edge of the body (one open direction of the in-plane fabric,
@@ -235,22 +274,17 @@ inline double planar_surface_trace_scale(const double *l, double nu2)
 
 // A pressure p on the open sides of a surface element (fix mca/pressure) loads them normal to
 // themselves, and the strain there is then not the traction-free contraction the trace scale s
-// assumes: across k open directions (eigenvalues l of the fabric below PARTIAL_FABRIC, lo their
-// mean) it is smaller by p k/(k lambda + 2G) in sum, of which F weighs lo. The true trace is then
-// s F:deps + c dp with c = -k (1 - s lo)/(k lambda + 2G); exact where s is (one open direction
-// with l1 = l2 = 1 in 3d, an edge in 2d; uniaxial strain normal to a pressed fcc (100) face).
-// l: the n eigenvalues of F (3d: n = 3; 2d: the in-plane ones, n = 2, lambda the in-plane one of
-// plane stress or strain).
-inline double pressure_trace_coefficient(const double *l, int n, double s, double lambda, double G)
+// assumes: across its open directions (their fabric l[0 .. open-1], lo the mean) it is smaller
+// by p open/(open lambda + 2G) in sum, of which F weighs lo. The true trace is then
+// s F:deps + c dp with c = -open (1 - s lo)/(open lambda + 2G); exact where s is (one open
+// direction with l1 = l2 = 1 in 3d, an edge in 2d; uniaxial strain normal to a pressed fcc (100)
+// face). lambda: in 2d the in-plane one of plane stress or strain.
+inline double pressure_trace_coefficient(const double *l, int open, double s, double lambda,
+                                         double G)
 {
-  int open = 0;
-  double sum = 0.0;
-  for (int k = 0; k < n; k++)
-    if (l[k] < PARTIAL_FABRIC) {
-      open++;
-      sum += l[k];
-    }
   if (open == 0) return 0.0;
+  double sum = 0.0;
+  for (int k = 0; k < open; k++) sum += l[k];
   return -open * (1.0 - s * sum / open) / (open * lambda + 2.0 * G);
 }
 
