@@ -8,7 +8,9 @@ SIZE (the mesher BODY.geo chooses: Mesh.Algorithm = 6, frontal-Delaunay, gives t
 triangles). Its nodes on the boundary become the surface layer of elements: they lie on the
 boundary, so a hole is round and a notch has its radius. Since pair_style mca closes a surface
 element's cell half a layer beyond its centre, BODY.geo describes the surface of the element
-centres: the body inset by h/2, h the layer spacing (sqrt(3)/2 SIZE for triangles of side SIZE).
+centres: the body inset by h/2, h the layer spacing (sqrt(3)/2 SIZE for triangles of side SIZE;
+in 3d sqrt(2/3) SIZE, that of regular tetrahedra, with which the cells of a cube fill 0.99 of
+it).
 The -setnumber pairs go to gmsh (its DefineConstant parameters).
 
 In 2d the layer under the surface is made regular: one element above the middle of every
@@ -32,6 +34,7 @@ the cells and bonds at the first run; any mass: it sets density times cell volum
 the tolerance that bonds every edge of the triangulation (pair_style mca tolerance) and the
 neighbor skin that tolerance needs. Needs Debian's gmsh, python3-numpy, python3-scipy and
 python3-matplotlib (gmsh and scipy installed with apt-get when missing)."""
+import math
 import os
 import shutil
 import subprocess
@@ -316,6 +319,12 @@ def packing(xyz, cells):
     return diameter, used, float(np.max(gap / smaller)), len(edges)
 
 
+def rounded_up(value, digits=4):
+    """VALUE rounded up to DIGITS significant digits: a skin printed this way is enough."""
+    scale = 10.0 ** (math.floor(math.log10(value)) - digits + 1)
+    return math.ceil(value / scale * (1 - 1e-12)) * scale
+
+
 def write_data(path, xyz, diameter, dimension, size):
     lo = xyz.min(axis=0) - size
     hi = xyz.max(axis=0) + size
@@ -362,7 +371,7 @@ def main(argv):
     print(f"conforming_packing: {len(xyz)} elements ({dimension}d), {nedges} edges, "
           f"diameters {diameter.min() / size:.3f} to {diameter.max() / size:.3f} of {size:g}; "
           f"bonding every edge needs tolerance {tolerance:g} and a skin of at least "
-          f"{tolerance * diameter.max():.4g}")
+          f"{rounded_up(tolerance * diameter.max()):.4g}")
 
 
 if __name__ == "__main__":
