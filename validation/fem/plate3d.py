@@ -239,23 +239,31 @@ def cell_averages(dat, centres):
     return np.bincount(owner, weights=sxx * w, minlength=len(centres)) / np.maximum(weight, 1e-300)
 
 
-def fit_kt(c, s, a):
+# the fit's reach: within BAND of the y-z plane and REACH of the hole (in d), the 2d plate's
+# (examples/plate_hole/plot.py) first; the others show how much the choice moves Kt
+FITS = ((1.6, 3.6), (2.5, 3.6), (3.5, 3.6), (1.6, 5.0), (3.5, 5.0))
+
+
+def fit_kt(c, s, a, band=FITS[0][0], reach=FITS[0][1]):
     """Kt from element values s = sxx / S at centres c (in d) around the hole of radius a: the
     value at the hole edge on the y axis in the mid-plane of the least-squares fit
-    c0 + c1 t + c2 t^2 + c3 x^2 + c4 z^2 (t = r - a) to the elements within 1.6 d of the y-z plane
-    and 3.6 d of the hole, y > 0, as the 2d plate's (examples/plate_hole/plot.py) with the
-    thickness's term; without it where all centres lie within 1 d of the mid-plane (a slab of two
-    layers: the fit then gives the mean through the thickness). Returns c0, the number fitted and
-    whether the z term was fitted."""
+    c0 + c1 t + c2 t^2 + c3 x^2 + c4 z^2 (t = r - a) to the elements within band of the y-z plane
+    and reach of the hole, y > 0, as the 2d plate's with the thickness's term; without it where all centres lie within 1 d of the mid-plane (a slab of two
+    layers: the fit then gives the mean through the thickness). Returns c0, its standard error,
+    the number fitted and whether the z term was fitted."""
     x, y, z = c.T
     r = np.hypot(x, y)
-    fit = (y > 0) & (r < a + 3.6) & (np.abs(x) < 1.6)
+    fit = (y > 0) & (r < a + reach) & (np.abs(x) < band)
     t = r[fit] - a
     cols = [np.ones_like(t), t, t * t, x[fit] ** 2]
     thick = np.abs(z[fit]).max() > 1.0
     if thick:
         cols.append(z[fit] ** 2)
-    return np.linalg.lstsq(np.column_stack(cols), s[fit], rcond=None)[0][0], int(fit.sum()), thick
+    A = np.column_stack(cols)
+    c, res = np.linalg.lstsq(A, s[fit], rcond=None)[:2]
+    # the standard error of c0 from the residual scatter of the elements about the fit
+    var = res[0] / (len(t) - len(cols)) * np.linalg.inv(A.T @ A)[0, 0]
+    return c[0], math.sqrt(var), int(fit.sum()), thick
 
 
 def richardson(k1, k2, k3):
@@ -300,7 +308,8 @@ def page(fem_runs, mca_runs, out_path):
          "fix addforce, each S times its share of the end face 6a x a/2 (its centre's Voronoi cell "
          "on the face: `plate3d.py ends`); the run starts from the uniaxial-stress solution and "
          "relaxes with viscous damping critical for the plate's first extensional mode (w1 = pi c0 "
-         "/ L, c0 = sqrt(E / rho / (1 - nu^2))), 3 periods of that mode and then one period at a "
+         "/ L, c0 = sqrt(E / rho / (1 - nu^2))), the rotations damped at the same rate "
+         "(fix viscous/sphere), 3 periods of that mode and then one period at a "
          "time until the mean sxx / S of the elements at the top of the hole (within 1.6 d of the "
          "y-z plane, centres below r = a + 1 d) changes by less than 1e-4 of itself over a period "
          "(at most 40 periods).\n",
@@ -344,14 +353,15 @@ def page(fem_runs, mca_runs, out_path):
              "fit to the FEM's field (finest mesh) averaged over the MCA elements' cells (the "
              "integration points nearer the element's centre than any other's, the eighth model "
              "mirrored): what the fit misses from element averages whose centres lie 0.41 d and more "
-             "inside the hole edge, and MCA's error with that taken out. Static: the change of the "
-             "monitored mean over the last period, and the largest force left on an element "
-             "(including the end loads and the damping) over S d^2.\n")
+             "inside the hole edge, and MCA's error with that taken out. MCA Kt +- the standard error of the fit's "
+             "hole-edge value, from the scatter of the elements about the fit. Static: the change "
+             "of the monitored mean over the last period, and the largest force left on an element "
+             "(its bonds', the end load and the damping) over S d^2.\n")
     L.append("| a | elements | CPU (s) | periods | last period's change | largest force / (S d^2) | "
              "MCA Kt | FEM Kt | MCA / FEM - 1 | fit to the FEM's cell averages | its / FEM - 1 | "
              "MCA / it - 1 | fitted |")
     L.append("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
-    ring_rows, summary = [], {}
+    ring_rows, fit_rows, summary = [], [], {}
     for a in sorted(kt_fem):
         stem = f"{mca_runs}/a{a}"
         if not os.path.exists(f"{stem}.dump"):
@@ -360,50 +370,81 @@ def page(fem_runs, mca_runs, out_path):
         d, S = float(g["d"]), float(g["S"])
         D = np.loadtxt(f"{stem}.dump", skiprows=9)
         c, s = D[:, 1:4] / d, D[:, 4] / S
-        kt, fitted, thick = fit_kt(c, s, a)
+        kt, kt_se, fitted, thick = fit_kt(c, s, a)
         avg = cell_averages(f"{fem_runs}/a{a}_N{FIELD_MESH}/plate3d.dat", c)
         kt_avg = fit_kt(c, avg, a)[0]
         kf = kt_fem[a]
+        spread = []
+        for band, reach in FITS:
+            k, se = fit_kt(c, s, a, band, reach)[:2]
+            k_avg = fit_kt(c, avg, a, band, reach)[0]
+            spread.append((k / kf - 1, k_avg / kf - 1, k / k_avg - 1))
+            fit_rows.append(f"| {a} | {band:g} | {reach:g} | {k:.4f} +- {se:.4f} | "
+                            f"{100 * (k / kf - 1):+.1f}% | {100 * (k_avg / kf - 1):+.1f}% | "
+                            f"{100 * (k / k_avg - 1):+.1f}% |")
         cpu = cpu_of(f"{stem}.time")
         periods = int(g["periods"])
         change = float(g["kt_top"]) / float(g["kt_top_period_before"]) - 1
         L.append(f"| {a} | {g['elements']} | {cpu:.1f} | {periods} | {100 * change:+.4f}% | "
-                 f"{float(g['fres_max']):.1e} | {kt:.4f} | {kf:.4f} | {100 * (kt / kf - 1):+.1f}% | "
+                 f"{float(g['fres_max']):.1e} | {kt:.4f} +- {kt_se:.4f} | {kf:.4f} | {100 * (kt / kf - 1):+.1f}% | "
                  f"{kt_avg:.4f} | {100 * (kt_avg / kf - 1):+.1f}% | {100 * (kt / kt_avg - 1):+.1f}% | "
                  f"{fitted}{'' if thick else ' (no z term)'} |")
         x, y, z = c.T
         ring = (np.hypot(x, y) < a + 0.6) & (y > 0) & (np.abs(np.arctan2(x, y)) < np.radians(20))
         mid = ring & (np.abs(z) <= np.abs(z[ring]).min() + 0.5)
-        for name, sel in (("all", ring), ("nearest the mid-plane", mid)):
+        # (at a = 3 all lie in the two layers at the faces: one row)
+        for name, sel in (("all", ring), ("nearest the mid-plane", mid))[:1 + (mid.sum() < ring.sum())]:
             err = s[sel] / avg[sel] - 1
             if name == "all":
-                summary[a] = (kt / kf - 1, kt / kt_avg - 1, err.mean(), int(g["elements"]), cpu)
-            ring_rows.append(f"| {a} | {name} (|z| <= {np.abs(z[sel]).max():.2f} d) | {sel.sum()} | "
+                summary[a] = (kt / kf - 1, kt / kt_avg - 1, err.mean(), int(g["elements"]), cpu,
+                              kt_se / kf, spread)
+            ring_rows.append(f"| {a} | {name} (centres within {np.abs(z[sel]).max():.2f} d of the mid-plane) | "
+                             f"{sel.sum()} | "
                              f"{s[sel].mean():.4f} | {avg[sel].mean():.4f} | "
                              f"{100 * err[np.argmax(np.abs(err))]:+.1f}% | {100 * err.mean():+.1f}% |")
     L.append("")
     L.append("The first ring of elements (centres on the hole's surface inset, r = a + sqrt(2/3)/2 d) "
              "within 20 degrees of the top of the hole, against the FEM (finest mesh) averaged over "
              "each element's cell as above: all of them through the thickness, and those of the "
-             "layer nearest the mid-plane (centres within 0.5 d of the lowest |z| in the ring).\n")
-    L.append("| a | elements | count | MCA sxx / S, mean | FEM cell average, mean | largest element "
+             "layer nearest the mid-plane (centres within 0.5 d of the ring's centre nearest the mid-plane).\n")
+    L.append("| a | ring elements | count | MCA sxx / S, mean | FEM cell average, mean | largest element "
              "error | mean error |")
     L.append("|---|---|---|---|---|---|---|")
     L += ring_rows
+    L.append("")
+    L.append("How much the fit's reach moves Kt (band: the largest distance from the y-z plane, "
+             "reach: from the hole, in d; the first row of each a is the one above). The fit to the "
+             "FEM's cell averages moves with it as MCA's does: the fit's own error; MCA against "
+             "it, the last column, is MCA's.\n")
+    L.append("| a | band | reach | MCA Kt | MCA / FEM - 1 | fit to the FEM's cell averages / FEM - 1 | "
+             "MCA / it - 1 |")
+    L.append("|---|---|---|---|---|---|---|")
+    L += fit_rows
     L.append("")
     L.append("## Summary\n")
     L.append("| a / d | MCA Kt / FEM - 1 | MCA Kt / fit to the FEM's cell averages - 1 | first ring "
              "(all), mean error | elements | CPU (s, 2 ranks) |")
     L.append("|---|---|---|---|---|---|")
-    for a, (e_kt, e_avg, e_ring, n, cpu) in sorted(summary.items()):
+    for a, (e_kt, e_avg, e_ring, n, cpu, _, _) in sorted(summary.items()):
         L.append(f"| {a} | {100 * e_kt:+.1f}% | {100 * e_avg:+.1f}% | {100 * e_ring:+.1f}% | {n} | "
                  f"{cpu:.1f} |")
     L.append("")
     if 12 in summary:
-        e = summary[12][0]
+        e, e_avg, e_ring, _, _, se, spread = summary[12]
+        lo, hi = min(v[0] for v in spread), max(v[0] for v in spread)
+        own_lo, own_hi = min(v[2] for v in spread), max(v[2] for v in spread)
+        met = abs(e) <= 0.03
         L.append("Verdict against issue 32's target (Kt within 3% at 12 elements per radius): "
-                 f"{'PASS' if abs(e) <= 0.03 else 'FAIL'}, MCA's Kt is {100 * e:+.1f}% against the "
-                 "FEM at a = 12 d.\n")
+                 f"{'met by the number' if met else 'FAIL'}: MCA's Kt is {100 * e:+.1f}% against the "
+                 f"FEM at a = 12 d, with a standard error of {100 * se:.1f}% from the elements' "
+                 f"scatter about the fit; with the fit's reach changed it is {100 * lo:+.1f}% to "
+                 f"{100 * hi:+.1f}%, and MCA against the same fit to the FEM's cell averages (MCA's own "
+                 f"error, the fit's taken out) {100 * own_lo:+.1f}% to {100 * own_hi:+.1f}%. The first "
+                 f"ring's mean is {100 * e_ring:+.1f}% against the FEM's cell averages, its elements "
+                 "scattering by tens of percent (the table above). "
+                 + ("PASS only if the extrapolation's scatter and its choice of reach are accepted: the "
+                    "standard error alone " + ("exceeds" if se > 0.03 - abs(e) else "is within")
+                    + " the margin left to 3%." if met else "") + "\n")
     with open(out_path, "w") as fh:
         fh.write("\n".join(L) + "\n")
 
