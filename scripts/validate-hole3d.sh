@@ -47,6 +47,7 @@ if [ -z "${ANALYSE_ONLY:-}" ]; then
     tol=$(sed -n 's/.*needs tolerance \([0-9.]*\) .*/\1/p' <<<"$made")
     # the skin in d, 1% above the printed (rounded) value, which pair_style mca can refuse
     skin=$(sed -n 's/.*skin of at least \([0-9.e+-]*\).*/\1/p' <<<"$made" | awk '{print 1.01 * $1 / 1e-3}')
+    [ -n "$tol" ] && [ -n "$skin" ] || { echo "[hole3d] no tolerance and skin in: $made" >&2; exit 1; }
     $py validation/fem/plate3d.py ends "$mca/a$a.data" "$mca/a$a.ends" "$a" 1e-3
     (cd "$mca" && /usr/bin/time -o "a$a.time" -f "%U %S %e" mpirun --bind-to none \
       --mca mpi_yield_when_idle 1 -np 2 "$MCA_BUILD_DIR/lmp" -in "$root/validation/in.plate_hole3d" \

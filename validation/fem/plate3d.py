@@ -10,15 +10,15 @@ elements, whose centres lie on the planes x = +-(X - h/2), with fix addforce; th
 its uniform traction S on those planes, the body beyond them present and free. Eighth model
 (x, y, z >= 0; symmetry planes x = 0, y = 0 and the mid-plane z = 0). Mesh: three blocks in the
 plane (A from the hole to the loaded plane, B from the hole to the edge y = Y, C the strip beyond
-the loaded plane), N elements along each quarter arc of A and B, 2N outwards graded towards the
-hole as t^2, N/2 through the half thickness; refined by 2. Kt = sxx / S at the hole edge on the
+the loaded plane), N elements along the hole in each of A and B (an eighth of it each), 2N
+outwards graded towards the hole as t^2, N/2 through the half thickness; refined by 2. Kt = sxx / S at the hole edge on the
 y axis in the mid-plane (x = 0, y = a, z = 0), the node value ccx extrapolates from the
 integration points.
   plate3d.py ends DATA OUT A D   the end elements of a packing (DATA, metres) and the area of the
                                  end each carries, signed (-: the end at -x): a LAMMPS atomfile
   plate3d.py fem RUNS            meshes and runs ccx (one at a time) for a = 3, 6, 12 d
   plate3d.py page FEM MCA PAGE   the page, from the FEM runs and the MCA runs (MCA/a*.dump, .txt,
-                                 .time, .log)
+                                 .time)
 Lengths in units of d, E = 1, S = 1.
 """
 import math
@@ -356,7 +356,8 @@ def page(fem_runs, mca_runs, out_path):
              "inside the hole edge, and MCA's error with that taken out. MCA Kt +- the standard error of the fit's "
              "hole-edge value, from the scatter of the elements about the fit. Static: the change "
              "of the monitored mean over the last period, and the largest force left on an element "
-             "(its bonds', the end load and the damping) over S d^2.\n")
+             "(its bonds', the end load and the damping) over S d^2. CPU: user + sys of the LAMMPS run, "
+             "both ranks (on a machine shared with other jobs), without making the packing.\n")
     L.append("| a | elements | CPU (s) | periods | last period's change | largest force / (S d^2) | "
              "MCA Kt | FEM Kt | MCA / FEM - 1 | fit to the FEM's cell averages | its / FEM - 1 | "
              "MCA / it - 1 | fitted |")
@@ -423,8 +424,9 @@ def page(fem_runs, mca_runs, out_path):
     L.append("")
     L.append("## Summary\n")
     L.append("| a / d | MCA Kt / FEM - 1 | MCA Kt / fit to the FEM's cell averages - 1 | first ring "
-             "(all), mean error | elements | CPU (s, 2 ranks) |")
+             "(all), mean error | elements | CPU (s) |")
     L.append("|---|---|---|---|---|---|")
+    # CPU: user + sys of the MCA run, both ranks (making the packing and its end shares: seconds)
     for a, (e_kt, e_avg, e_ring, n, cpu, _, _) in sorted(summary.items()):
         L.append(f"| {a} | {100 * e_kt:+.1f}% | {100 * e_avg:+.1f}% | {100 * e_ring:+.1f}% | {n} | "
                  f"{cpu:.1f} |")
