@@ -11,9 +11,9 @@ its uniform traction S on those planes, the body beyond them present and free. E
 (x, y, z >= 0; symmetry planes x = 0, y = 0 and the mid-plane z = 0). Mesh: three blocks in the
 plane (A from the hole to the loaded plane, B from the hole to the edge y = Y, C the strip beyond
 the loaded plane), N elements along the hole in each of A and B (an eighth of it each), 2N
-outwards graded towards the hole as t^2, N/2 through the half thickness; refined by 2. Kt = sxx / S at the hole edge on the
-y axis in the mid-plane (x = 0, y = a, z = 0), the node value ccx extrapolates from the
-integration points.
+outwards graded towards the hole as t^2, N/2 through the half thickness; refined by 2.
+Kt = sxx / S at the hole edge on the y axis in the mid-plane (x = 0, y = a, z = 0), the node
+value ccx extrapolates from the integration points.
   plate3d.py ends DATA OUT A D   the end elements of a packing (DATA, metres) and the area of the
                                  end each carries, signed (-: the end at -x): a LAMMPS atomfile
   plate3d.py fem RUNS            meshes and runs ccx (one at a time) for a = 3, 6, 12 d
@@ -248,8 +248,9 @@ def fit_kt(c, s, a, band=FITS[0][0], reach=FITS[0][1]):
     """Kt from element values s = sxx / S at centres c (in d) around the hole of radius a: the
     value at the hole edge on the y axis in the mid-plane of the least-squares fit
     c0 + c1 t + c2 t^2 + c3 x^2 + c4 z^2 (t = r - a) to the elements within band of the y-z plane
-    and reach of the hole, y > 0, as the 2d plate's with the thickness's term; without it where all centres lie within 1 d of the mid-plane (a slab of two
-    layers: the fit then gives the mean through the thickness). Returns c0, its standard error,
+    and reach of the hole, y > 0, as the 2d plate's with the thickness's term; without it where
+    all centres lie within 1 d of the mid-plane (a slab about two layers thick: the fit then gives
+    the mean through the thickness). Returns c0, its standard error,
     the number fitted and whether the z term was fitted."""
     x, y, z = c.T
     r = np.hypot(x, y)
@@ -347,13 +348,15 @@ def page(fem_runs, mca_runs, out_path):
              "c0 + c1 t + c2 t^2 + c3 (x/d)^2 + c4 (z/d)^2 (t = (r - a)/d) to sxx / S of the elements "
              "within 1.6 d of the y-z plane and 3.6 d of the hole (y > 0, both halves of the "
              "thickness), the 2d conforming plate's fit (doc/validation_fem.md, section 3) with a term "
-             "for the thickness; at a = 3 the plate is 1.5 d thick and its elements lie in two layers "
-             "at z = +-0.34 d, so the z term is left out and the fit gives the mean through the "
+             "for the thickness; at a = 3 the plate is 1.5 d thick and its element centres lie "
+             "within 0.34 d of the mid-plane, so the z term is left out and the fit gives the mean "
+             "through the "
              "thickness. FEM: the Richardson value above; and, element-averaged as MCA is, the same "
              "fit to the FEM's field (finest mesh) averaged over the MCA elements' cells (the "
              "integration points nearer the element's centre than any other's, the eighth model "
              "mirrored): what the fit misses from element averages whose centres lie 0.41 d and more "
-             "inside the hole edge, and MCA's error with that taken out. MCA Kt +- the standard error of the fit's "
+             "inside the hole edge, and MCA's error with that taken out. MCA Kt +- the standard "
+             "error of the fit's "
              "hole-edge value, from the scatter of the elements about the fit. Static: the change "
              "of the monitored mean over the last period, and the largest force left on an element "
              "(its bonds', the end load and the damping) over S d^2. CPU: user + sys of the LAMMPS run, "
@@ -362,7 +365,7 @@ def page(fem_runs, mca_runs, out_path):
              "MCA Kt | FEM Kt | MCA / FEM - 1 | fit to the FEM's cell averages | its / FEM - 1 | "
              "MCA / it - 1 | fitted |")
     L.append("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
-    ring_rows, fit_rows, summary = [], [], {}
+    ring_rows, row_rows, fit_rows, summary = [], [], [], {}
     for a in sorted(kt_fem):
         stem = f"{mca_runs}/a{a}"
         if not os.path.exists(f"{stem}.dump"):
@@ -387,19 +390,28 @@ def page(fem_runs, mca_runs, out_path):
         periods = int(g["periods"])
         change = float(g["kt_top"]) / float(g["kt_top_period_before"]) - 1
         L.append(f"| {a} | {g['elements']} | {cpu:.1f} | {periods} | {100 * change:+.4f}% | "
-                 f"{float(g['fres_max']):.1e} | {kt:.4f} +- {kt_se:.4f} | {kf:.4f} | {100 * (kt / kf - 1):+.1f}% | "
+                 f"{float(g['fres_max']):.1e} | {kt:.4f} +- {kt_se:.4f} | {kf:.4f} | "
+                 f"{100 * (kt / kf - 1):+.1f}% | "
                  f"{kt_avg:.4f} | {100 * (kt_avg / kf - 1):+.1f}% | {100 * (kt / kt_avg - 1):+.1f}% | "
                  f"{fitted}{'' if thick else ' (no z term)'} |")
         x, y, z = c.T
         ring = (np.hypot(x, y) < a + 0.6) & (y > 0) & (np.abs(np.arctan2(x, y)) < np.radians(20))
         mid = ring & (np.abs(z) <= np.abs(z[ring]).min() + 0.5)
-        # (at a = 3 all lie in the two layers at the faces: one row)
+        level = np.round(z / 0.25).astype(int)      # rows of nodes within a quarter of d
+        for lv in sorted(set(level[ring])):
+            sel = ring & (level == lv)
+            err = s[sel] / avg[sel] - 1
+            row_rows.append(f"| {a} | {z[sel].mean():+.2f} | {sel.sum()} | {s[sel].mean():.4f} | "
+                            f"{avg[sel].mean():.4f} | {100 * err.mean():+.1f}% | "
+                            f"{100 * err[np.argmax(np.abs(err))]:+.1f}% |")
+        # (at a = 3 the whole ring lies within 0.5 d of the mid-plane: one row)
         for name, sel in (("all", ring), ("nearest the mid-plane", mid))[:1 + (mid.sum() < ring.sum())]:
             err = s[sel] / avg[sel] - 1
             if name == "all":
                 summary[a] = (kt / kf - 1, kt / kt_avg - 1, err.mean(), int(g["elements"]), cpu,
                               kt_se / kf, spread)
-            ring_rows.append(f"| {a} | {name} (centres within {np.abs(z[sel]).max():.2f} d of the mid-plane) | "
+            ring_rows.append(f"| {a} | {name} (centres within {np.abs(z[sel]).max():.2f} d of the "
+                             "mid-plane) | "
                              f"{sel.sum()} | "
                              f"{s[sel].mean():.4f} | {avg[sel].mean():.4f} | "
                              f"{100 * err[np.argmax(np.abs(err))]:+.1f}% | {100 * err.mean():+.1f}% |")
@@ -407,11 +419,20 @@ def page(fem_runs, mca_runs, out_path):
     L.append("The first ring of elements (centres on the hole's surface inset, r = a + sqrt(2/3)/2 d) "
              "within 20 degrees of the top of the hole, against the FEM (finest mesh) averaged over "
              "each element's cell as above: all of them through the thickness, and those of the "
-             "layer nearest the mid-plane (centres within 0.5 d of the ring's centre nearest the mid-plane).\n")
+             "layer nearest the mid-plane (centres within 0.5 d of the ring's centre nearest the "
+             "mid-plane).\n")
     L.append("| a | ring elements | count | MCA sxx / S, mean | FEM cell average, mean | largest element "
              "error | mean error |")
     L.append("|---|---|---|---|---|---|---|")
     L += ring_rows
+    L.append("")
+    L.append("The same ring row by row through the thickness (gmsh's triangulation of the hole's "
+             "surface lays its nodes in rows of nearly equal z; the rows at the plate's faces "
+             "first and last):\n")
+    L.append("| a | z / d | count | MCA sxx / S, mean | FEM cell average, mean | mean error | "
+             "largest element error |")
+    L.append("|---|---|---|---|---|---|---|")
+    L += row_rows
     L.append("")
     L.append("How much the fit's reach moves Kt (band: the largest distance from the y-z plane, "
              "reach: from the hole, in d; the first row of each a is the one above). The fit to the "
