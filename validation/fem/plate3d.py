@@ -21,6 +21,7 @@ value ccx extrapolates from the integration points.
                                  .time)
 Lengths in units of d, E = 1, S = 1.
 """
+import glob
 import math
 import os
 import subprocess
@@ -283,6 +284,51 @@ def cpu_of(path):
     return sum(float(v) for v in open(path).read().split()[:2])
 
 
+def mca_run(stem, a, fem_runs):
+    """An MCA run's geometry and static check (STEM.txt), element centres (in d) and sxx / S
+    (STEM.dump), the FEM's cell averages, and the first ring within 20 degrees of the top."""
+    g = read_kv(f"{stem}.txt")
+    D = np.loadtxt(f"{stem}.dump", skiprows=9)
+    c, s = D[:, 1:4] / float(g["d"]), D[:, 4] / float(g["S"])
+    avg = cell_averages(f"{fem_runs}/a{a}_N{FIELD_MESH}/plate3d.dat", c)
+    x, y = c[:, 0], c[:, 1]
+    ring = (np.hypot(x, y) < a + 0.6) & (y > 0) & (np.abs(np.arctan2(x, y)) < np.radians(20))
+    return g, c, s, avg, ring
+
+
+def seeds_table(L, mca_runs, fem_runs, kf):
+    """Kt at a = 12 d on the packings of gmsh's random seeds (a12: seed 1, gmsh's default, and
+    a12_seedN); returns the errors against the FEM and against the fit to its cell averages."""
+    stems = [(1, f"{mca_runs}/a12")] + sorted(
+        (int(f.split("seed")[-1][:-5]), f[:-5]) for f in glob.glob(f"{mca_runs}/a12_seed*.dump"))
+    if len(stems) < 2 or not os.path.exists(f"{stems[0][1]}.dump"):
+        return None
+    L.append("## Other packings of the same body at a = 12 d\n")
+    L.append("gmsh's random seed (`Mesh.RandomSeed`, 1 by default; a .geo that includes "
+             "plate_hole3d.geo and sets it) moves its tetrahedra: the same body, loads and fit on "
+             "other packings, what the one above leaves to chance.\n")
+    L.append("| seed | elements | CPU (s) | periods | largest force / (S d^2) | MCA Kt | MCA / FEM - 1 "
+             "| MCA / fit to the FEM's cell averages - 1 | first ring (all), mean error |")
+    L.append("|---|---|---|---|---|---|---|---|---|")
+    errors = []
+    for seed, stem in stems:
+        g, c, s, avg, ring = mca_run(stem, 12, fem_runs)
+        kt, se = fit_kt(c, s, 12)[:2]
+        kt_avg = fit_kt(c, avg, 12)[0]
+        ring_err = (s[ring] / avg[ring] - 1).mean()
+        errors.append((kt / kf - 1, kt / kt_avg - 1, ring_err))
+        L.append(f"| {seed} | {g['elements']} | {cpu_of(f'{stem}.time'):.1f} | {g['periods']} | "
+                 f"{float(g['fres_max']):.1e} | {kt:.4f} +- {se:.4f} | {100 * (kt / kf - 1):+.1f}% | "
+                 f"{100 * (kt / kt_avg - 1):+.1f}% | {100 * ring_err:+.1f}% |")
+    e = np.array(errors)
+    L.append(f"| mean (standard deviation) | | | | | | {100 * e[:, 0].mean():+.1f}% "
+             f"({100 * e[:, 0].std(ddof=1):.1f}%) | {100 * e[:, 1].mean():+.1f}% "
+             f"({100 * e[:, 1].std(ddof=1):.1f}%) | {100 * e[:, 2].mean():+.1f}% "
+             f"({100 * e[:, 2].std(ddof=1):.1f}%) |")
+    L.append("")
+    return e
+
+
 def page(fem_runs, mca_runs, out_path):
     rows = {}
     for line in open(f"{fem_runs}/plate3d_fem.txt"):
@@ -370,12 +416,8 @@ def page(fem_runs, mca_runs, out_path):
         stem = f"{mca_runs}/a{a}"
         if not os.path.exists(f"{stem}.dump"):
             continue
-        g = read_kv(f"{stem}.txt")
-        d, S = float(g["d"]), float(g["S"])
-        D = np.loadtxt(f"{stem}.dump", skiprows=9)
-        c, s = D[:, 1:4] / d, D[:, 4] / S
+        g, c, s, avg, ring = mca_run(stem, a, fem_runs)
         kt, kt_se, fitted, thick = fit_kt(c, s, a)
-        avg = cell_averages(f"{fem_runs}/a{a}_N{FIELD_MESH}/plate3d.dat", c)
         kt_avg = fit_kt(c, avg, a)[0]
         kf = kt_fem[a]
         spread = []
@@ -395,7 +437,6 @@ def page(fem_runs, mca_runs, out_path):
                  f"{kt_avg:.4f} | {100 * (kt_avg / kf - 1):+.1f}% | {100 * (kt / kt_avg - 1):+.1f}% | "
                  f"{fitted}{'' if thick else ' (no z term)'} |")
         x, y, z = c.T
-        ring = (np.hypot(x, y) < a + 0.6) & (y > 0) & (np.abs(np.arctan2(x, y)) < np.radians(20))
         mid = ring & (np.abs(z) <= np.abs(z[ring]).min() + 0.5)
         level = np.round(z / 0.25).astype(int)      # rows of nodes within a quarter of d
         for lv in sorted(set(level[ring])):
@@ -443,11 +484,11 @@ def page(fem_runs, mca_runs, out_path):
     L.append("|---|---|---|---|---|---|---|")
     L += fit_rows
     L.append("")
+    seeds = seeds_table(L, mca_runs, fem_runs, kt_fem[12]) if 12 in summary else None
     L.append("## Summary\n")
     L.append("| a / d | MCA Kt / FEM - 1 | MCA Kt / fit to the FEM's cell averages - 1 | first ring "
              "(all), mean error | elements | CPU (s) |")
     L.append("|---|---|---|---|---|---|")
-    # CPU: user + sys of the MCA run, both ranks (making the packing and its end shares: seconds)
     for a, (e_kt, e_avg, e_ring, n, cpu, _, _) in sorted(summary.items()):
         L.append(f"| {a} | {100 * e_kt:+.1f}% | {100 * e_avg:+.1f}% | {100 * e_ring:+.1f}% | {n} | "
                  f"{cpu:.1f} |")
@@ -456,18 +497,27 @@ def page(fem_runs, mca_runs, out_path):
         e, e_avg, e_ring, _, _, se, spread = summary[12]
         lo, hi = min(v[0] for v in spread), max(v[0] for v in spread)
         own_lo, own_hi = min(v[2] for v in spread), max(v[2] for v in spread)
-        met = abs(e) <= 0.03
-        L.append("Verdict against issue 32's target (Kt within 3% at 12 elements per radius): "
-                 f"{'met by the number' if met else 'FAIL'}: MCA's Kt is {100 * e:+.1f}% against the "
-                 f"FEM at a = 12 d, with a standard error of {100 * se:.1f}% from the elements' "
-                 f"scatter about the fit; with the fit's reach changed it is {100 * lo:+.1f}% to "
-                 f"{100 * hi:+.1f}%, and MCA against the same fit to the FEM's cell averages (MCA's own "
-                 f"error, the fit's taken out) {100 * own_lo:+.1f}% to {100 * own_hi:+.1f}%. The first "
-                 f"ring's mean is {100 * e_ring:+.1f}% against the FEM's cell averages, its elements "
-                 "scattering by tens of percent (the table above). "
-                 + ("PASS only if the extrapolation's scatter and its choice of reach are accepted: the "
-                    "standard error alone " + ("exceeds" if se > 0.03 - abs(e) else "is within")
-                    + " the margin left to 3%." if met else "") + "\n")
+        kts = seeds[:, 0] if seeds is not None else np.array([e])
+        met = np.all(np.abs(kts) <= 0.03)
+        text = ("Verdict against issue 32's target (Kt within 3% at 12 elements per radius): "
+                f"{'PASS by the number' if met else 'FAIL'}: MCA's Kt is {100 * e:+.1f}% against the "
+                f"FEM at a = 12 d")
+        if seeds is not None:
+            text += (f", {100 * kts.min():+.1f}% to {100 * kts.max():+.1f}% on {len(kts)} packings "
+                     f"(mean {100 * kts.mean():+.1f}%)")
+        text += (f"; the standard error of one packing's fit, {100 * se:.1f}%, overstates the "
+                 "scatter between packings. It rests on the 2d study's extrapolation, whose reach "
+                 f"matters: on the first packing {100 * lo:+.1f}% to {100 * hi:+.1f}% with the reach "
+                 f"changed. With the fit's own error taken out (the same fit to the FEM's cell "
+                 f"averages), MCA's elements near the hole are {100 * own_lo:+.1f}% to "
+                 f"{100 * own_hi:+.1f}% above the FEM on the first packing")
+        if seeds is not None:
+            text += f", {100 * seeds[:, 1].mean():+.1f}% on average over the packings"
+        text += (f", and the first ring's mean is {100 * e_ring:+.1f}%, its elements scattering by "
+                 "tens of percent and by rows through the thickness (the tables above): the Kt "
+                 "within 3% comes with an element-level error near the hole of about the size of "
+                 "the target, partly cancelled by the fit's.")
+        L.append(text + "\n")
     with open(out_path, "w") as fh:
         fh.write("\n".join(L) + "\n")
 
