@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Validation: the 3d plate with a central through-hole (validation/in.plate_hole3d) at a = 3, 6,
 # 12 d on packings of scripts/conforming_packing.py (at 12 d also on four more, gmsh's random
-# seeds 2 to 5), against CalculiX C3D20R of the same body (validation/fem/plate3d.py); writes
+# seeds 2 to 5, and on the first with larger bonding tolerances), against CalculiX C3D20R of the same body (validation/fem/plate3d.py); writes
 # doc/validation_hole3d.md (about 3 minutes of ccx and 5 of MCA on 2 cores). Runs in validation/runs/hole3d/
 # (fem/: the FEM meshes; mca/: packings, end shares, logs, dumps, CPU times).
 #   bash scripts/validate-hole3d.sh
@@ -30,12 +30,24 @@ if [ ${#need[@]} -gt 0 ]; then
   DEBIAN_FRONTEND=noninteractive apt-get install -y "${need[@]}" >/dev/null
 fi
 
-# NAME A GEO: the packing of GEO at hole radius A d, its end shares and the MCA run, as
-# $mca/NAME.*; kept if done (RESUME)
+# NAME A DATA ENDS TOL SKIN: the MCA run on a packing, as $mca/NAME.*; kept if done (RESUME)
+lmp_run() {
+  local name=$1 a=$2 data=$3 ends=$4 tol=$5 skin=$6
+  [ -s "$mca/$name.txt" ] && return
+  echo "[hole3d] MCA $name (tolerance $tol)" >&2
+  (cd "$mca" && /usr/bin/time -o "$name.time" -f "%U %S %e" mpirun --bind-to none \
+    --mca mpi_yield_when_idle 1 -np 2 "$MCA_BUILD_DIR/lmp" -in "$root/validation/in.plate_hole3d" \
+    -var vdir "$root/validation" -var a "$a" -var data "$data" -var ends "$ends" \
+    -var tol "$tol" -var skin "$skin" -var out "$name" -log "$name.log" -screen none) \
+    || { tail -n 20 "$mca/$name.log" >&2; exit 1; }
+  grep "^PLATE3D" "$mca/$name.log" >&2
+}
+
+# NAME A GEO: the packing of GEO at hole radius A d, its end shares and the MCA run with the
+# tolerance and skin the packing tool prints, as $mca/NAME.*; kept if done (RESUME)
 mca_run() {
   local name=$1 a=$2 geo=$3 made tol skin
   [ -s "$mca/$name.txt" ] && return
-  echo "[hole3d] MCA $name" >&2
   # the packing through the tool's command line (as in.plate_hole_conforming makes it)
   made=$($py scripts/conforming_packing.py "$geo" "$mca/$name.data" 1e-3 \
     -setnumber a "$a"e-3 -setnumber d 1e-3 -setnumber X "$((3 * a))"e-3 \
@@ -46,12 +58,7 @@ mca_run() {
   skin=$(sed -n 's/.*skin of at least \([0-9.e+-]*\).*/\1/p' <<<"$made" | awk '{print 1.01 * $1 / 1e-3}')
   [ -n "$tol" ] && [ -n "$skin" ] || { echo "[hole3d] no tolerance and skin in: $made" >&2; exit 1; }
   $py validation/fem/plate3d.py ends "$mca/$name.data" "$mca/$name.ends" "$a" 1e-3
-  (cd "$mca" && /usr/bin/time -o "$name.time" -f "%U %S %e" mpirun --bind-to none \
-    --mca mpi_yield_when_idle 1 -np 2 "$MCA_BUILD_DIR/lmp" -in "$root/validation/in.plate_hole3d" \
-    -var vdir "$root/validation" -var a "$a" -var data "$name.data" -var ends "$name.ends" \
-    -var tol "$tol" -var skin "$skin" -var out "$name" -log "$name.log" -screen none) \
-    || { tail -n 20 "$mca/$name.log" >&2; exit 1; }
-  grep "^PLATE3D" "$mca/$name.log" >&2
+  lmp_run "$name" "$a" "$name.data" "$name.ends" "$tol" "$skin"
 }
 
 if [ -z "${ANALYSE_ONLY:-}" ]; then
@@ -71,6 +78,11 @@ if [ -z "${ANALYSE_ONLY:-}" ]; then
     printf 'Include "%s";\nMesh.RandomSeed = %s;\n' "$root/validation/plate_hole3d.geo" "$seed" \
       >"$mca/seed$seed.geo"
     mca_run "a12_seed$seed" 12 "$mca/seed$seed.geo"
+  done
+  # the first packing at a = 12 d bonded with larger tolerances than the tool prints (the skin
+  # that each needs with the largest diameter, 1.62 d)
+  for tol in ${TOLERANCES-0.75 0.85 0.95}; do
+    lmp_run "a12_tol$tol" 12 a12.data a12.ends "$tol" "$(awk -v t="$tol" 'BEGIN {print 1.01 * 1.62 * t}')"
   done
 fi
 $py validation/fem/plate3d.py page "$fem" "$mca" doc/validation_hole3d.md

@@ -24,6 +24,7 @@ Lengths in units of d, E = 1, S = 1.
 import glob
 import math
 import os
+import re
 import subprocess
 import sys
 import numpy as np
@@ -329,6 +330,39 @@ def seeds_table(L, mca_runs, fem_runs, kf):
     return e
 
 
+def tolerances_table(L, mca_runs, fem_runs, kf):
+    """Kt at a = 12 d on the first packing bonded with the tolerance the packing tool prints (a12)
+    and larger ones (a12_tolT), and how many surface elements get the trace scale of a free
+    surface (pair_style mca's log); returns (tolerance, Kt / FEM - 1) of each."""
+    stems = [f"{mca_runs}/a12"] + sorted(f[:-5] for f in glob.glob(f"{mca_runs}/a12_tol*.dump"))
+    if len(stems) < 2:
+        return None
+    errors = []
+    L.append("## The bonding tolerance\n")
+    L.append("The first packing at a = 12 d, bonded with the tolerance that scripts/"
+             "conforming_packing.py prints (the first row) and with larger ones. pair_style mca "
+             "bonds only the pairs whose cells share a face, whatever the tolerance, but gives a "
+             "surface element the trace scale of a free surface only where its open side faces "
+             "no listed neighbour it is not bonded to (doc/pair_style_mca.md, \"Free surfaces\", "
+             "3); the log's count of those elements, and Kt, move with the tolerance.\n")
+    L.append("| tolerance | surface elements | of them with a trace scale | MCA Kt | MCA / FEM - 1 | "
+             "MCA / fit to the FEM's cell averages - 1 | first ring (all), mean error |")
+    L.append("|---|---|---|---|---|---|---|")
+    for stem in stems:
+        log = open(f"{stem}.log").read()
+        tol = re.findall(r"^pair_style\s+mca tolerance ([0-9.]+)", log, re.M)[0]
+        cells = re.search(r"(\d+) surface elements closed by mirror planes, (\d+) of them", log)
+        g, c, s, avg, ring = mca_run(stem, 12, fem_runs)
+        kt, se = fit_kt(c, s, 12)[:2]
+        kt_avg = fit_kt(c, avg, 12)[0]
+        errors.append((tol, kt / kf - 1))
+        L.append(f"| {tol} | {cells.group(1)} | {cells.group(2)} | {kt:.4f} +- {se:.4f} | "
+                 f"{100 * (kt / kf - 1):+.1f}% | {100 * (kt / kt_avg - 1):+.1f}% | "
+                 f"{100 * (s[ring] / avg[ring] - 1).mean():+.1f}% |")
+    L.append("")
+    return errors
+
+
 def page(fem_runs, mca_runs, out_path):
     rows = {}
     for line in open(f"{fem_runs}/plate3d_fem.txt"):
@@ -485,6 +519,7 @@ def page(fem_runs, mca_runs, out_path):
     L += fit_rows
     L.append("")
     seeds = seeds_table(L, mca_runs, fem_runs, kt_fem[12]) if 12 in summary else None
+    tols = tolerances_table(L, mca_runs, fem_runs, kt_fem[12]) if 12 in summary else None
     L.append("## Summary\n")
     L.append("| a / d | MCA Kt / FEM - 1 | MCA Kt / fit to the FEM's cell averages - 1 | first ring "
              "(all), mean error | elements | CPU (s) |")
@@ -500,8 +535,8 @@ def page(fem_runs, mca_runs, out_path):
         kts = seeds[:, 0] if seeds is not None else np.array([e])
         met = np.all(np.abs(kts) <= 0.03)
         text = ("Verdict against issue 32's target (Kt within 3% at 12 elements per radius): "
-                f"{'PASS by the number' if met else 'FAIL'}: MCA's Kt is {100 * e:+.1f}% against the "
-                f"FEM at a = 12 d")
+                f"{'PASS' if met else 'FAIL'} with the tolerance the packing tool prints: MCA's Kt "
+                f"is {100 * e:+.1f}% against the FEM at a = 12 d")
         if seeds is not None:
             text += (f", {100 * kts.min():+.1f}% to {100 * kts.max():+.1f}% on {len(kts)} packings "
                      f"(mean {100 * kts.mean():+.1f}%)")
@@ -517,6 +552,15 @@ def page(fem_runs, mca_runs, out_path):
                  "tens of percent and by rows through the thickness (the tables above): the Kt "
                  "within 3% comes with an element-level error near the hole of about the size of "
                  "the target, partly cancelled by the fit's.")
+        if tols:
+            text += (" And it depends on the bonding tolerance: on the first packing Kt is "
+                     + ", ".join(f"{100 * e:+.1f}% at {t}" for t, e in tols)
+                     + " (the tool's tolerance first), through the surface elements' trace scale.")
+            robust = met and all(abs(e) <= 0.03 for _, e in tols)
+            text += (" The target is therefore met " + ("and holds at every tolerance tried."
+                     if robust else "on the documented procedure, but not independently of the "
+                     "bonding tolerance, nor by a margin over MCA's element-level error near the "
+                     "hole.") if met else "")
         L.append(text + "\n")
     with open(out_path, "w") as fh:
         fh.write("\n".join(L) + "\n")
