@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # Validation: the 3d plate with a central through-hole (validation/in.plate_hole3d) at a = 3, 6,
 # 12 d on packings of scripts/conforming_packing.py (at 12 d also on four more, gmsh's random
-# seeds 2 to 5, and on the first with larger bonding tolerances), against CalculiX C3D20R of the same body (validation/fem/plate3d.py); writes
-# doc/validation_hole3d.md (about 3 minutes of ccx and 5 of MCA on 2 cores). Runs in validation/runs/hole3d/
-# (fem/: the FEM meshes; mca/: packings, end shares, logs, dumps, CPU times).
+# seeds 2 to 5, and on the first with larger bonding tolerances), against CalculiX C3D20R of the
+# same body (validation/fem/plate3d.py); writes doc/validation_hole3d.md (about 3 minutes of ccx
+# and 10 of MCA on 2 cores). Runs in validation/runs/hole3d/ (fem/: the FEM meshes; mca/:
+# packings, end shares, logs, dumps, CPU times).
 #   bash scripts/validate-hole3d.sh
 #   RESUME=1 bash scripts/validate-hole3d.sh        (keep the FEM and MCA runs already done)
 #   ANALYSE_ONLY=1 bash scripts/validate-hole3d.sh  (redo the page from the runs there)
@@ -55,8 +56,10 @@ mca_run() {
   echo "$made" >"$mca/$name.packing.txt"
   tol=$(sed -n 's/.*needs tolerance \([0-9.]*\) .*/\1/p' <<<"$made")
   # the skin in d, 1% above the printed (rounded) value, which pair_style mca can refuse
-  skin=$(sed -n 's/.*skin of at least \([0-9.e+-]*\).*/\1/p' <<<"$made" | awk '{print 1.01 * $1 / 1e-3}')
-  [ -n "$tol" ] && [ -n "$skin" ] || { echo "[hole3d] no tolerance and skin in: $made" >&2; exit 1; }
+  skin=$(sed -n 's/.*skin of at least \([0-9.e+-]*\).*/\1/p' <<<"$made" \
+    | awk '{print 1.01 * $1 / 1e-3}')
+  [ -n "$tol" ] && [ -n "$skin" ] \
+    || { echo "[hole3d] no tolerance and skin in: $made" >&2; exit 1; }
   $py validation/fem/plate3d.py ends "$mca/$name.data" "$mca/$name.ends" "$a" 1e-3
   lmp_run "$name" "$a" "$name.data" "$name.ends" "$tol" "$skin"
 }
@@ -82,7 +85,8 @@ if [ -z "${ANALYSE_ONLY:-}" ]; then
   # the first packing at a = 12 d bonded with larger tolerances than the tool prints (the skin
   # that each needs with the largest diameter, 1.62 d)
   for tol in ${TOLERANCES-0.75 0.85 0.95}; do
-    lmp_run "a12_tol$tol" 12 a12.data a12.ends "$tol" "$(awk -v t="$tol" 'BEGIN {print 1.01 * 1.62 * t}')"
+    lmp_run "a12_tol$tol" 12 a12.data a12.ends "$tol" \
+      "$(awk -v t="$tol" 'BEGIN {print 1.01 * 1.62 * t}')"
   done
 fi
 $py validation/fem/plate3d.py page "$fem" "$mca" doc/validation_hole3d.md
