@@ -2,23 +2,25 @@
 """Hollow elastic sphere under internal pressure (validation/in.hollow_sphere) against Lame's
 solution at the element centres:
     sigma_rr = p a^3/(b^3 - a^3) (1 - b^3/r^3),  sigma_tt = p a^3/(b^3 - a^3) (1 + b^3/(2 r^3)).
-Reads sphere_PACKING_raN_S.dump (S = 1, 2, 3: after 10, 20, 30 breathing-mode times 1/omega of
-the hold) in the current folder and times.txt ('packing ra elements user sys wall' per run, from
-scripts/validate-sphere.sh), prints the page's markdown tables.
+Reads sphere_PACKING_raN_S.dump (S = 2, 3: after 20 and 30 breathing-mode times 1/omega of the
+hold) in the current folder and times.txt (per run 'packing ra elements net_force user system
+wall', from scripts/validate-sphere.sh), prints the page's verdict and markdown tables.
 
 Each element's radial and hoop stress from its stress tensor, rhat the unit radial vector at its
 centre: sigma_rr = rhat.sigma.rhat, sigma_tt = (trace - sigma_rr)/2 (the mean of the two hoop
 directions). Rows by the distance of the centre from the bore, u = r - a, and from the outer
 surface, v = b - r (in d): the bore row u < 0.75 and the outer row v < 0.75 (the surface layers:
-a conforming packing puts them at half a layer, 0.41 d, with the next elements at 0.8 d and
-more), the interior the rest, and the interior in shells of width d from u = 0.75. Static: the
-change of each element's hoop stress between the dumps at 20/omega and 30/omega."""
+a conforming packing puts them at half a layer, 0.41 d, the next elements at 0.8 d and more),
+the interior the rest, and the interior in shells of width d from u = 0.75 (the last one up to
+v = 0.75, 1 to 2 d wide). Static: the change of each element's hoop stress between the dumps at
+20/omega and 30/omega."""
 import glob
 import re
 import numpy as np
 
 d, p = 1e-3, 1.0e8
 ROW_DEPTH = 0.75    # d: the bore and outer rows
+TARGET = 0.03       # issue 32: every shell's mean within 3% of Lame at a = 10 d, closer at 20 d
 
 
 def lame(r, a, b):
@@ -42,80 +44,118 @@ def radial_hoop(x, s):
     return r, srr, 0.5 * (np.trace(s, axis1=1, axis2=2) - srr)
 
 
+def cell(q):
+    return f"{q.mean():.3f} ({q.std():.3f}; {q.min():.2f} .. {q.max():.2f})"
+
+
 times = {}
 try:
     for line in open("times.txt"):
-        packing, ra, n, user, system, wall = line.split()
-        times[(packing, int(ra))] = (int(n), float(user) + float(system), float(wall))
+        packing, ra, n, force, user, system, wall = line.split()
+        times[(packing, int(ra))] = (int(n), float(force), float(user) + float(system), float(wall))
 except FileNotFoundError:
     pass
 
 runs = sorted({(m[0], int(m[1])) for f in glob.glob("sphere_*_ra*_3.dump")
                for m in re.findall(r"sphere_(\w+?)_ra(\d+)_3", f)},
               key=lambda run: (run[0] != "conforming", run[1]))
-summary, profiles = [], []
+results = []
 for packing, ra in runs:
     a, b = ra * d, 2 * ra * d
     x, diameter, s = read(f"sphere_{packing}_ra{ra}_3.dump")
     r, srr, stt = radial_hoop(x, s)
-    stt_before = radial_hoop(*read(f"sphere_{packing}_ra{ra}_2.dump")[::2])[2]
+    x2, _, s2 = read(f"sphere_{packing}_ra{ra}_2.dump")
+    stt_before = radial_hoop(x2, s2)[2]
     srr_lame, stt_lame = lame(r, a, b)
     ratio = stt / stt_lame
     u, v = (r - a) / d, (b - r) / d
     rows = {"bore": u < ROW_DEPTH, "outer": v < ROW_DEPTH}
     rows["interior"] = ~(rows["bore"] | rows["outer"])
-    shells = []
-    for lo in np.arange(ROW_DEPTH, (b - a) / d, 1.0):
-        pick = rows["interior"] & (u >= lo) & (u < lo + 1.0)
-        if pick.any():
-            shells.append((lo, pick))
-    every = [("bore row", rows["bore"])] + [(f"{lo:.2f}", pick) for lo, pick in shells] + \
-        [("outer row", rows["outer"])]
-    worst = max(every, key=lambda shell: abs(ratio[shell[1]].mean() - 1))
-    drift = np.abs(stt - stt_before).max() / p
-    drift_rows = max(abs(ratio[pick].mean() - (stt_before / stt_lame)[pick].mean())
-                     for pick in rows.values())
-    n, cpu, wall = times.get((packing, ra), (len(r), np.nan, np.nan))
-    summary.append((packing, ra, n, cpu, wall, {k: (ratio[m], srr[m] / p, srr_lame[m] / p,
-                                                     diameter[m] / d) for k, m in rows.items()},
-                    worst[0], ratio[worst[1]].mean(), drift, drift_rows))
-    profiles.append((packing, ra, [(name, pick.sum(), ratio[pick], (r[pick].mean() - a) / d,
-                                    srr[pick].mean() / p, srr_lame[pick].mean() / p)
-                                   for name, pick in every]))
+    # shells of width d between the rows, the last one up to the outer row (up to 2 d wide)
+    edges = np.arange(ROW_DEPTH, (b - a) / d - ROW_DEPTH - 1.0, 1.0)
+    edges = np.append(edges, (b - a) / d - ROW_DEPTH)
+    shells = [("bore row", rows["bore"])]
+    for lo, hi in zip(edges[:-1], edges[1:]):
+        shells.append((f"{lo:.2f} .. {hi:.2f}", rows["interior"] & (u >= lo) & (u < hi)))
+    shells.append(("outer row", rows["outer"]))
+    worst = max(shells, key=lambda shell: abs(ratio[shell[1]].mean() - 1))
+    n, force, cpu, wall = times.get((packing, ra), (len(r), np.nan, np.nan, np.nan))
+    results.append(dict(
+        packing=packing, ra=ra, n=n, force=force, cpu=cpu, wall=wall,
+        rows={k: (ratio[m], srr[m] / p, srr_lame[m] / p, diameter[m] / d) for k, m in rows.items()},
+        worst=(worst[0], ratio[worst[1]].mean()),
+        shells=[(name, m.sum(), ratio[m], (r[m].mean() - a) / d, srr[m].mean() / p,
+                 srr_lame[m].mean() / p) for name, m in shells],
+        drift=np.abs(stt - stt_before).max() / p,
+        drift_rows=max(abs(ratio[m].mean() - (stt_before / stt_lame)[m].mean())
+                       for m in rows.values())))
+
+conforming = {run["ra"]: run for run in results if run["packing"] == "conforming"}
 
 
-def cell(q):
-    return f"{q.mean():.3f} ({q.std():.3f}; {q.min():.2f} .. {q.max():.2f})"
+def deviation(ra):
+    return abs(conforming[ra]["worst"][1] - 1)
 
 
-print("Hoop stress of the elements against Lame's at their centres, sigma_tt / sigma_tt(Lame): mean "
-      "(standard deviation; lowest .. highest) per row; the radial stress of the surface rows, "
-      "mean sigma_rr / p of the elements and of Lame's at their centres; the worst shell of the "
-      "profile (below); elements (mean diameter / d per row: bore, interior, outer), CPU time "
-      "(user + system of mpirun and its 2 ranks, packing included) and wall time.")
+def summary(ra):
+    run = conforming[ra]
+    rows = run["rows"]
+    return (f"at a = {ra} d the bore row carries {rows['bore'][0].mean():.3f} of Lame's hoop stress, "
+            f"the interior {rows['interior'][0].mean():.3f}, the outer row "
+            f"{rows['outer'][0].mean():.3f}; the worst shell ({run['worst'][0]}) is "
+            f"{100 * (run['worst'][1] - 1):+.1f}%")
+
+
+verdict = []
+if 10 in conforming:
+    ok = deviation(10) <= TARGET
+    verdict.append(f"{summary(10)}: {'PASS' if ok else 'FAIL'}")
+else:
+    verdict.append("a = 10 d was not run")
+if 20 in conforming:
+    ok = deviation(20) <= TARGET and (10 not in conforming or deviation(20) < deviation(10))
+    verdict.append(f"{summary(20)}: {'PASS' if ok else 'FAIL'}")
+else:
+    verdict.append("a = 20 d was not run")
+print("**Verdict** against the target (issue 32: within 3% of Lame at the element centres in every "
+      "shell, the bore and outer rows included, at a = 10 d, and closer at a = 20 d), conforming "
+      "packing: " + "; ".join(verdict) + ".")
 print()
-print("| packing | a / d | bore row | interior | outer row | sigma_rr / p, bore row: MCA, Lame | outer row: MCA, Lame | worst shell (u = r - a in d): mean ratio | elements (diameters / d) | CPU (s) | wall (s) |")
+print("Hoop stress of the elements against Lame's at their centres, sigma_tt / sigma_tt(Lame): "
+      "mean (standard deviation; lowest .. highest) per row; the radial stress of the surface "
+      "rows, mean sigma_rr / p of the elements and of Lame's solution at their centres; the shell "
+      "of the profiles below that is furthest from Lame (u = r - a, in d); the elements (the mean "
+      "diameter / d of the bore row, interior, outer row); CPU time (user + system of mpirun and "
+      "its 2 ranks, the packing included) and wall time.")
+print()
+print("| packing | a / d | bore row | interior | outer row | sigma_rr / p, bore row: MCA, Lame "
+      "| outer row: MCA, Lame | worst shell: mean ratio | elements (diameters / d) | CPU (s) "
+      "| wall (s) |")
 print("|---" * 11 + "|")
-for packing, ra, n, cpu, wall, rows, worst_name, worst_ratio, _, _ in summary:
-    cells = " | ".join(cell(rows[k][0]) for k in ("bore", "interior", "outer"))
+for run in results:
+    rows = run["rows"]
+    ratios = " | ".join(cell(rows[k][0]) for k in ("bore", "interior", "outer"))
     radial = " | ".join(f"{rows[k][1].mean():+.3f}, {rows[k][2].mean():+.3f}" for k in ("bore", "outer"))
     sizes = ", ".join(f"{rows[k][3].mean():.2f}" for k in ("bore", "interior", "outer"))
-    print(f"| {packing} | {ra} | {cells} | {radial} | {worst_name}: {worst_ratio:.3f} | {n} ({sizes}) "
-          f"| {cpu:.0f} | {wall:.0f} |")
+    print(f"| {run['packing']} | {run['ra']} | {ratios} | {radial} | {run['worst'][0]}: "
+          f"{run['worst'][1]:.3f} | {run['n']} ({sizes}) | {run['cpu']:.0f} | {run['wall']:.0f} |")
 print()
 print("Static state: the largest change of an element's hoop stress between the dumps at 20/omega "
-      "and 30/omega of the hold, in units of p, and the largest change of a row's mean ratio.")
+      "and 30/omega of the hold (in units of p), and of a row's mean ratio; and the net force of "
+      "the pressure on the closed bore at the end (0 on the exact sphere), over p 4 pi a^2.")
 print()
-print("| packing | a / d | largest change of an element's sigma_tt / p | of a row's mean ratio |")
-print("|---|---|---|---|")
-for packing, ra, *_, drift, drift_rows in summary:
-    print(f"| {packing} | {ra} | {drift:.1e} | {drift_rows:.1e} |")
-for packing, ra, shells in profiles:
+print("| packing | a / d | largest change of an element's sigma_tt / p | of a row's mean ratio "
+      "| net force of the pressure / (p 4 pi a^2) |")
+print("|---|---|---|---|---|")
+for run in results:
+    print(f"| {run['packing']} | {run['ra']} | {run['drift']:.1e} | {run['drift_rows']:.1e} "
+          f"| {run['force']:.1e} |")
+for run in results:
     print()
-    print(f"Profile, {packing} packing, a = {ra} d: the bore row, shells of width d by the distance "
-          "u = r - a of the centres from the bore (the shell's lower bound), the outer row.")
+    print(f"Profile, {run['packing']} packing, a = {run['ra']} d: the bore row, the interior in "
+          "shells of width d by the distance u = r - a of the centres from the bore, the outer row.")
     print()
-    print("| shell | elements | mean u (d) | sigma_tt / Lame | sigma_rr / p: MCA, Lame |")
+    print("| shell (u in d) | elements | mean u (d) | sigma_tt / Lame | sigma_rr / p: MCA, Lame |")
     print("|---|---|---|---|---|")
-    for name, count, q, mean_u, mca_rr, lame_rr in shells:
+    for name, count, q, mean_u, mca_rr, lame_rr in run["shells"]:
         print(f"| {name} | {count} | {mean_u:.2f} | {cell(q)} | {mca_rr:+.3f}, {lame_rr:+.3f} |")

@@ -1,0 +1,74 @@
+#!/usr/bin/env bash
+# Validation: hollow elastic sphere (inner radius a, outer 2a) under internal pressure against
+# Lame's solution at the element centres (issue 32): validation/in.hollow_sphere on the conforming
+# packing at a = 6, 10 and 20 d and cut from an fcc lattice at a = 6 d, each run timed (CPU: user +
+# system of mpirun and its ranks; wall), analysed by validation/hollow_sphere.py. Run files in
+# validation/runs/sphere; writes doc/validation_sphere.md.
+#   bash scripts/validate-sphere.sh
+#   RESOLUTIONS="6 10" bash scripts/validate-sphere.sh    (the conforming packing's a / d)
+#   ANALYSE_ONLY=1 bash scripts/validate-sphere.sh        (the page from the runs already there)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+source scripts/build-dir.sh
+bash scripts/build.sh >/dev/null
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+runs=validation/runs/sphere
+mkdir -p $runs
+cd $runs
+[ -n "${ANALYSE_ONLY:-}" ] || rm -f times.txt log.sphere_* sphere_*
+cases=("conforming ${RESOLUTIONS:-6 10 20}" "lattice 6")
+for case in "${cases[@]}"; do
+  [ -n "${ANALYSE_ONLY:-}" ] && break
+  read -r packing resolutions <<<"$case"
+  for ra in $resolutions; do
+    echo "[mca] hollow sphere, $packing packing, inner radius $ra elements" >&2
+    log=log.sphere_${packing}_ra$ra
+    # --bind-to none and yield: the 2 cores are shared with other jobs (scripts/validate.sh)
+    /usr/bin/time -o run.time -f "%U %S %e" mpirun --bind-to none --mca mpi_yield_when_idle 1 \
+      -np 2 "$MCA_BUILD_DIR/lmp" -in ../../in.hollow_sphere -var ra "$ra" -var packing $packing \
+      -var vdir ../.. -log $log -screen none || { tail -n 20 $log >&2; exit 1; }
+    echo "$packing $ra $(awk '/^SPHERE/ {print $4, $8}' $log) $(cat run.time)" >>times.txt
+    rm -f run.time sphere_${packing}_ra${ra}_1.dump
+  done
+done
+{
+  echo "# Validation: hollow sphere under internal pressure"
+  echo
+  echo "Produced by \`bash scripts/validate-sphere.sh\` (validation/in.hollow_sphere,"
+  echo "validation/hollow_sphere.geo, validation/hollow_sphere.py; run files in validation/runs/sphere)."
+  echo "A hollow sphere of inner radius a and outer radius b = 2a, elastic steel (E = 200 GPa,"
+  echo "nu = 0.3, validation/hollow_sphere.mca: no yield, no fracture), elements of size d. Two"
+  echo "packings: the conforming one, whose surface layers lie on both spheres"
+  echo "(scripts/conforming_packing.py meshes validation/hollow_sphere.geo with gmsh's tetrahedra of"
+  echo "side d: the surfaces of the element centres, the shell inset by half the layer spacing of"
+  echo "regular tetrahedra, sqrt(2/3)/2 d, as [howto_packing.md](howto_packing.md) says; the tool's"
+  echo "printed tolerance and skin are used; its run time is in the CPU time), and an fcc lattice of"
+  echo "nearest-neighbour distance d cut by \`region sphere\` and \`delete_atoms\` (a staircase bore)."
+  echo "The internal pressure is one [fix mca/pressure](fix_mca_pressure.md) on the elements within"
+  echo "2 d of the bore (only cells with an open side take it), ramped linearly to p = 100 MPa over"
+  echo "10/omega and held for 30/omega, omega = 1.0103 c_p/a the breathing mode of the shell (the"
+  echo "first root of the radial frequency equation of a sphere b = 2a, nu = 0.3); viscous damping"
+  echo "(\`fix viscous\`, gamma = 2 m omega with the mean element mass) is critical for that mode, so"
+  echo "that every underdamped mode decays as exp(-omega t). Time step 0.15 d/c_p (pair_style mca's"
+  echo "limit is 0.4 d_min/c_p). The elements' stress tensors (compute mca/atom, the pressure's share"
+  echo "on the open sides included) are written at 10, 20 and 30/omega of the hold."
+  echo
+  echo "Reference: Lame's solution, sigma_rr = p a^3/(b^3 - a^3) (1 - b^3/r^3), sigma_tt ="
+  echo "p a^3/(b^3 - a^3) (1 + b^3/(2 r^3)), at the element centres (MCA's stresses are averages over"
+  echo "the cells, and the surface rows' centres lie half a layer inside the body). Each element's"
+  echo "radial stress is rhat.sigma.rhat, rhat the unit radial vector at its centre, its hoop stress"
+  echo "(trace - sigma_rr)/2. Rows by the distance u = r - a (v = b - r) of the centre from the bore"
+  echo "(the outer surface): the bore row u < 0.75 d and the outer row v < 0.75 d, the surface layers"
+  echo "(the conforming packing puts their centres at 0.41 d, its next elements at 0.8 d and more);"
+  echo "the interior is the rest, and in the profiles it is cut into shells of width d (the last one"
+  echo "up to the outer row, 1 to 2 d wide). The ratio of each element's hoop stress to Lame's at its"
+  echo "centre is averaged over a row or a shell."
+  echo
+  echo "Static: between the dumps at 20/omega and 30/omega of the hold the row means move by 1e-5"
+  echo "or less and single elements by a small fraction of p (table below); most of the kinetic energy"
+  echo "left (the log's thermo: ke, and v_kecm, that of the rigid translation) is the body's drift under"
+  echo "the net force of the discrete pressure, which is not zero on a faceted bore (last column)."
+  echo
+  /usr/bin/python3 ../../hollow_sphere.py
+} >../../../doc/validation_sphere.md
+cat ../../../doc/validation_sphere.md
