@@ -67,7 +67,20 @@ done
   echo "Static: between the dumps at 20/omega and 30/omega of the hold the row means move by 1e-5"
   echo "or less and single elements by a small fraction of p (table below); most of the kinetic energy"
   echo "left (the log's thermo: ke, and v_kecm, that of the rigid translation) is the body's drift under"
-  echo "the net force of the discrete pressure, which is not zero on a faceted bore (last column)."
+  echo "the net force of the discrete pressure, which is not zero on a faceted bore (checks table)."
+  echo
+  echo "Which body the elements model: pair_style mca closes a surface cell half a layer beyond its"
+  echo "centre, and hollow_sphere.geo insets the spheres by half the layer spacing of regular"
+  echo "tetrahedra of side d; the cells' volume against the shell's, and where the loaded open sides"
+  echo "lie, say whether the two agree (checks table). The bore radius R of the open sides follows"
+  echo "from the elements' stresses: in static equilibrium the sum of V tr(sigma) over the elements"
+  echo "(eq. 4 sums the bonds' virials about the centres, fix mca/pressure adds the open sides')"
+  echo "is the moment of the pressure, p times the sum of x.n dA over the open sides, 4 pi p R^3 for"
+  echo "a sphere of radius R. A bore at R < a and an outer surface beyond b lower every hoop stress"
+  echo "against Lame's at the nominal radii, by 3.4 (a - R)/a at the bore (d ln sigma_tt / d ln a ="
+  echo "3 + 3 a^3/(b^3 - a^3) for b = 2a); the ratios against Lame's solution for the body the cells"
+  echo "fill (bore R, outer radius b' from the cells' volume) separate that from the surface layers'"
+  echo "own error."
   echo
   /usr/bin/python3 ../../hollow_sphere.py
 } >../../../doc/validation_sphere.md

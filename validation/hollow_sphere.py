@@ -13,7 +13,7 @@ surface, v = b - r (in d): the bore row u < 0.75 and the outer row v < 0.75 (the
 a conforming packing puts them at half a layer, 0.41 d, the next elements at 0.8 d and more),
 the interior the rest, and the interior in shells of width d from u = 0.75 (the last one up to
 v = 0.75, 1 to 2 d wide). Static: the change of each element's hoop stress between the dumps at
-20/omega and 30/omega."""
+20/omega and 30/omega. Where the loaded open sides lie: sum V tr(sigma) = 4 pi p R^3 (below)."""
 import glob
 import re
 import numpy as np
@@ -29,12 +29,13 @@ def lame(r, a, b):
 
 
 def read(name):
-    """centres (N x 3), diameters, stress tensors (N x 3 x 3) of a dump of in.hollow_sphere"""
+    """centres (N x 3), diameters, stress tensors (N x 3 x 3), cell volumes of a dump of
+    in.hollow_sphere"""
     data = np.loadtxt(name, skiprows=9)
     s = np.empty((len(data), 3, 3))
     for k, (i, j) in enumerate([(0, 0), (1, 1), (2, 2), (0, 1), (0, 2), (1, 2)]):
         s[:, i, j] = s[:, j, i] = data[:, 5 + k]
-    return data[:, 1:4], data[:, 4], s
+    return data[:, 1:4], data[:, 4], s, data[:, 11]
 
 
 def radial_hoop(x, s):
@@ -62,9 +63,9 @@ runs = sorted({(m[0], int(m[1])) for f in glob.glob("sphere_*_ra*_3.dump")
 results = []
 for packing, ra in runs:
     a, b = ra * d, 2 * ra * d
-    x, diameter, s = read(f"sphere_{packing}_ra{ra}_3.dump")
+    x, diameter, s, volume = read(f"sphere_{packing}_ra{ra}_3.dump")
     r, srr, stt = radial_hoop(x, s)
-    x2, _, s2 = read(f"sphere_{packing}_ra{ra}_2.dump")
+    x2, _, s2, _ = read(f"sphere_{packing}_ra{ra}_2.dump")
     stt_before = radial_hoop(x2, s2)[2]
     srr_lame, stt_lame = lame(r, a, b)
     ratio = stt / stt_lame
@@ -79,6 +80,11 @@ for packing, ra in runs:
         shells.append((f"{lo:.2f} .. {hi:.2f}", rows["interior"] & (u >= lo) & (u < hi)))
     shells.append(("outer row", rows["outer"]))
     worst = max(shells, key=lambda shell: abs(ratio[shell[1]].mean() - 1))
+    # the body the cells fill: its bore where the loaded open sides are (below), its outer
+    # radius from the cells' volume
+    moment = (volume * np.trace(s, axis1=1, axis2=2)).sum() / (4 * np.pi * p * a**3)
+    a_cells = a * moment ** (1 / 3)
+    b_cells = (3 * volume.sum() / (4 * np.pi) + a_cells**3) ** (1 / 3)
     n, force, cpu, wall = times.get((packing, ra), (len(r), np.nan, np.nan, np.nan))
     results.append(dict(
         packing=packing, ra=ra, n=n, force=force, cpu=cpu, wall=wall,
@@ -87,6 +93,9 @@ for packing, ra in runs:
         shells=[(name, m.sum(), ratio[m], (r[m].mean() - a) / d, srr[m].mean() / p,
                  srr_lame[m].mean() / p) for name, m in shells],
         drift=np.abs(stt - stt_before).max() / p,
+        fill=volume.sum() / (4 * np.pi / 3 * (b**3 - a**3)),
+        moment=moment,
+        filled={k: (stt / lame(r, a_cells, b_cells)[1])[m].mean() for k, m in rows.items()},
         drift_rows=max(abs(ratio[m].mean() - (stt_before / stt_lame)[m].mean())
                        for m in rows.values())))
 
@@ -121,6 +130,14 @@ print("**Verdict** against the target (issue 32: within 3% of Lame at the elemen
       "shell, the bore and outer rows included, at a = 10 d, and closer at a = 20 d), conforming "
       "packing: " + "; ".join(verdict) + ".")
 print()
+if conforming:
+    print("The body the cells fill is not the nominal shell (checks below: its bore R where the loaded "
+          "open sides are, its outer radius b' from the cells' volume). Against Lame's solution for "
+          "that body, the conforming packing's bore row, interior and outer row carry " +
+          "; ".join(f"{run['filled']['bore']:.3f}, {run['filled']['interior']:.3f}, "
+                    f"{run['filled']['outer']:.3f} at a = {ra} d" for ra, run in conforming.items()) +
+          " of the hoop stress at their centres.")
+    print()
 print("Hoop stress of the elements against Lame's at their centres, sigma_tt / sigma_tt(Lame): "
       "mean (standard deviation; lowest .. highest) per row; the radial stress of the surface "
       "rows, mean sigma_rr / p of the elements and of Lame's solution at their centres; the shell "
@@ -140,16 +157,23 @@ for run in results:
     print(f"| {run['packing']} | {run['ra']} | {ratios} | {radial} | {run['worst'][0]}: "
           f"{run['worst'][1]:.3f} | {run['n']} ({sizes}) | {run['cpu']:.0f} | {run['wall']:.0f} |")
 print()
-print("Static state: the largest change of an element's hoop stress between the dumps at 20/omega "
-      "and 30/omega of the hold (in units of p), and of a row's mean ratio; and the net force of "
-      "the pressure on the closed bore at the end (0 on the exact sphere), over p 4 pi a^2.")
+print("Checks. Static state: the largest change of an element's hoop stress between the dumps at "
+      "20/omega and 30/omega of the hold (in units of p), and of a row's mean ratio. The net force "
+      "of the pressure on the closed bore at the end (0 on the exact sphere), over p 4 pi a^2. "
+      "The body: the cells' volume over the shell's, 4/3 pi (b^3 - a^3); and where the loaded "
+      "open sides are, from the elements' stresses: in static equilibrium sum V tr(sigma) over "
+      "the elements is the pressure's moment P sum x.n dA over the open sides, 4 pi p R^3 if they "
+      "enclose a sphere of radius R (Lame's field gives 4 pi p a^3), so R = a (sum V tr(sigma) / "
+      "(4 pi p a^3))^(1/3).")
 print()
 print("| packing | a / d | largest change of an element's sigma_tt / p | of a row's mean ratio "
-      "| net force of the pressure / (p 4 pi a^2) |")
-print("|---|---|---|---|---|")
+      "| net force of the pressure / (p 4 pi a^2) | cells / shell volume "
+      "| sum V tr(sigma) / (4 pi p a^3) | R - a (d) |")
+print("|---" * 8 + "|")
 for run in results:
+    radius = run["ra"] * (run["moment"] ** (1 / 3) - 1)
     print(f"| {run['packing']} | {run['ra']} | {run['drift']:.1e} | {run['drift_rows']:.1e} "
-          f"| {run['force']:.1e} |")
+          f"| {run['force']:.1e} | {run['fill']:.4f} | {run['moment']:.4f} | {radius:+.3f} |")
 for run in results:
     print()
     print(f"Profile, {run['packing']} packing, a = {run['ra']} d: the bore row, the interior in "
