@@ -82,6 +82,13 @@ done
   echo "fill (bore R, outer radius b' from the cells' volume) separate that from the surface layers'"
   echo "own error."
   echo
+  echo "The trace scale of the surface rows (third table): pair_style mca gives a surface cell a"
+  echo "trace scale below 1, and keeps 1 for a cell that is open towards listed neighbours it is not"
+  echo "bonded to. On the concave bore the bore row's neighbours along the surface lie towards the"
+  echo "hole (a chord of length s sinks by s^2/(2a)), and the tetrahedra need a large bonding"
+  echo "tolerance, which lists pairs that share no cell face: the table gives how many surface"
+  echo "elements keep 1 and what hoop stress they carry beside the rest of their row."
+  echo
   /usr/bin/python3 ../../hollow_sphere.py
 } >../../../doc/validation_sphere.md
 cat ../../../doc/validation_sphere.md

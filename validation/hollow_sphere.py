@@ -13,7 +13,8 @@ surface, v = b - r (in d): the bore row u < 0.75 and the outer row v < 0.75 (the
 a conforming packing puts them at half a layer, 0.41 d, the next elements at 0.8 d and more),
 the interior the rest, and the interior in shells of width d from u = 0.75 (the last one up to
 v = 0.75, 1 to 2 d wide). Static: the change of each element's hoop stress between the dumps at
-20/omega and 30/omega. Where the loaded open sides lie: sum V tr(sigma) = 4 pi p R^3 (below)."""
+20/omega and 30/omega. Where the loaded open sides lie: sum V tr(sigma) = 4 pi p R^3 (below).
+The surface rows' elements whose trace scale is 1 (compute mca/atom tscale), against the others."""
 import glob
 import re
 import numpy as np
@@ -29,13 +30,13 @@ def lame(r, a, b):
 
 
 def read(name):
-    """centres (N x 3), diameters, stress tensors (N x 3 x 3), cell volumes of a dump of
-    in.hollow_sphere"""
+    """centres (N x 3), diameters, stress tensors (N x 3 x 3), cell volumes and trace scales of a
+    dump of in.hollow_sphere"""
     data = np.loadtxt(name, skiprows=9)
     s = np.empty((len(data), 3, 3))
     for k, (i, j) in enumerate([(0, 0), (1, 1), (2, 2), (0, 1), (0, 2), (1, 2)]):
         s[:, i, j] = s[:, j, i] = data[:, 5 + k]
-    return data[:, 1:4], data[:, 4], s, data[:, 11]
+    return data[:, 1:4], data[:, 4], s, data[:, 11], data[:, 12]
 
 
 def radial_hoop(x, s):
@@ -63,9 +64,9 @@ runs = sorted({(m[0], int(m[1])) for f in glob.glob("sphere_*_ra*_3.dump")
 results = []
 for packing, ra in runs:
     a, b = ra * d, 2 * ra * d
-    x, diameter, s, volume = read(f"sphere_{packing}_ra{ra}_3.dump")
+    x, diameter, s, volume, trace_scale = read(f"sphere_{packing}_ra{ra}_3.dump")
     r, srr, stt = radial_hoop(x, s)
-    x2, _, s2, _ = read(f"sphere_{packing}_ra{ra}_2.dump")
+    x2, _, s2, _, _ = read(f"sphere_{packing}_ra{ra}_2.dump")
     stt_before = radial_hoop(x2, s2)[2]
     srr_lame, stt_lame = lame(r, a, b)
     ratio = stt / stt_lame
@@ -85,6 +86,7 @@ for packing, ra in runs:
     moment = (volume * np.trace(s, axis1=1, axis2=2)).sum() / (4 * np.pi * p * a**3)
     a_cells = a * moment ** (1 / 3)
     b_cells = (3 * volume.sum() / (4 * np.pi) + a_cells**3) ** (1 / 3)
+    bulk = trace_scale > 0.9999
     n, force, cpu, wall = times.get((packing, ra), (len(r), np.nan, np.nan, np.nan))
     results.append(dict(
         packing=packing, ra=ra, n=n, force=force, cpu=cpu, wall=wall,
@@ -96,6 +98,9 @@ for packing, ra in runs:
         fill=volume.sum() / (4 * np.pi / 3 * (b**3 - a**3)),
         moment=moment,
         filled={k: (stt / lame(r, a_cells, b_cells)[1])[m].mean() for k, m in rows.items()},
+        # surface elements whose cell keeps the trace scale 1 of the bulk, and the others
+        unscaled={k: [(m & bulk).sum() / m.sum(), ratio[m & bulk], ratio[m & ~bulk]]
+                  for k, m in rows.items() if k != "interior"},
         drift_rows=max(abs(ratio[m].mean() - (stt_before / stt_lame)[m].mean())
                        for m in rows.values())))
 
@@ -174,6 +179,25 @@ for run in results:
     radius = run["ra"] * (run["moment"] ** (1 / 3) - 1)
     print(f"| {run['packing']} | {run['ra']} | {run['drift']:.1e} | {run['drift_rows']:.1e} "
           f"| {run['force']:.1e} | {run['fill']:.4f} | {run['moment']:.4f} | {radius:+.3f} |")
+print()
+print("Trace scale of the surface rows ([pair_style mca](pair_style_mca.md), \"Free surfaces\": below 1 "
+      "where the body ends, 1 in the bulk and where a cell is open towards listed neighbours it is "
+      "not bonded to): the share of each row whose elements keep 1, and the mean hoop stress "
+      "ratio of those and of the others.")
+print()
+print("| packing | a / d | bore row: trace scale 1 | their sigma_tt / Lame | the others' | outer row: "
+      "trace scale 1 | their sigma_tt / Lame | the others' |")
+print("|---" * 8 + "|")
+
+
+def share(q):
+    return f"{q.mean():.3f}" if len(q) else "-"
+
+
+for run in results:
+    cells = " | ".join(f"{100 * run['unscaled'][k][0]:.1f}% | {share(run['unscaled'][k][1])} | "
+                       f"{share(run['unscaled'][k][2])}" for k in ("bore", "outer"))
+    print(f"| {run['packing']} | {run['ra']} | {cells} |")
 for run in results:
     print()
     print(f"Profile, {run['packing']} packing, a = {run['ra']} d: the bore row, the interior in "
