@@ -8,9 +8,7 @@ SIZE (the mesher BODY.geo chooses: Mesh.Algorithm = 6, frontal-Delaunay, gives t
 triangles). Its nodes on the boundary become the surface layer of elements: they lie on the
 boundary, so a hole is round and a notch has its radius. Since pair_style mca closes a surface
 element's cell half a layer beyond its centre, BODY.geo describes the surface of the element
-centres: the body inset by h/2, h the layer spacing (sqrt(3)/2 SIZE for triangles of side SIZE;
-in 3d sqrt(2/3) SIZE, that of regular tetrahedra, with which the cells of a cube fill 0.99 of
-it).
+centres: the body inset by h/2, h the layer spacing (sqrt(3)/2 SIZE for triangles of side SIZE).
 The -setnumber pairs go to gmsh (its DefineConstant parameters).
 
 In 2d the layer under the surface is made regular: one element above the middle of every
@@ -20,14 +18,8 @@ those two layers and of curves inside the body (which BODY.geo may use to mark l
 elements, as the grips of examples/notched_bar) stay where they are; the mesh nodes further
 inside are relaxed by repulsive springs between Delaunay neighbours (rest length 1.2 SIZE, as
 Persson and Strang's distmesh), which fills the layer's band and evens the spacing. In 3d the
-boundary nodes of gmsh's tetrahedra are the surface layer, and the layer under it is the surface
-triangulation extruded inwards: every boundary node has one element below it, along its normal,
-at its mean edge length (the stacking of a simple hexagonal lattice, whose cells have the
-identity fabric of eq. 4 as the bulk's; gmsh's own tetrahedra give the surface elements partners
-below them that scatter in number and direction). Inside, beyond 1.5 SIZE from the boundary, an
-fcc lattice of nearest-neighbour distance SIZE; its points within 3 SIZE of the boundary are
-relaxed by the same springs, which fill the band between the lattice and the extruded layer.
-Diameters are the mean lengths of the final triangulation's edges at each element.
+mesh nodes are the elements as gmsh places them. Diameters are the mean lengths of the
+triangulation's edges at each element.
 
 Writes OUT.data in the data-file format of atom_style mca (type 1, volume 0: the pair style makes
 the cells and bonds at the first run; any mass: it sets density times cell volume), and prints
@@ -45,7 +37,6 @@ import numpy as np
 # gmsh 2.2 element types: 2-node line, 3-node triangle, 4-node tetrahedron
 LINE, TRIANGLE, TETRAHEDRON = 1, 2, 4
 RELAX_STEPS = 300
-RELAX_STEPS_3D = 100    # the 3d band starts from a lattice
 
 
 def install_missing_packages():
@@ -153,20 +144,20 @@ def merge_close(apex, size):
     return np.delete(apex, sorted(merged), axis=0)
 
 
-def relax(points, nfixed, boundary, inside, size, steps=RELAX_STEPS, near=3.0):
-    """Repulsive springs along the Delaunay edges move the points after the first nfixed for
-    STEPS steps; a move that would leave the body (inside(points) false) is not made. Only points
-    within NEAR SIZE of the boundary points can leave it within the 5 steps between
-    triangulations (a step moves a point by a small part of SIZE), so only those are tested."""
+def relax(points, nfixed, boundary, inside, size):
+    """Repulsive springs along the Delaunay edges move the points after the first nfixed; a move
+    that would leave the body (inside(points) false) is not made. Only points near the boundary
+    points can leave it within the 5 steps between triangulations (a step moves a point by a
+    small part of SIZE), so only those are tested."""
     from scipy.spatial import Delaunay, cKDTree
     rest = 1.2 * size
     free = np.arange(len(points)) >= nfixed
     boundary_tree = cKDTree(boundary)
     ok = free.copy()
-    for step in range(steps):
+    for step in range(RELAX_STEPS):
         if step % 5 == 0:
             edges = mesh_edges(Delaunay(points).simplices)
-            tested = free & (boundary_tree.query(points)[0] < near * size)
+            near = free & (boundary_tree.query(points)[0] < 3.0 * size)
         dv = points[edges[:, 0]] - points[edges[:, 1]]
         length = np.linalg.norm(dv, axis=1)
         push = (np.maximum(rest - length, 0.0) / length)[:, None] * dv
@@ -175,7 +166,7 @@ def relax(points, nfixed, boundary, inside, size, steps=RELAX_STEPS, near=3.0):
         np.add.at(force, edges[:, 1], -push)
         moved = points + 0.2 * force
         ok[:] = free
-        ok[tested] = inside(moved[tested])
+        ok[near] = inside(moved[near])
         points[ok] = moved[ok]
     return points
 
@@ -204,103 +195,6 @@ def regular_surface_layers(xyz, triangles, curve_nodes, size):
     simplices = Delaunay(points).simplices
     centroids = points[simplices].mean(axis=1)
     return np.c_[points, np.zeros(len(points))], simplices[inside(centroids)]
-
-
-def boundary_faces(tetrahedra):
-    """Faces of exactly one tetrahedron, each with that tetrahedron's fourth node."""
-    owner = {}
-    for t in tetrahedra:
-        for k in range(4):
-            face = tuple(sorted(np.delete(t, k)))
-            owner[face] = None if face in owner else t[k]
-    return [(*face, c) for face, c in owner.items() if c is not None]
-
-
-class TetrahedronLocator:
-    """Whether points lie inside a tetrahedral mesh: the barycentric coordinates in the
-    tetrahedra whose centroids are nearest."""
-
-    NEAREST = 12
-
-    def __init__(self, p, tetrahedra):
-        from scipy.spatial import cKDTree
-        self.origin = p[tetrahedra[:, 0]]
-        edges = np.stack([p[tetrahedra[:, k]] - self.origin for k in (1, 2, 3)], axis=2)
-        self.inverse = np.linalg.inv(edges)
-        self.tree = cKDTree(p[tetrahedra].mean(axis=1))
-
-    def __call__(self, q):
-        result = np.zeros(len(q), dtype=bool)
-        k = min(self.NEAREST, len(self.origin))
-        for start in range(0, len(q), 50000):
-            chunk = q[start:start + 50000]
-            near = self.tree.query(chunk, k=k)[1].reshape(len(chunk), k)
-            bary = np.einsum("nkij,nkj->nki", self.inverse[near],
-                             chunk[:, None, :] - self.origin[near])
-            inside = (bary >= -1e-9).all(axis=2) & (bary.sum(axis=2) <= 1 + 1e-9)
-            result[start:start + len(chunk)] = inside.any(axis=1)
-        return result
-
-
-def extruded_layer(p, faces, size):
-    """The layer under a triangulated surface, each boundary node moved inwards by its mean edge
-    length along its normal (the area-weighted mean of its triangles' inward normals)."""
-    corners = np.array([f[:3] for f in faces])
-    a, b, c = (p[corners[:, k]] for k in range(3))
-    normal = np.cross(b - a, c - a)        # length: twice the area
-    towards = np.einsum("ni,ni->n", p[[f[3] for f in faces]] - a, normal)
-    normal[towards < 0] *= -1
-    nodal = np.zeros_like(p)
-    edge = np.zeros(len(p))
-    count = np.zeros(len(p))
-    for k in range(3):
-        np.add.at(nodal, corners[:, k], normal)
-        np.add.at(edge, corners[:, k], np.linalg.norm(p[corners[:, (k + 1) % 3]] - p[corners[:, k]], axis=1)
-                  + np.linalg.norm(p[corners[:, (k + 2) % 3]] - p[corners[:, k]], axis=1))
-        np.add.at(count, corners[:, k], 2)
-    nodes = np.unique(corners)
-    n = nodal[nodes] / np.linalg.norm(nodal[nodes], axis=1)[:, None]
-    return merge_close(p[nodes] + (edge[nodes] / count[nodes])[:, None] * n, size)
-
-
-def fcc_points(lo, hi, size):
-    """An fcc lattice of nearest-neighbour distance SIZE over the box lo..hi."""
-    a = np.sqrt(2.0) * size
-    axes = [np.arange(lo[k] - a, hi[k] + a, a) for k in range(3)]
-    cubes = np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1).reshape(-1, 3)
-    basis = 0.5 * a * np.array([[0, 0, 0], [1, 1, 0], [1, 0, 1], [0, 1, 1]])
-    return (cubes[:, None, :] + basis[None, :, :]).reshape(-1, 3)
-
-
-def regular_surface_layers_3d(xyz, tetrahedra, size):
-    """The 3d packing: the boundary nodes and the layer extruded under them fixed, an fcc lattice
-    of spacing SIZE inside (beyond 1.5 SIZE from the boundary), whose points within 3 SIZE of the
-    boundary are relaxed (the deeper ones are balanced as they are). Returns the points and
-    their tetrahedra inside the body."""
-    from scipy.spatial import Delaunay, cKDTree
-    faces = boundary_faces(tetrahedra)
-    boundary = np.unique([f[:3] for f in faces])
-    inside = TetrahedronLocator(xyz, tetrahedra)
-    second = extruded_layer(xyz, faces, size)
-    second = second[inside(second)]
-    # the boundary sampled finely enough that the distance to the samples is the distance to
-    # the surface within a few percent of SIZE
-    w = np.array([(i, j, 4 - i - j) for i in range(5) for j in range(5 - i)]) / 4.0
-    corners = xyz[np.array([f[:3] for f in faces])]
-    surface = cKDTree(np.einsum("sk,fki->fsi", w, corners).reshape(-1, 3))
-    lattice = fcc_points(xyz.min(axis=0), xyz.max(axis=0), size)
-    lattice = lattice[surface.query(lattice)[0] > 1.5 * size]
-    lattice = lattice[inside(lattice)]
-    depth = surface.query(lattice)[0]
-    # the band's neighbours in the lattice hold it as the rest of the lattice would
-    fixed = np.concatenate([xyz[boundary], second,
-                            lattice[(depth >= 3 * size) & (depth < 4.5 * size)]])
-    relaxed = relax(np.concatenate([fixed, lattice[depth < 3 * size]]), len(fixed),
-                    xyz[boundary], inside, size, RELAX_STEPS_3D, 1.0)
-    points = np.concatenate([xyz[boundary], second, relaxed[len(fixed):],
-                             lattice[depth >= 3 * size]])
-    simplices = Delaunay(points).simplices
-    return points, simplices[inside(points[simplices].mean(axis=1))]
 
 
 def packing(xyz, cells):
@@ -362,8 +256,6 @@ def main(argv):
     dimension = 3 if cells.shape[1] == 4 else 2
     if dimension == 2:
         xyz, cells = regular_surface_layers(xyz, cells, curve_nodes, size)
-    else:
-        xyz, cells = regular_surface_layers_3d(xyz, cells, size)
     diameter, used, worst_gap, nedges = packing(xyz, cells)
     xyz, diameter = xyz[used], diameter[used]
     write_data(out, xyz, diameter, dimension, size)

@@ -23,15 +23,7 @@ fem=$root/validation/fem
 # one thread: the machine is shared; the solver times in the page are single-core
 export OMP_NUM_THREADS=1
 
-need=()
-for p in calculix-ccx gmsh python3-scipy; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || need+=("$p")
-done
-if [ ${#need[@]} -gt 0 ]; then
-  echo "[fem] installing ${need[*]}" >&2
-  apt-get update >/dev/null
-  DEBIAN_FRONTEND=noninteractive apt-get install -y "${need[@]}" >/dev/null
-fi
+bash "$root/scripts/fem-tools.sh" "[fem]"
 
 ccx_run() {    # DIR: ccx on DIR/beam.inp, CPU user sys wall in DIR/time.txt
   (cd "$1" && /usr/bin/time -o time.txt -f "%U %S %e" ccx -i "${2:-beam}" >ccx.log 2>&1) \

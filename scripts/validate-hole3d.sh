@@ -21,15 +21,7 @@ mca=$runs/mca
 # one thread: the machine is shared; the solver times in the page are single-core
 export OMP_NUM_THREADS=1
 
-need=()
-for p in calculix-ccx gmsh python3-scipy; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || need+=("$p")
-done
-if [ ${#need[@]} -gt 0 ]; then
-  echo "[hole3d] installing ${need[*]}" >&2
-  apt-get update >/dev/null
-  DEBIAN_FRONTEND=noninteractive apt-get install -y "${need[@]}" >/dev/null
-fi
+bash "$root/scripts/fem-tools.sh" "[hole3d]"
 
 # NAME A DATA ENDS TOL SKIN: the MCA run on a packing, as $mca/NAME.*; kept if done (RESUME)
 lmp_run() {

@@ -89,6 +89,14 @@ done
   echo "tolerance, which lists pairs that share no cell face: the table gives how many surface"
   echo "elements keep 1 and what hoop stress they carry beside the rest of their row."
   echo
+  echo "Before (commit 7696206, which added this page), pair_style mca counted a surface cell's"
+  echo "open directions by its fabric's eigenvalues below 0.9, which took about half the elements of"
+  echo "these irregular faces for edges (their tangential fabric scatters down to 0.8); now they are"
+  echo "read from the cell's outward normal ([pair_style mca](pair_style_mca.md), \"Free surfaces\")."
+  echo "The bore row then carried 0.910, 0.858 and 0.850 of Lame's hoop stress at a = 6, 10 and"
+  echo "20 d, the outer row 0.930, 0.929 and 0.925, the second shell (0.75 .. 1.75 d) 0.894, 0.901"
+  echo "and 0.904 (the tables below give the values now)."
+  echo
   /usr/bin/python3 ../../hollow_sphere.py
 } >../../../doc/validation_sphere.md
 cat ../../../doc/validation_sphere.md

@@ -744,14 +744,16 @@ TEST(ElasticSurfaces2d, ConformingPackingFillsItsBodyAndCarriesUniaxialStress)
 TEST(ElasticSurfaces, ConformingTetrahedralPackingFillsItsBodyAndCarriesUniaxialStress)
 {
   // unittest/data/conforming_cube.data: an 8 mm cube filled by scripts/conforming_packing.py
-  // from unittest/data/conforming_cube.geo (the surface nodes of gmsh's tetrahedra of side 1 mm,
-  // a layer extruded under them, an fcc lattice inside), bonded with the tolerance the tool
-  // prints. The surface layer lies half a layer inside the faces, so the cells fill the cube;
-  // under an affine uniaxial stress along x, the interior and the layers along the four faces
-  // parallel to x carry it on average (the irregular face cells scatter by some 10%)
+  // from unittest/data/conforming_cube.geo (gmsh's tetrahedra of side 1 mm as they are, no
+  // regular second layer in 3d). The surface layer lies half a layer inside the faces, so the
+  // cells fill the cube; under an affine uniaxial stress along x, the interior and the layers
+  // along the four faces parallel to x carry it within the scatter of the irregular cells (a
+  // bond's area is the mean of its two cells' faces, which leaves the face cells' tangential
+  // fabric trace, 2 with each cell's own faces, above 2 on this packing: the faces carry it 2%
+  // high)
   const double nu = 0.3, S = 2e7;
   Lammps L;
-  read_conforming_packing(L, "conforming_cube", nu, false, "6e-4", "tolerance 0.45");
+  read_conforming_packing(L, "conforming_cube", nu, false, "1e-3", "tolerance 0.6");
   L.cmds({"compute s all mca/atom sxx vol", "compute vsum all reduce sum c_s[2]",
           "region core block 2e-3 6e-3 2e-3 6e-3 2e-3 6e-3 units box", "group core region core",
           "region outer block 1.2e-3 6.8e-3 1.2e-3 6.8e-3 1.2e-3 6.8e-3 side out units box",
@@ -771,8 +773,8 @@ TEST(ElasticSurfaces, ConformingTetrahedralPackingFillsItsBodyAndCarriesUniaxial
                 volume, core, equal("count(core)"), faces, equal("count(faces)"));
   EXPECT_NEAR(volume, 1.0, 0.015);
   EXPECT_GE(equal("count(faces)"), 100.0);
-  EXPECT_NEAR(core, 1.0, 0.005);
-  EXPECT_NEAR(faces, 1.0, 0.01);
+  EXPECT_NEAR(core, 1.0, 0.012);
+  EXPECT_NEAR(faces, 1.0, 0.025);
 }
 
 TEST(PairMCABonds, UnlikeElementsConserveMomentumAndAngularMomentum)

@@ -696,20 +696,27 @@ def first_table(path):
     return rows
 
 
-# the suite runs these studies too; their pages hold their results, this one links them
-for title, page, what in (("7. Thick-walled cylinder (elastic-perfectly plastic)", "validation_cylinder.md",
-                           "`bash scripts/validate-cylinder.sh`: plane strain, internal pressure, against Hill's solution"),
-                          ("8. Brazilian disc (fracture)", "validation_brazilian.md",
-                           "`bash scripts/validate-brazilian.sh`: Drucker-Prager bonds, flattened disc between rigid platens; with the fracture energy the peak at 20 to 160 elements across, without it against the strength criterion"),
-                          ("9. Centre-cracked plate (fracture energy)", "validation_fracture.md",
-                           "`bash scripts/validate-fracture.sh`: the peak stress at up to five element sizes, with and without a fracture energy, against LEFM"),
-                          ("10. Kalthoff-Winkler test (dynamic fracture)", "validation_kalthoff.md",
-                           "`bash scripts/validate-kalthoff.sh`: an edge-notched steel plate struck between its notches, the crack angle against the experiment's at several element sizes")):
+# studies with their own pages, which this one links: the suite runs the first four too, the 3d
+# surface studies (tens of minutes each) only their own scripts
+BY_SUITE = "MCA only; run by this suite unless SKIP_OWN_PAGES is set"
+BY_OWN_SCRIPT = "MCA only; not run by this suite"
+for title, page, what, how in (("7. Thick-walled cylinder (elastic-perfectly plastic)", "validation_cylinder.md",
+                                "`bash scripts/validate-cylinder.sh`: plane strain, internal pressure, against Hill's solution", BY_SUITE),
+                               ("8. Brazilian disc (fracture)", "validation_brazilian.md",
+                                "`bash scripts/validate-brazilian.sh`: Drucker-Prager bonds, flattened disc between rigid platens; with the fracture energy the peak at 20 to 160 elements across, without it against the strength criterion", BY_SUITE),
+                               ("9. Centre-cracked plate (fracture energy)", "validation_fracture.md",
+                                "`bash scripts/validate-fracture.sh`: the peak stress at up to five element sizes, with and without a fracture energy, against LEFM", BY_SUITE),
+                               ("10. Kalthoff-Winkler test (dynamic fracture)", "validation_kalthoff.md",
+                                "`bash scripts/validate-kalthoff.sh`: an edge-notched steel plate struck between its notches, the crack angle against the experiment's at several element sizes", BY_SUITE),
+                               ("11. Hollow sphere under internal pressure (3d, curved surfaces)", "validation_sphere.md",
+                                "`bash scripts/validate-sphere.sh`: elastic, against Lame's solution at the element centres, shell by shell", BY_OWN_SCRIPT),
+                               ("12. 3d plate with a hole", "validation_hole3d.md",
+                                "`bash scripts/validate-hole3d.sh`: elastic, Kt against CalculiX C3D20R of the same body", "MCA and FEM; not run by this suite")):
     if not first_table(os.path.join(DOC, page)):
         continue
     w(f"## {title}")
     w("")
-    w(f"{what} (MCA only; run by this suite unless SKIP_OWN_PAGES is set). The method, the")
+    w(f"{what} ({how}). The method, the")
     w(f"reference and the results: [{page}]({page}).")
     w("")
 

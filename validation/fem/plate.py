@@ -108,10 +108,7 @@ def write(a, N, path, stretch=1.0, field=False):
                 for v, w in ((n0, 1 / 6), (n1, 1 / 6), (nm, 2 / 3)):
                     f[v] = f.get(v, 0.0) + w * le * THICK
     L.append("*CLOAD")   # ccx reads at most 20 characters per field
-    L += [f"{v}, 1, {w:.12e}" for v, w in sorted(f.items())]
-    if field:    # the stress at every integration point, for averages over MCA cells
-        L += ["*EL PRINT, ELSET=EALL", "S, COORD, EVOL"]
-    L += ["*NODE FILE", "S", "*END STEP"]
+    L += loads_and_output(f, field)
     with open(f"{path}/plate.inp", "w") as fh:
         fh.write("\n".join(L) + "\n")
     return len(elems), len(xy), top[0]
@@ -131,9 +128,19 @@ def frd_stress(path, node):
     raise RuntimeError(f"node {node} not in {path}")
 
 
-def ip_field(dat):
-    """Integration points of the *EL PRINT of plate.dat: x, y, sxx and the volume each stands
-    for (ccx expands CPS8R into 20-node bricks of 8 points: an eighth of the element's)."""
+def loads_and_output(forces, field):
+    """The lines after *CLOAD of a ccx step: the nodal forces along x, the node stress, and with
+    FIELD the stress at every integration point (for averages over MCA cells)."""
+    lines = [f"{v}, 1, {w:.12e}" for v, w in sorted(forces.items())]
+    if field:
+        lines += ["*EL PRINT, ELSET=EALL", "S, COORD, EVOL"]
+    return lines + ["*NODE FILE", "S", "*END STEP"]
+
+
+def el_print_blocks(dat):
+    """The blocks of an *EL PRINT of S, COORD and EVOL in a ccx .dat: the stresses and the
+    global coordinates of the integration points (rows: element, point, values) and the
+    elements' volumes (rows: element, volume)."""
     blocks, name = {}, None
     for line in open(dat):
         words = line.split()
@@ -144,8 +151,14 @@ def ip_field(dat):
             blocks[name] = []
         elif name:
             blocks[name].append([float(w) for w in words])
-    stress, coord = np.array(blocks["stresses"]), np.array(blocks["global"])
-    volume = {int(r[0]): r[1] for r in blocks["volume"]}
+    return np.array(blocks["stresses"]), np.array(blocks["global"]), np.array(blocks["volume"])
+
+
+def ip_field(dat):
+    """Integration points of the *EL PRINT of plate.dat: x, y, sxx and the volume each stands
+    for (ccx expands CPS8R into 20-node bricks of 8 points: an eighth of the element's)."""
+    stress, coord, volumes = el_print_blocks(dat)
+    volume = {int(r[0]): r[1] for r in volumes}
     per_element = np.bincount(stress[:, 0].astype(int))
     weight = np.array([volume[int(e)] / per_element[int(e)] for e in stress[:, 0]])
     return coord[:, 2], coord[:, 3], stress[:, 2], weight

@@ -30,7 +30,7 @@ import sys
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from plate import frd_stress  # noqa: E402  (the node stress of a .frd)
+from plate import el_print_blocks, frd_stress, loads_and_output  # noqa: E402  (ccx files)
 
 NU = 0.3
 INSET = math.sqrt(2.0 / 3.0) / 2        # half the layer spacing of regular tetrahedra / d
@@ -136,10 +136,7 @@ def write(a, N, path, field=False):
           "*SOLID SECTION, ELSET=EALL, MATERIAL=EL",
           "*BOUNDARY", "NX0, 1, 1, 0.0", "NY0, 2, 2, 0.0", "NZ0, 3, 3, 0.0",
           "*STEP", "*STATIC", "*CLOAD"]
-    L += [f"{v}, 1, {w:.12e}" for v, w in sorted(force.items())]
-    if field:    # the stress at every integration point, for averages over MCA cells
-        L += ["*EL PRINT, ELSET=EALL", "S, COORD, EVOL"]
-    L += ["*NODE FILE", "S", "*END STEP"]
+    L += loads_and_output(force, field)
     with open(f"{path}/plate3d.inp", "w") as fh:
         fh.write("\n".join(L) + "\n")
     return len(elems), len(xyz), top, sum(force.values())
@@ -211,18 +208,7 @@ def end_shares(data, out, a, d):
 def ip_field(dat):
     """Integration points of the *EL PRINT of plate3d.dat: centres (N x 3), sxx and the volume
     each stands for (an eighth of its brick's: C3D20R has 2 x 2 x 2 points)."""
-    blocks, name = {}, None
-    for line in open(dat):
-        words = line.split()
-        if not words:
-            continue
-        if words[0] in ("stresses", "global", "volume"):
-            name = words[0]
-            blocks[name] = []
-        elif name:
-            blocks[name].append([float(w) for w in words])
-    stress, coord = np.array(blocks["stresses"]), np.array(blocks["global"])
-    volume = np.array(blocks["volume"])
+    stress, coord, volume = el_print_blocks(dat)
     weight = volume[np.searchsorted(volume[:, 0], stress[:, 0]), 1] / 8
     return coord[:, 2:5], stress[:, 2], weight
 
@@ -549,9 +535,9 @@ def page(fem_runs, mca_runs, out_path):
         if seeds is not None:
             text += f", {100 * seeds[:, 1].mean():+.1f}% on average over the packings"
         text += (f", and the first ring's mean is {100 * e_ring:+.1f}%, its elements scattering by "
-                 "tens of percent and by rows through the thickness (the tables above): the Kt "
-                 "within 3% comes with an element-level error near the hole of about the size of "
-                 "the target, partly cancelled by the fit's.")
+                 "tens of percent and by rows through the thickness (the tables above)")
+        text += (": the Kt within 3% comes with an element-level error near the hole of about the "
+                 "size of the target, partly cancelled by the fit's." if met else ".")
         if tols:
             text += (" And it depends on the bonding tolerance: on the first packing Kt is "
                      + ", ".join(f"{100 * e:+.1f}% at {t}" for t, e in tols)
@@ -562,6 +548,12 @@ def page(fem_runs, mca_runs, out_path):
                      "bonding tolerance, nor by a margin over MCA's element-level error near the "
                      "hole.") if met else "")
         L.append(text + "\n")
+    L.append("Before (commit 0eab313, which added this page), pair_style mca counted a surface "
+             "cell's open directions by its fabric's eigenvalues below 0.9, which took part of "
+             "these irregular faces for edges; now they are read from the cell's outward normal "
+             "([pair_style mca](pair_style_mca.md), \"Free surfaces\"). MCA's Kt at a = 12 d was "
+             "then -0.5% against the FEM (-2.5% to +1.0% over the five packings), the first ring's "
+             "mean +1.0%.\n")
     with open(out_path, "w") as fh:
         fh.write("\n".join(L) + "\n")
 
