@@ -241,6 +241,14 @@ TEST(Physics, SurfaceFabricCountsTheOpenDirectionsFromTheNormal)
   EXPECT_NEAR(l[0], 0.6, 1e-14);
   EXPECT_NEAR(l[1], 0.8, 1e-14);
   EXPECT_NEAR(l[2], 1.2, 1e-14);
+  // 2d: the in-plane eigenvalues, open below 0.9 (the normal is not needed): an edge of a
+  // hexagonal packing along x, and a corner
+  const double edge2d[6] = {1.0, 0.5, 0, 0, 0, 0}, corner2d[6] = {0.5, 0.5, 0, 0.1, 0, 0};
+  ASSERT_EQ(surface_open_directions(edge2d, face_u, true, l), 1);
+  EXPECT_EQ(l[0], 0.5);
+  EXPECT_EQ(l[1], 1.0);
+  EXPECT_EQ(surface_open_directions(corner2d, face_u, true, l), 2);
+  EXPECT_EQ(surface_open_directions(edge, edge_u, false, l), 2);
 }
 
 TEST(Physics, PlanarSurfaceTraceScaleGivesTheInPlaneTraceOfTheEdgeStrain)
@@ -251,11 +259,12 @@ TEST(Physics, PlanarSurfaceTraceScaleGivesTheInPlaneTraceOfTheEdgeStrain)
     for (double nu2 : {nu, nu / (1 - nu)})
       for (double l0 : {0.5, 0.7}) {
         const double l[2] = {l0, 1.0}, e = 1e-3;
-        EXPECT_NEAR(planar_surface_trace_scale(l, nu2) * (e - nu2 * e * l0), (1 - nu2) * e, 1e-15);
+        EXPECT_NEAR(planar_surface_trace_scale(l, 1, nu2) * (e - nu2 * e * l0), (1 - nu2) * e,
+                    1e-15);
       }
   const double bulk[2] = {1.0, 1.0}, corner[2] = {0.5, 0.5};
-  EXPECT_EQ(planar_surface_trace_scale(bulk, 0.3), 1.0);
-  EXPECT_EQ(planar_surface_trace_scale(corner, 0.3), 1.0);
+  EXPECT_EQ(planar_surface_trace_scale(bulk, 0, 0.3), 1.0);
+  EXPECT_EQ(planar_surface_trace_scale(corner, 2, 0.3), 1.0);
 }
 
 TEST(Physics, StressIntensityOfUniaxialAndShear)

@@ -19,7 +19,6 @@
 
 #include "mca_pair.h"
 #include "mca_physics.h"
-#include "mca_principal_stress.h"
 
 #include <algorithm>
 #include <cmath>
@@ -255,14 +254,11 @@ double BondingMCA::cell_trace_scale(const ElementCell &cell, const TypeTable &ty
                                     const std::vector<double> &others) const
 {
   if (!at_free_surface(cell, others)) return 1.0;
-  if (domain->dimension == 2) {
-    double ascending[3];
-    fabric_eigenvalues(cell.fabric, true, ascending);
-    return planar_surface_trace_scale(ascending, types.surface_nu[itype]);
-  }
+  const bool planar = domain->dimension == 2;
   double l[3];
-  const int open = surface_fabric(cell.fabric, cell.normal, l);
-  return surface_trace_scale(l, open, types.surface_nu[itype]);
+  const int open = surface_open_directions(cell.fabric, cell.normal, planar, l);
+  return planar ? planar_surface_trace_scale(l, open, types.surface_nu[itype])
+                : surface_trace_scale(l, open, types.surface_nu[itype]);
 }
 
 // The volume, offset and faces of the new cells to the ghosts (the bonds of a pair with a ghost

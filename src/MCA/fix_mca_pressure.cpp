@@ -22,7 +22,6 @@
 
 #include "mca_pair.h"
 #include "mca_physics.h"
-#include "mca_principal_stress.h"
 
 #include <cmath>
 #include <cstring>
@@ -191,17 +190,10 @@ bool FixMCAPressure::open_side_response(int i, const double *sums, double *stres
   // tell: the cells of an irregular packing deviate from I by up to 0.2 without an open side.
   const double area = std::sqrt(dot3(sums, sums));
   if (!(area > OPEN_SIDE_AREA * V / atom->radius[i])) return false;
-  // the fabric along the open directions first: in 3d seen from the open side's normal (the
-  // bonded faces' net area vector), in 2d its eigenvalues below PARTIAL_FABRIC
+  // the open side's normal: along the bonded faces' net area vector
+  const double u[3] = {sums[0] / area, sums[1] / area, sums[2] / area};
   double l[3];
-  int open;
-  if (planar) {
-    fabric_eigenvalues(fabric, true, l);
-    open = (l[0] < PARTIAL_FABRIC) + (l[1] < PARTIAL_FABRIC);
-  } else {
-    const double u[3] = {sums[0] / area, sums[1] / area, sums[2] / area};
-    open = surface_fabric(fabric, u, l);
-  }
+  const int open = surface_open_directions(fabric, u, planar, l);
   for (int k = 0; k < 6; k++) {
     // 2d: the in-plane stress only (szz is the element's own)
     if (planar && (k == 2 || k == 4 || k == 5)) continue;

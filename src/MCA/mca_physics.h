@@ -266,10 +266,23 @@ inline int surface_fabric(const double *fabric, const double *u, double *l)
 // eigenvalues l0 <= l1) in uniaxial stress along it contracts across it by nu2 times the strain
 // along it, with nu2 = nu in plane stress and nu/(1 - nu) in plane strain: the factor
 // (1 - nu2)/(l1 - nu2 l0); 1 in the bulk and at corners.
-inline double planar_surface_trace_scale(const double *l, double nu2)
+inline double planar_surface_trace_scale(const double *l, int open, double nu2)
 {
-  const int open = (l[0] < PARTIAL_FABRIC) + (l[1] < PARTIAL_FABRIC);
   return open == 1 ? (1.0 - nu2) / (l[1] - nu2 * l[0]) : 1.0;
+}
+
+// The fabric of a surface cell along its open directions, which come first in l, and how many
+// there are: in 3d surface_fabric() (u the outward normal); in 2d the two eigenvalues of the
+// in-plane fabric, ascending, open below PARTIAL_FABRIC.
+inline int surface_open_directions(const double *fabric, const double *u, bool planar, double *l)
+{
+  if (!planar) return surface_fabric(fabric, u, l);
+  const double mean = 0.5 * (fabric[0] + fabric[1]);
+  const double radius =
+      std::sqrt(0.25 * (fabric[0] - fabric[1]) * (fabric[0] - fabric[1]) + fabric[3] * fabric[3]);
+  l[0] = mean - radius;
+  l[1] = mean + radius;
+  return (l[0] < PARTIAL_FABRIC) + (l[1] < PARTIAL_FABRIC);
 }
 
 // A pressure p on the open sides of a surface element (fix mca/pressure) loads them normal to

@@ -38,18 +38,3 @@ void MCA::largest_principal_direction(const double *s, bool planar, double *dire
   double values[3];
   principal_stresses(s, values, direction);
 }
-
-void MCA::fabric_eigenvalues(const double *fabric, bool planar, double *ascending)
-{
-  if (planar) {
-    const double mean = 0.5 * (fabric[0] + fabric[1]);
-    const double radius =
-        std::sqrt(0.25 * (fabric[0] - fabric[1]) * (fabric[0] - fabric[1]) + fabric[3] * fabric[3]);
-    ascending[0] = mean - radius;
-    ascending[1] = mean + radius;
-    return;
-  }
-  double eigenvalues[3], direction[3];
-  principal_stresses(fabric, eigenvalues, direction);
-  for (int k = 0; k < 3; k++) ascending[k] = eigenvalues[2 - k];
-}

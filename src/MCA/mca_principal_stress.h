@@ -18,9 +18,6 @@ void principal_stresses(const double *s, double *values, double *direction1);
 // out-of-plane stress of a 2d element is no direction a crack can open in).
 void largest_principal_direction(const double *s, bool planar, double *direction);
 
-// The eigenvalues of a fabric (Voigt) in ascending order; planar: the two of its in-plane block.
-void fabric_eigenvalues(const double *fabric, bool planar, double *ascending);
-
 }    // namespace MCA
 
 #endif
