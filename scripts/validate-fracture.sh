@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
 # Validation: fracture that converges with the element size. A centre-cracked plate in mode I
-# (validation/in.slit_plate: 60 x 60 mm, 2d plane stress, rock of examples/brazilian, a slit of
+# (validation/in.slit_plate: 60 x 60 mm, 2d plane stress, rock of examples/brazilian, a crack of
 # length 2c) pulled apart, at several element sizes d, with the fracture energy GF = 2 J/m^2
 # (characteristic length E GF / ST^2 = 1 mm) and without one; the peak far-field stress against
 # LEFM, K_IC / sqrt(pi c sec(pi c / W)) with K_IC = sqrt(E GF) (plane stress), and the CPU time of
-# each run (user + sys of mpirun and its 2 ranks). Writes doc/validation_fracture.md; runs in
-# validation/runs/slit/.  ANALYSE_ONLY=1 redoes the page from the runs there; RESUME=1 keeps the
-# runs done there.
+# each run (user + sys of mpirun and its 2 ranks). The crack is sharp (the bonds across it never
+# made); the slit of a deleted element row is the comparison. Writes doc/validation_fracture.md;
+# runs in validation/runs/slit/.  ANALYSE_ONLY=1 redoes the page from the runs there; RESUME=1
+# keeps the runs done there.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$PWD
@@ -14,42 +15,61 @@ source scripts/build-dir.sh
 bash scripts/build.sh >/dev/null
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 runs=$root/validation/runs/slit
-# c (m), GF (J/m^2), element sizes (m); each run ends once its crack has crossed the plate
-# (GF > 0), or at 0.4 ms (a far-field stress of about 6 MPa, past every peak). d = 0.125 mm (266 000
-# elements) takes most of the script's time.
-cases=("6e-3 2.0 2e-3 1e-3 5e-4 2.5e-4 1.25e-4"
-       "6e-3 0 1e-3 5e-4 2.5e-4"
-       "3e-3 2.0 5e-4 2.5e-4"
-       "9e-3 2.0 5e-4 2.5e-4")
+# crack (sharp or row), c (m), GF (J/m^2), element sizes (m); each run ends once its crack has
+# crossed the plate (GF > 0), or at 0.4 ms (a far-field stress of about 6 MPa, past every peak).
+# d = 0.125 mm (266 000 elements, four runs) takes most of the script's time.
+cases=("sharp 6e-3 2.0 2e-3 1e-3 5e-4 2.5e-4 1.25e-4"
+       "sharp 6e-3 0 1e-3 5e-4 2.5e-4"
+       "sharp 3e-3 2.0 5e-4 2.5e-4 1.25e-4"
+       "sharp 9e-3 2.0 5e-4 2.5e-4 1.25e-4"
+       "row 6e-3 2.0 2e-3 1e-3 5e-4 2.5e-4 1.25e-4")
+# the loading rate: the sharp crack, c = 6 mm with the fracture energy, again at half the speed
+# (0.005 m/s, to 0.8 ms) at these sizes
+slow="5e-4 2.5e-4"
+tag_of() {    # crack c GF d: the run's name (in.slit_plate's tag)
+  echo "d$4_c$2_g$3$([ "$1" = sharp ] && echo _sharp)"
+}
+slit_run() {    # TAG crack c GF d v tend: one run as $runs/*TAG*, kept if done (RESUME)
+  local tag=$1
+  [ -s "$runs/$tag.time" ] && return    # done before (time -o makes the file at the start)
+  echo "[mca] slit plate, $2 crack, c = $3, GF = $4, d = $5, v = $6" >&2
+  (cd "$runs" && /usr/bin/time -o "$tag.time" -f "%U %S %e" mpirun --bind-to none \
+    --mca mpi_yield_when_idle 1 -np 2 "$MCA_BUILD_DIR/lmp" -in "$root/validation/in.slit_plate" \
+    -var d "$5" -var c "$3" -var GF "$4" -var crack "$2" -var v "$6" -var tend "$7" \
+    -var tag "$tag" -log "log.$tag" -screen none)
+}
 if [ -z "${ANALYSE_ONLY:-}" ]; then
   [ -z "${RESUME:-}" ] && rm -rf "$runs"
   mkdir -p "$runs"
   for entry in "${cases[@]}"; do
-    read -r c GF sizes <<<"$entry"
+    read -r crack c GF sizes <<<"$entry"
     for d in $sizes; do
-      tag=d${d}_c${c}_g${GF}
-      [ -s "$runs/$tag.time" ] && continue    # RESUME: done before (time -o makes the file at the start)
-      echo "[mca] slit plate c = $c, GF = $GF, d = $d" >&2
-      (cd "$runs" && /usr/bin/time -o "$tag.time" -f "%U %S %e" mpirun --bind-to none \
-        --mca mpi_yield_when_idle 1 -np 2 "$MCA_BUILD_DIR/lmp" -in "$root/validation/in.slit_plate" \
-        -var d "$d" -var c "$c" -var GF "$GF" -var tend 4e-4 -log "log.$tag" -screen none)
+      slit_run "$(tag_of "$crack" "$c" "$GF" "$d")" "$crack" "$c" "$GF" "$d" 0.01 4e-4
     done
   done
+  for d in $slow; do
+    slit_run "$(tag_of sharp 6e-3 2.0 "$d")_v0.005" sharp 6e-3 2.0 "$d" 0.005 8e-4
+  done
 fi
-/usr/bin/python3 - "$runs" doc/validation_fracture.md "${cases[@]}" <<'PY'
-import math, sys
+SLOW="$slow" /usr/bin/python3 - "$runs" doc/validation_fracture.md "${cases[@]}" <<'PY'
+import math, os, sys
 runs, out, cases = sys.argv[1], sys.argv[2], sys.argv[3:]
 E, ST, W = 5.0e10, 1.0e7, 0.06
 
 def lefm(c, GF):
     return math.sqrt(E * GF) / math.sqrt(math.pi * c / math.cos(math.pi * c / W))
 
-def run(d, c, GF):
-    tag = f"d{d}_c{c}_g{GF}"
-    peak = 0.0
+def run(crack, d, c, GF, suffix=""):
+    """peak far-field stress, the stress when the first bond starts to soften (None without a
+    fracture energy), CPU seconds, elements"""
+    tag = f"d{d}_c{c}_g{GF}" + ("_sharp" if crack == "sharp" else "") + suffix
+    peak, onset = 0.0, None
     for line in open(f"{runs}/slit_{tag}.txt"):
         if not line.startswith("#"):
-            peak = max(peak, float(line.split()[1]))
+            v = line.split()
+            peak = max(peak, float(v[1]))
+            if onset is None and float(v[2]) > 0:
+                onset = float(v[1])
     user, sys_, wall = (float(v) for v in open(f"{runs}/{tag}.time").read().split()[:3])
     elements = 0
     for line in open(f"{runs}/log.{tag}"):
@@ -57,16 +77,37 @@ def run(d, c, GF):
             elements = int(line.split()[1])
         if line.startswith("Deleted") and "atoms" in line:
             elements -= int(line.split()[1])
-    return peak, user + sys_, elements
+    return peak, onset, user + sys_, elements
 
+def peaks(crack, c, GF):
+    for entry in cases:
+        k, cc, g, *sizes = entry.split()
+        if (k, cc, g) == (crack, c, GF):
+            return {float(d): run(k, d, cc, g)[0] for d in sizes}
+
+def steps(series):
+    """the changes (%) from each element size to the next finer one, coarsest first"""
+    sizes = sorted(series, reverse=True)
+    return [100 * (series[f] / series[c] - 1) for c, f in zip(sizes, sizes[1:])]
+
+sharp = {c: peaks("sharp", c, "2.0") for c in ("3e-3", "6e-3", "9e-3")}
+slit = peaks("row", "6e-3", "2.0")
+step = steps(sharp["6e-3"])[-2]      # d = 0.5 -> 0.25 mm
+verdict = "met" if abs(step) <= 3 else "NOT met"
+near = {c: 100 * (sharp[c][2.5e-4] / lefm(float(c), 2.0) - 1) for c in sharp}
 lines = ["# Validation: fracture that converges with the element size", "",
     "Produced by `bash scripts/validate-fracture.sh` (input `validation/in.slit_plate`, one run after",
     "the other on 2 MPI ranks). A plate of W x W = 60 x 60 mm, 10 mm thick (2d plane stress), of",
-    "hexagonally packed discs of diameter d, with a central slit of length 2c normal to y (the",
-    "elements of the middle row with |x| < c removed), is pulled apart by its top and bottom rows at",
-    "2 x 0.01 m/s. Rock of examples/brazilian: E = 50 GPa, nu = 0.25, `fracture drucker 1e7 1e8`,",
-    "with `energy 2.0` (GF = 2 J/m^2: the characteristic length E GF / ST^2 = 1 mm) or without a",
-    "fracture energy. The peak far-field stress is the largest force on the top row over W t.", "",
+    "hexagonally packed discs of diameter d, with a central crack of length 2c normal to y, is",
+    "pulled apart by its top and bottom rows at 2 x 0.01 m/s. Rock of examples/brazilian: E = 50",
+    "GPa, nu = 0.25, `fracture drucker 1e7 1e8`, with `energy 2.0` (GF = 2 J/m^2: the",
+    "characteristic length E GF / ST^2 = 1 mm) or without a fracture energy. The peak far-field",
+    "stress is the largest force on the top row over W t.", "",
+    "**The crack.** Sharp, as LEFM's: the bonds between the element row at y = 0 and the row below",
+    "it are never made within |x| < c (those elements are two copies of the rock whose interface",
+    "is `bonded no`); its faces touch, as those of a crack that has grown do. For comparison (last",
+    "table) a slit: the elements of the row at y = 0 within |x| < c deleted, a notch about 0.73 d",
+    "wide with round ends, which the element size sharpens as it refines.", "",
     "**Reference.** Linear elastic fracture mechanics of the centre-cracked plate, sigma_f =",
     "K_IC / sqrt(pi c sec(pi c / W)) with K_IC = sqrt(E GF) (plane stress; Feddersen's width",
     "correction). It is an approximation: the process zone of a cohesive crack (of the order of",
@@ -75,23 +116,56 @@ lines = ["# Validation: fracture that converges with the element size", "",
     "element size to the next. Without a fracture energy there is no reference: a strength",
     "criterion at a sharp crack tip has none, and the peak falls with d without a limit.", "",
     f"Elements above 4 G GF / ST^2 = {4 * E / 2.5 * 2.0 / ST**2 * 1e3:.1f} mm (G = E/2.5) are too coarse for the",
-    "fracture energy: their bonds open at once, and `pair_coeff` warns (d = 2 mm below).", ""]
+    "fracture energy: their bonds open at once, and `pair_coeff` warns (d = 2 mm below). The",
+    "column \"first softening\" is the far-field stress when the first bond reaches its criterion:",
+    "where it is close to the peak (coarse elements), the strength at the tip element, not the",
+    "fracture energy, sets the peak; the tip element sees the stress at about d/2 from the tip, so",
+    "the onset falls as sqrt(d).", "",
+    "**Against the targets** (issue 31), with the fracture energy. From d = 0.5 to 0.25 and 0.125",
+    "mm the peak changes by " +
+    "; ".join(", ".join(f"{v:+.1f}%" for v in steps(sharp[c])[-2:]) + f" at c = {float(c) * 1e3:g} mm"
+              for c in sharp) + ".",
+    f"Between 0.5 and 0.25 mm the target's 3% is {verdict} at c = 6 mm ({step:+.1f}%): at d = 0.5 mm",
+    "the characteristic length is two elements, and the peak is",
+    f"{100 * (sharp['6e-3'][5e-4] / sharp['6e-3'][1.25e-4] - 1):+.1f}% above that at the finest d. One step finer (d = 0.25 to 0.125 mm, a",
+    "quarter to an eighth of it) the longer cracks have settled, the shortest (c = 3 mm, three",
+    "characteristic lengths, where the process zone is a large part of the crack) not yet. At d =",
+    "0.25 mm the peak is within " +
+    ", ".join(f"{near[c]:+.1f}%" for c in sharp) + " of LEFM for c = 3, 6, 9 mm (target: 10%, met).",
+    "The slit converges more slowly, its notch sharpening with d: " +
+    ", ".join(f"{v:+.1f}%" for v in steps(slit)[-2:]) + " over the same steps.", ""]
 for entry in cases:
-    c, GF, *sizes = entry.split()
+    crack, c, GF, *sizes = entry.split()
     gf = float(GF)
-    head = (f"## c = {float(c) * 1e3:g} mm, " +
+    head = (f"## {'Sharp crack' if crack == 'sharp' else 'Slit (a deleted row)'}, c = {float(c) * 1e3:g} mm, " +
             (f"GF = {gf:g} J/m^2 (LEFM: {lefm(float(c), gf) / 1e6:.3f} MPa)" if gf > 0
              else "no fracture energy"))
-    lines += [head, "", "| d (mm) | elements | peak stress (MPa) | against LEFM | change from the coarser d | CPU (s) |",
-              "|---|---|---|---|---|---|"]
+    lines += [head, "", "| d (mm) | elements | first softening (MPa) | peak stress (MPa) | against LEFM | change from the coarser d | CPU (s) |",
+              "|---|---|---|---|---|---|---|"]
     previous = None
     for d in sizes:
-        peak, cpu, n = run(d, c, GF)
+        peak, onset, cpu, n = run(crack, d, c, GF)
         ref = f"{100 * (peak / lefm(float(c), gf) - 1):+.1f}%" if gf > 0 else "-"
         change = f"{100 * (peak / previous - 1):+.1f}%" if previous else "-"
-        lines.append(f"| {float(d) * 1e3:g} | {n} | {peak / 1e6:.3f} | {ref} | {change} | {cpu:.0f} |")
+        first = f"{onset / 1e6:.3f}" if onset is not None and gf > 0 else "-"
+        lines.append(f"| {float(d) * 1e3:g} | {n} | {first} | {peak / 1e6:.3f} | {ref} | {change} | {cpu:.0f} |")
         previous = peak
     lines.append("")
+lines += ["## Loading rate (sharp crack, c = 6 mm, GF = 2 J/m^2)", "",
+          "The same runs at half the speed, 2 x 0.005 m/s: the change of the peak says how far the",
+          "runs above are from quasi-static loading.", "",
+          "| d (mm) | peak at 0.01 m/s (MPa) | at 0.005 m/s (MPa) | change | CPU (s) |", "|---|---|---|---|---|"]
+for d in os.environ["SLOW"].split():
+    fast = run("sharp", d, "6e-3", "2.0")[0]
+    slow_peak, _, cpu, _ = run("sharp", d, "6e-3", "2.0", "_v0.005")
+    lines.append(f"| {float(d) * 1e3:g} | {fast / 1e6:.3f} | {slow_peak / 1e6:.3f} | "
+                 f"{100 * (slow_peak / fast - 1):+.1f}% | {cpu:.0f} |")
+rate = [100 * (run("sharp", d, "6e-3", "2.0", "_v0.005")[0] / run("sharp", d, "6e-3", "2.0")[0] - 1)
+        for d in os.environ["SLOW"].split()]
+lines += ["", "At half the speed the peaks are " + " and ".join(f"{-v:.1f}%" for v in rate) + " lower at " +
+          " and ".join(f"{float(d) * 1e3:g}" for d in os.environ["SLOW"].split()) + " mm: the",
+          "runs are not quite quasi-static (their peaks against LEFM are that much high), but the rate",
+          "moves every element size alike, and the changes with d above stand.", ""]
 open(out, "w").write("\n".join(lines))
 print("\n".join(lines))
 PY

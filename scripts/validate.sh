@@ -59,8 +59,10 @@ own_pages() {    # 7-10: the studies with their own pages (ANALYSE_ONLY passes o
 
 start=$(date +%s)
 if [ -z "${ANALYSE_ONLY:-}" ]; then
-  rm -rf "$runs"
+  # this script's own run files; the studies with their own pages keep theirs in subfolders
+  # (their RESUME=1 reuses them)
   mkdir -p "$runs"
+  find "$runs" -maxdepth 1 -type f -delete
   echo "# run cpu_user(s) cpu_sys(s) wall(s), $NP MPI ranks each" >"$runs/times.txt"
   v=(-var vdir "$root/validation")
   # 1. moduli

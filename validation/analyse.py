@@ -705,7 +705,7 @@ for title, page, what, how in (("7. Thick-walled cylinder (elastic-perfectly pla
                                ("8. Brazilian disc (fracture)", "validation_brazilian.md",
                                 "`bash scripts/validate-brazilian.sh`: Drucker-Prager bonds, flattened disc between rigid platens; with the fracture energy the peak at 20 to 160 elements across, without it against the strength criterion", BY_SUITE),
                                ("9. Centre-cracked plate (fracture energy)", "validation_fracture.md",
-                                "`bash scripts/validate-fracture.sh`: the peak stress at up to five element sizes, with and without a fracture energy, against LEFM", BY_SUITE),
+                                "`bash scripts/validate-fracture.sh`: a sharp crack (and a slit of deleted elements), the peak stress at up to five element sizes, with and without a fracture energy, against LEFM", BY_SUITE),
                                ("10. Kalthoff-Winkler test (dynamic fracture)", "validation_kalthoff.md",
                                 "`bash scripts/validate-kalthoff.sh`: an edge-notched steel plate struck between its notches, the crack angle against the experiment's at several element sizes", BY_SUITE),
                                ("11. Hollow sphere under internal pressure (3d, curved surfaces)", "validation_sphere.md",
