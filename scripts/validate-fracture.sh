@@ -52,13 +52,14 @@ if [ -z "${ANALYSE_ONLY:-}" ]; then
   done
 fi
 SLOW="$slow" /usr/bin/python3 - "$runs" doc/validation_fracture.md "${cases[@]}" <<'PY'
-import math, os, sys
+import functools, math, os, sys
 runs, out, cases = sys.argv[1], sys.argv[2], sys.argv[3:]
 E, ST, W = 5.0e10, 1.0e7, 0.06
 
 def lefm(c, GF):
     return math.sqrt(E * GF) / math.sqrt(math.pi * c / math.cos(math.pi * c / W))
 
+@functools.lru_cache(maxsize=None)    # the summary and the tables read the same runs
 def run(crack, d, c, GF, suffix=""):
     """peak far-field stress, the stress when the first bond starts to soften (None without a
     fracture energy), CPU seconds, elements"""
@@ -155,13 +156,13 @@ lines += ["## Loading rate (sharp crack, c = 6 mm, GF = 2 J/m^2)", "",
           "The same runs at half the speed, 2 x 0.005 m/s: the change of the peak says how far the",
           "runs above are from quasi-static loading.", "",
           "| d (mm) | peak at 0.01 m/s (MPa) | at 0.005 m/s (MPa) | change | CPU (s) |", "|---|---|---|---|---|"]
+rate = []
 for d in os.environ["SLOW"].split():
     fast = run("sharp", d, "6e-3", "2.0")[0]
     slow_peak, _, cpu, _ = run("sharp", d, "6e-3", "2.0", "_v0.005")
+    rate.append(100 * (slow_peak / fast - 1))
     lines.append(f"| {float(d) * 1e3:g} | {fast / 1e6:.3f} | {slow_peak / 1e6:.3f} | "
-                 f"{100 * (slow_peak / fast - 1):+.1f}% | {cpu:.0f} |")
-rate = [100 * (run("sharp", d, "6e-3", "2.0", "_v0.005")[0] / run("sharp", d, "6e-3", "2.0")[0] - 1)
-        for d in os.environ["SLOW"].split()]
+                 f"{rate[-1]:+.1f}% | {cpu:.0f} |")
 lines += ["", "At half the speed the peaks are " + " and ".join(f"{-v:.1f}%" for v in rate) + " lower at " +
           " and ".join(f"{float(d) * 1e3:g}" for d in os.environ["SLOW"].split()) + " mm: the",
           "runs are not quite quasi-static (their peaks against LEFM are that much high), but the rate",
