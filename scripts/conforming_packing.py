@@ -18,8 +18,11 @@ those two layers and of curves inside the body (which BODY.geo may use to mark l
 elements, as the grips of examples/notched_bar) stay where they are; the mesh nodes further
 inside are relaxed by repulsive springs between Delaunay neighbours (rest length 1.2 SIZE, as
 Persson and Strang's distmesh), which fills the layer's band and evens the spacing. In 3d the
-mesh nodes are the elements as gmsh places them. Diameters are the mean lengths of the
-triangulation's edges at each element.
+boundary nodes stay; the layer under them starts at the apexes of the regular tetrahedra on every
+other boundary face (as a close packing stacks its layers), the interior is an fcc lattice of
+nearest-neighbour distance SIZE (gmsh's own interior nodes lie about 1.4 SIZE apart, much sparser
+than its surface), and the same springs, between all pairs closer than their rest length, relax
+both. Diameters are the mean lengths of the final Delaunay triangulation's edges at each element.
 
 Writes OUT.data in the data-file format of atom_style mca (type 1, volume 0: the pair style makes
 the cells and bonds at the first run; any mass: it sets density times cell volume), and prints
@@ -132,31 +135,147 @@ def second_layer(p, triangles, keep, size):
     return apex
 
 
-def merge_close(apex, size):
-    """apexes of the second layer: two closer than 0.7 SIZE (at a convex corner) become their
-    midpoint"""
+def merge_close(apex, size, within=0.7, normals=None):
+    """apexes of the second layer: two closer than WITHIN SIZE (at a convex corner) become their
+    midpoint; with the NORMALS of their faces (3d), only two whose faces differ by more than 37
+    degrees (across a convex edge), not two neighbours on one face"""
     from scipy.spatial import cKDTree
     merged = set()
-    for i, j in sorted(cKDTree(apex).query_pairs(0.7 * size)):
-        if i not in merged and j not in merged:
+    for i, j in sorted(cKDTree(apex).query_pairs(within * size)):
+        across = normals is None or np.dot(normals[i], normals[j]) < 0.8
+        if across and i not in merged and j not in merged:
             apex[i] = 0.5 * (apex[i] + apex[j])
             merged.add(j)
     return np.delete(apex, sorted(merged), axis=0)
 
 
-def relax(points, nfixed, boundary, inside, size):
-    """Repulsive springs along the Delaunay edges move the points after the first nfixed; a move
-    that would leave the body (inside(points) false) is not made. Only points near the boundary
-    points can leave it within the 5 steps between triangulations (a step moves a point by a
-    small part of SIZE), so only those are tested."""
+def boundary_faces(tetrahedra):
+    """Faces of exactly one tetrahedron, each with that tetrahedron's fourth node."""
+    owner = {}
+    for t in tetrahedra:
+        for k in range(4):
+            key = tuple(sorted(t[i] for i in range(4) if i != k))
+            owner[key] = None if key in owner else t[k]
+    return [(key, c) for key, c in owner.items() if c is not None]
+
+
+def second_layer_3d(p, faces, size):
+    """Where the layer under a 3d surface starts: the apexes of regular tetrahedra on the boundary
+    faces (FACES of boundary_faces), inwards, as the next layer of a close packing sits over
+    every other triangle of its surface layer; two on either side of a convex edge merged, as
+    in 2d at a convex corner. Taken greedily outwards from one face, none closer than 0.8 SIZE
+    to one taken or to a boundary node: on a regular triangulation that picks every other
+    triangle (its neighbours across an edge are 0.58 of a side away, those across a node one
+    side)."""
+    from scipy.spatial import cKDTree
+    if not faces:
+        return np.zeros((0, 3))
+    apex, normals = [], []
+    for nodes, c in faces:
+        a, b, e = p[list(nodes)]
+        normal = np.cross(b - a, e - a)
+        normal /= np.linalg.norm(normal)
+        if np.dot(p[c] - a, normal) < 0:
+            normal = -normal
+        side = (np.linalg.norm(b - a) + np.linalg.norm(e - b) + np.linalg.norm(a - e)) / 3
+        apex.append((a + b + e) / 3 + math.sqrt(2.0 / 3.0) * side * normal)
+        normals.append(normal)
+    # across a convex edge the apexes of the two sides' faces meet 0.75 of a side apart
+    apex = merge_close(np.array(apex), size, 0.8, np.array(normals))
+    surface = cKDTree(p[np.unique([n for nodes, _ in faces for n in nodes])])
+    apex = apex[surface.query(apex)[0] > 0.8 * size]
+    if not len(apex):
+        return apex
+    order = np.argsort(np.linalg.norm(apex - apex[0], axis=1))
+    near = cKDTree(apex).query_ball_point(apex, 0.8 * size)
+    taken = np.zeros(len(apex), dtype=bool)
+    blocked = np.zeros(len(apex), dtype=bool)
+    for i in order:
+        if not blocked[i]:
+            taken[i] = True
+            blocked[near[i]] = True
+    return apex[taken]
+
+
+def inside_tetrahedra(p, tetrahedra):
+    """A test whether points lie in the union of the tetrahedra: the barycentric coordinates in
+    the tetrahedra whose centroids are nearest."""
+    from scipy.spatial import cKDTree
+    corners = p[tetrahedra]
+    base = corners[:, 0]
+    inverse = np.linalg.inv(np.transpose(corners[:, 1:] - base[:, None], (0, 2, 1)))
+    tree = cKDTree(corners.mean(axis=1))
+
+    def inside(q):
+        candidates = tree.query(q, k=min(16, len(tetrahedra)))[1]
+        local = np.einsum("nkij,nkj->nki", inverse[candidates], q[:, None] - base[candidates])
+        within = (local >= -1e-9).all(axis=2) & (local.sum(axis=2) <= 1 + 1e-9)
+        return within.any(axis=1)
+    return inside
+
+
+def fcc_lattice(lo, hi, size):
+    """The sites of a face-centred cubic lattice of nearest-neighbour distance SIZE in the box
+    lo .. hi."""
+    cube = math.sqrt(2.0) * size
+    axes = [np.arange(lo[k], hi[k] + cube, cube) for k in range(3)]
+    corners = np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1).reshape(-1, 3)
+    basis = 0.5 * cube * np.array([[0, 0, 0], [0, 1, 1], [1, 0, 1], [1, 1, 0]])
+    return (corners[:, None, :] + basis[None]).reshape(-1, 3)
+
+
+def surface_layers_on_lattice(xyz, tetrahedra, size):
+    """The 3d packing: the boundary nodes fixed; under them the layer of second_layer_3d and,
+    further in, an fcc lattice of nearest-neighbour distance SIZE, both relaxed (a lattice's
+    springs balance: only the band near the surface moves). Returns the points and their
+    tetrahedra inside the body, those of almost no volume (four nodes on one face) left out."""
     from scipy.spatial import Delaunay, cKDTree
+    faces = boundary_faces(tetrahedra)
+    boundary = np.unique([n for nodes, _ in faces for n in nodes])
+    inside = inside_tetrahedra(xyz, tetrahedra)
+    apex = second_layer_3d(xyz, faces, size)
+    apex = apex[inside(apex)]
+    lattice = fcc_lattice(xyz.min(axis=0), xyz.max(axis=0), size)
+    lattice = lattice[inside(lattice)]
+    lattice = lattice[(cKDTree(np.concatenate([xyz[boundary], apex])).query(lattice)[0]
+                       > 0.9 * size) & (cKDTree(xyz[boundary]).query(lattice)[0] > 1.3 * size)]
+    points = relax(np.concatenate([xyz[boundary], apex, lattice]), len(boundary), xyz[boundary],
+                   inside, size, close_pairs)
+    simplices = Delaunay(points).simplices
+    corners = points[simplices]
+    volume = np.abs(np.linalg.det(corners[:, 1:] - corners[:, :1])) / 6
+    regular = size**3 / (6 * math.sqrt(2))
+    simplices = simplices[inside(corners.mean(axis=1)) & (volume > 0.05 * regular)]
+    return points, simplices
+
+
+def delaunay_edges(points, rest):
+    """The edges of the Delaunay triangulation, each a spring whatever its length."""
+    from scipy.spatial import Delaunay
+    return mesh_edges(Delaunay(points).simplices)
+
+
+def close_pairs(points, rest):
+    """The pairs closer than REST and those that may come closer within 5 steps: in 3d far
+    cheaper than a triangulation, and a spring longer than REST does not push."""
+    from scipy.spatial import cKDTree
+    return cKDTree(points).query_pairs(1.1 * rest, output_type="ndarray")
+
+
+def relax(points, nfixed, boundary, inside, size, springs=delaunay_edges):
+    """Repulsive springs between neighbours (the edges of the Delaunay triangulation, or the
+    pairs of SPRINGS) move the points after the first nfixed; a move that would leave the body
+    (inside(points) false) is not made. Only points near the boundary points can leave it within
+    the 5 steps between neighbour searches (a step moves a point by a small part of SIZE), so
+    only those are tested."""
+    from scipy.spatial import cKDTree
     rest = 1.2 * size
     free = np.arange(len(points)) >= nfixed
     boundary_tree = cKDTree(boundary)
     ok = free.copy()
     for step in range(RELAX_STEPS):
         if step % 5 == 0:
-            edges = mesh_edges(Delaunay(points).simplices)
+            edges = springs(points, rest)
             near = free & (boundary_tree.query(points)[0] < 3.0 * size)
         dv = points[edges[:, 0]] - points[edges[:, 1]]
         length = np.linalg.norm(dv, axis=1)
@@ -256,6 +375,8 @@ def main(argv):
     dimension = 3 if cells.shape[1] == 4 else 2
     if dimension == 2:
         xyz, cells = regular_surface_layers(xyz, cells, curve_nodes, size)
+    else:
+        xyz, cells = surface_layers_on_lattice(xyz, cells, size)
     diameter, used, worst_gap, nedges = packing(xyz, cells)
     xyz, diameter = xyz[used], diameter[used]
     write_data(out, xyz, diameter, dimension, size)

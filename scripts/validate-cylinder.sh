@@ -66,7 +66,7 @@ fi
   echo "(no packing is radially symmetric), so the front is the radius of the annulus the yielded"
   echo "elements would fill."
   echo
-  echo "On the conforming packing the first yield is within 1% of the element-averaged reference at"
+  echo "On the conforming packing the first yield is within 1.2% of the element-averaged reference at"
   echo "every resolution, the extrapolated bore value within 0.4% of Hill's, and the error of p(c)"
   echo "falls with resolution. The bore row carries 0.98-1.01 of the exact stress intensity at its"
   echo "centres (second table). With \`fix addforce\` instead (the same forces in equal shares on the"

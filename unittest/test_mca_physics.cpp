@@ -210,6 +210,33 @@ TEST(Physics, SurfaceTraceScaleGivesTheTraceOfTheSurfaceStrain)
   EXPECT_NEAR(surface_trace_scale(face, 1, 0.3), 1.0 / 1.375, 1e-14);
 }
 
+TEST(Physics, PressurePushesAlongTheSurfaceNormal)
+{
+  // a cell's open area vector tilted by 15 degrees against the surface normal z: the push is its
+  // normal component, along z; one parallel to the normal is pushed by p A; no normal, no push
+  const double p = 2.0e6, t = std::tan(15.0 * M_PI / 180.0);
+  const double tilted[3] = {0.3 * t, 0.0, 0.3}, normal[3] = {0.0, 0.0, 5.0};
+  double force[3];
+  surface_push(tilted, normal, p, force);
+  EXPECT_DOUBLE_EQ(force[0], 0.0);
+  EXPECT_DOUBLE_EQ(force[1], 0.0);
+  EXPECT_DOUBLE_EQ(force[2], p * 0.3);
+  const double along[3] = {0.0, 0.0, 0.3};
+  surface_push(along, normal, p, force);
+  EXPECT_DOUBLE_EQ(force[2], p * 0.3);
+  const double none[3] = {0.0, 0.0, 0.0};
+  surface_push(tilted, none, p, force);
+  EXPECT_TRUE(force[0] == 0.0 && force[1] == 0.0 && force[2] == 0.0);
+  // neighbours on one surface: within 37 degrees; across an fcc edge (45) or a cube edge (90) not,
+  // and a cell without an open side on none
+  const double near[3] = {std::tan(30.0 * M_PI / 180.0), 0.0, 1.0};
+  const double edge[3] = {1.0, 0.0, 1.0}, side[3] = {1.0, 0.0, 0.0};
+  EXPECT_TRUE(same_surface(along, near));
+  EXPECT_FALSE(same_surface(along, edge));
+  EXPECT_FALSE(same_surface(along, side));
+  EXPECT_FALSE(same_surface(along, none));
+}
+
 TEST(Physics, SurfaceFabricCountsTheOpenDirectionsFromTheNormal)
 {
   // the fabric of an fcc block's elements (Voigt, as pair_style mca scales their areas): an edge

@@ -744,16 +744,15 @@ TEST(ElasticSurfaces2d, ConformingPackingFillsItsBodyAndCarriesUniaxialStress)
 TEST(ElasticSurfaces, ConformingTetrahedralPackingFillsItsBodyAndCarriesUniaxialStress)
 {
   // unittest/data/conforming_cube.data: an 8 mm cube filled by scripts/conforming_packing.py
-  // from unittest/data/conforming_cube.geo (gmsh's tetrahedra of side 1 mm as they are, no
-  // regular second layer in 3d). The surface layer lies half a layer inside the faces, so the
-  // cells fill the cube; under an affine uniaxial stress along x, the interior and the layers
-  // along the four faces parallel to x carry it within the scatter of the irregular cells (a
-  // bond's area is the mean of its two cells' faces, which leaves the face cells' tangential
-  // fabric trace, 2 with each cell's own faces, above 2 on this packing: the faces carry it 2%
-  // high)
+  // from unittest/data/conforming_cube.geo (gmsh's surface nodes at spacing 1 mm, under them a
+  // layer and an fcc interior, relaxed), bonded with the tolerance the tool prints. The surface
+  // layer lies half a layer inside the faces, so the cells fill the cube; under an affine
+  // uniaxial stress along x the nearly regular interior and the layers along the four faces
+  // parallel to x carry it within 0.5% (issue 32; 0.14% low, 0.12% high). The faces depend on
+  // the tolerance (1.7% low at 0.6, 0.3% high at 0.7), through the face cells' trace scale
   const double nu = 0.3, S = 2e7;
   Lammps L;
-  read_conforming_packing(L, "conforming_cube", nu, false, "1e-3", "tolerance 0.6");
+  read_conforming_packing(L, "conforming_cube", nu, false, "1e-3", "tolerance 0.66");
   L.cmds({"compute s all mca/atom sxx vol", "compute vsum all reduce sum c_s[2]",
           "region core block 2e-3 6e-3 2e-3 6e-3 2e-3 6e-3 units box", "group core region core",
           "region outer block 1.2e-3 6.8e-3 1.2e-3 6.8e-3 1.2e-3 6.8e-3 side out units box",
@@ -771,10 +770,10 @@ TEST(ElasticSurfaces, ConformingTetrahedralPackingFillsItsBodyAndCarriesUniaxial
     std::printf("tetrahedral packing of a cube: cell volumes / cube %.4f; sxx / S interior %.4f "
                 "(%g elements), surface layers %.4f (%g elements)\n",
                 volume, core, equal("count(core)"), faces, equal("count(faces)"));
-  EXPECT_NEAR(volume, 1.0, 0.015);
+  EXPECT_NEAR(volume, 1.0, 0.005);
   EXPECT_GE(equal("count(faces)"), 100.0);
-  EXPECT_NEAR(core, 1.0, 0.012);
-  EXPECT_NEAR(faces, 1.0, 0.025);
+  EXPECT_NEAR(core, 1.0, 0.005);
+  EXPECT_NEAR(faces, 1.0, 0.005);
 }
 
 TEST(PairMCABonds, UnlikeElementsConserveMomentumAndAngularMomentum)

@@ -33,7 +33,8 @@ using namespace MCA;
 FixMCAPressure::FixMCAPressure(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), pair(nullptr), store(nullptr), avec(nullptr), pressure(0.0),
     pressure_ivar(-1), nmax(0), side_sums(nullptr), stress_per_pressure(nullptr),
-    trace_per_pressure(nullptr), total_force{0.0, 0.0, 0.0}, total_force_all{0.0, 0.0, 0.0},
+    trace_per_pressure(nullptr), surface_normal(nullptr),
+    reverse_normals(false), total_force{0.0, 0.0, 0.0}, total_force_all{0.0, 0.0, 0.0},
     total_known(false)
 {
   if (narg > 4 && strcmp(arg[4], "carried") == 0)
@@ -54,6 +55,7 @@ FixMCAPressure::FixMCAPressure(LAMMPS *lmp, int narg, char **arg) :
   global_freq = 1;
   extvector = 1;
   comm_reverse = 9;
+  comm_forward = 3;
 }
 
 FixMCAPressure::~FixMCAPressure()
@@ -61,6 +63,7 @@ FixMCAPressure::~FixMCAPressure()
   memory->destroy(side_sums);
   memory->destroy(stress_per_pressure);
   memory->destroy(trace_per_pressure);
+  memory->destroy(surface_normal);
 }
 
 int FixMCAPressure::setmask()
@@ -118,7 +121,9 @@ void FixMCAPressure::update_open_sides()
     memory->destroy(side_sums);
     memory->destroy(stress_per_pressure);
     memory->destroy(trace_per_pressure);
+    memory->destroy(surface_normal);
     memory->create(side_sums, nmax, 9, "mca/pressure:side_sums");
+    memory->create(surface_normal, nmax, 3, "mca/pressure:surface_normal");
     memory->create(stress_per_pressure, nmax, 6, "mca/pressure:stress_per_pressure");
     memory->create(trace_per_pressure, nmax, "mca/pressure:trace_per_pressure");
   }
@@ -128,6 +133,45 @@ void FixMCAPressure::update_open_sides()
     if ((mask[i] & groupbit) &&
         !open_side_response(i, side_sums[i], stress_per_pressure[i], trace_per_pressure[i]))
       for (int k = 0; k < 3; k++) side_sums[i][k] = 0.0;    // no open side to push on
+  sum_surface_normals();
+}
+
+// An irregular cell's open area vector is tilted against the surface: pushing along it would
+// shear the surface layer. Summed with its neighbours' on the same surface, the tilts average
+// out.
+void FixMCAPressure::sum_surface_normals()
+{
+  comm->forward_comm(this);
+  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
+  for (int i = 0; i < nall; i++)
+    for (int k = 0; k < 3; k++) surface_normal[i][k] = i < nlocal ? side_sums[i][k] : 0.0;
+  const int *mask = atom->mask;
+  store->for_each_pair(0, nlocal, [&](int i, int j, const double *h) {
+    if (h[H_STATE] != BONDED || !(mask[i] & groupbit) || !(mask[j] & groupbit)) return;
+    if (!same_surface(side_sums[i], side_sums[j])) return;
+    for (int k = 0; k < 3; k++) {
+      surface_normal[i][k] += side_sums[j][k];
+      surface_normal[j][k] += side_sums[i][k];
+    }
+  });
+  reverse_normals = true;
+  comm->reverse_comm(this);
+  reverse_normals = false;
+}
+
+int FixMCAPressure::pack_forward_comm(int n, int *list, double *buf, int, int *)
+{
+  int m = 0;
+  for (int ii = 0; ii < n; ii++)
+    for (int k = 0; k < 3; k++) buf[m++] = side_sums[list[ii]][k];
+  return m;
+}
+
+void FixMCAPressure::unpack_forward_comm(int n, int first, double *buf)
+{
+  int m = 0;
+  for (int i = first; i < first + n; i++)
+    for (int k = 0; k < 3; k++) side_sums[i][k] = buf[m++];
 }
 
 void FixMCAPressure::sum_bonded_sides()
@@ -160,17 +204,21 @@ void FixMCAPressure::sum_bonded_sides()
 
 int FixMCAPressure::pack_reverse_comm(int n, int first, double *buf)
 {
+  double **sums = reverse_normals ? surface_normal : side_sums;
+  const int size = reverse_normals ? 3 : 9;
   int m = 0;
   for (int i = first; i < first + n; i++)
-    for (int k = 0; k < 9; k++) buf[m++] = side_sums[i][k];
+    for (int k = 0; k < size; k++) buf[m++] = sums[i][k];
   return m;
 }
 
 void FixMCAPressure::unpack_reverse_comm(int n, int *list, double *buf)
 {
+  double **sums = reverse_normals ? surface_normal : side_sums;
+  const int size = reverse_normals ? 3 : 9;
   int m = 0;
   for (int ii = 0; ii < n; ii++)
-    for (int k = 0; k < 9; k++) side_sums[list[ii]][k] += buf[m++];
+    for (int k = 0; k < size; k++) sums[list[ii]][k] += buf[m++];
 }
 
 bool FixMCAPressure::open_side_response(int i, const double *sums, double *stress_per_pressure,
@@ -220,8 +268,9 @@ void FixMCAPressure::setup(int vflag)
   post_force(vflag);
 }
 
-// The open sides close the cell: their area vector is minus that of the bonded faces, and the
-// pressure pushes along sum_j S_ij n_ij (into the body).
+// The open sides close the cell: their area vector is minus that of the bonded faces,
+// sum_j S_ij n_ij (into the body). The pressure pushes with its component along the surface's
+// normal (sum_surface_normals()).
 void FixMCAPressure::post_force(int)
 {
   double **f = atom->f;
@@ -229,10 +278,11 @@ void FixMCAPressure::post_force(int)
   total_force[0] = total_force[1] = total_force[2] = 0.0;
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
+    double push[3];
+    surface_push(side_sums[i], surface_normal[i], pressure, push);
     for (int k = 0; k < 3; k++) {
-      const double push = pressure * side_sums[i][k];
-      f[i][k] += push;
-      total_force[k] += push;
+      f[i][k] += push[k];
+      total_force[k] += push[k];
     }
   }
   total_known = false;
@@ -250,5 +300,5 @@ double FixMCAPressure::compute_vector(int n)
 
 double FixMCAPressure::memory_usage()
 {
-  return (double) nmax * 16 * sizeof(double);
+  return (double) nmax * 19 * sizeof(double);
 }

@@ -38,6 +38,8 @@ class FixMCAPressure : public Fix, public MCA::SurfaceLoad {
   void post_force(int) override;
   double compute_vector(int) override;
   double memory_usage() override;
+  int pack_forward_comm(int, int *, double *, int, int *) override;
+  void unpack_forward_comm(int, int, double *) override;
   int pack_reverse_comm(int, int, double *) override;
   void unpack_reverse_comm(int, int *, double *) override;
 
@@ -57,6 +59,8 @@ class FixMCAPressure : public Fix, public MCA::SurfaceLoad {
   double **side_sums;              // per element: sum S n (3), sum q S n n (Voigt, 6)
   double **stress_per_pressure;    // -(I - F), Voigt
   double *trace_per_pressure;
+  double **surface_normal;    // per element: its own open area vector and its neighbours' (3)
+  bool reverse_normals;       // which array the reverse communication sums
   double total_force[3], total_force_all[3];
   bool total_known;
 
@@ -65,6 +69,9 @@ class FixMCAPressure : public Fix, public MCA::SurfaceLoad {
   // records on other ranks): sum S n (the area vector of the bonded faces) and sum q S n n
   // (Voigt), into side_sums (collective)
   void sum_bonded_sides();
+  // per element of the group: its open area vector plus those of its bonded neighbours on the
+  // same surface (same_surface()), the direction the pressure pushes (collective)
+  void sum_surface_normals();
   // what a pressure on the open sides of owned element i adds, from its sums: the averaged
   // stress per unit pressure, -(I - F) (Voigt; F the fabric), and the strain trace per unit
   // pressure (pressure_trace_coefficient()); false (and zeros) if its cell has no open side

@@ -301,6 +301,25 @@ inline double pressure_trace_coefficient(const double *l, int open, double s, do
   return -open * (1.0 - s * sum / open) / (open * lambda + 2.0 * G);
 }
 
+// Whether two surface elements' open area vectors a and b (fix mca/pressure) belong to one
+// surface: within 37 degrees (cosine 0.8). An irregular cell's own one tilts against the surface;
+// across an edge or a corner two differ by 45 degrees or more.
+inline bool same_surface(const double *a, const double *b)
+{
+  constexpr double SAME_SURFACE = 0.8;
+  return dot3(a, b) > SAME_SURFACE * std::sqrt(dot3(a, a) * dot3(b, b));
+}
+
+// The force of a pressure p on an element's open sides of area vector A: its component along the
+// surface's normal m (any length; the sum of A over the element and its neighbours on the same
+// surface), p (A.m) m/|m|^2; zero without a normal.
+inline void surface_push(const double *A, const double *m, double p, double *force)
+{
+  const double m2 = dot3(m, m);
+  const double along = m2 > 0.0 ? dot3(A, m) / m2 : 0.0;
+  for (int k = 0; k < 3; k++) force[k] = p * along * m[k];
+}
+
 // Largest component of (1/V) sum q S n n - I (Voigt fabric), the identity being the in-plane one
 // in 2d (where no bond has a z component).
 inline double fabric_deviation(const double *fabric, int dimension)

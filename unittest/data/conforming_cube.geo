@@ -1,6 +1,6 @@
-// An 8 mm cube for scripts/conforming_packing.py (tetrahedra of side d, no regular second layer
-// in 3d): the surface of the element centres, the cube inset by half the layer spacing of
-// regular tetrahedra, sqrt(2/3)/2 d. unittest/data/conforming_cube.data is
+// An 8 mm cube for scripts/conforming_packing.py (gmsh's surface nodes at spacing d, the layer
+// under them and an fcc interior relaxed): the surface of the element centres, the cube inset by
+// half the layer spacing of regular tetrahedra, sqrt(2/3)/2 d. unittest/data/conforming_cube.data is
 //   /usr/bin/python3 scripts/conforming_packing.py unittest/data/conforming_cube.geo \
 //     unittest/data/conforming_cube.data 1e-3
 SetFactory("OpenCASCADE");

@@ -365,7 +365,7 @@ def page(fem_runs, mca_runs, out_path):
          "examples/plate_hole/plate.mca), at a = 3, 6 and 12 d (d the element size): the same shape "
          "in units of a at every resolution.\n",
          "MCA (`validation/in.plate_hole3d`, full body, 2 MPI ranks): the packing of "
-         "`scripts/conforming_packing.py` (gmsh's tetrahedra of side d) from "
+         "`scripts/conforming_packing.py` (gmsh's surface nodes at spacing d, an fcc interior) from "
          "`validation/plate_hole3d.geo`, the surface of the element centres: the plate inset by "
          "sqrt(2/3)/2 d (the hole grows by as much), so that the elements' cells fill the nominal "
          "plate. The tolerance and skin are the ones the tool prints (the skin 1% larger: the tool "
@@ -554,6 +554,11 @@ def page(fem_runs, mca_runs, out_path):
              "([pair_style mca](pair_style_mca.md), \"Free surfaces\"). MCA's Kt at a = 12 d was "
              "then -0.5% against the FEM (-2.5% to +1.0% over the five packings), the first ring's "
              "mean +1.0%.\n")
+    L.append("Before the packing tool made its own layer under a 3d surface and an fcc interior "
+             "(commit 936854a), it took gmsh's tetrahedra as they are (interior nodes about 1.4 d "
+             "apart, 25027 elements at a = 12 d): MCA's Kt at a = 12 d was +0.8% against the FEM "
+             "(+0.0% to +2.8% over the five packings, mean +1.5%), the first ring's mean +1.9%, "
+             "and Kt +1.1%, +5.7% and +4.1% at bonding tolerances 0.75, 0.85 and 0.95.\n")
     with open(out_path, "w") as fh:
         fh.write("\n".join(L) + "\n")
 
