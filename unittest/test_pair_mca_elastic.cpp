@@ -749,7 +749,7 @@ TEST(ElasticSurfaces, ConformingTetrahedralPackingFillsItsBodyAndCarriesUniaxial
   // layer lies half a layer inside the faces, so the cells fill the cube; under an affine
   // uniaxial stress along x the nearly regular interior and the layers along the four faces
   // parallel to x carry it within 0.5% (issue 32; 0.14% low, 0.12% high). The faces depend on
-  // the tolerance (1.7% low at 0.6, 0.3% high at 0.7), through the face cells' trace scale
+  // the tolerance, through the face cells' trace scale
   const double nu = 0.3, S = 2e7;
   Lammps L;
   read_conforming_packing(L, "conforming_cube", nu, false, "1e-3", "tolerance 0.66");
