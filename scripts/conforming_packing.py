@@ -159,14 +159,14 @@ def boundary_faces(tetrahedra):
     return [(key, c) for key, c in owner.items() if c is not None]
 
 
-def second_layer_3d(p, faces, size):
+def second_layer_3d(p, faces, boundary, size):
     """Where the layer under a 3d surface starts: the apexes of regular tetrahedra on the boundary
-    faces (FACES of boundary_faces), inwards, as the next layer of a close packing sits over
-    every other triangle of its surface layer; two on either side of a convex edge merged, as
-    in 2d at a convex corner. Taken greedily outwards from one face, none closer than 0.8 SIZE
-    to one taken or to a boundary node: on a regular triangulation that picks every other
-    triangle (its neighbours across an edge are 0.58 of a side away, those across a node one
-    side)."""
+    faces (FACES of boundary_faces, whose nodes are BOUNDARY), inwards, as the next layer of a
+    close packing sits over every other triangle of its surface layer; two on either side of a
+    convex edge merged, as in 2d at a convex corner. Taken greedily outwards from one face, none
+    closer than 0.8 SIZE to one taken or to a boundary node: on a regular triangulation that
+    picks every other triangle (its neighbours across an edge are 0.58 of a side away, those
+    across a node one side)."""
     from scipy.spatial import cKDTree
     if not faces:
         return np.zeros((0, 3))
@@ -182,8 +182,7 @@ def second_layer_3d(p, faces, size):
         normals.append(normal)
     # across a convex edge the apexes of the two sides' faces meet 0.75 of a side apart
     apex = merge_close(np.array(apex), size, 0.8, np.array(normals))
-    surface = cKDTree(p[np.unique([n for nodes, _ in faces for n in nodes])])
-    apex = apex[surface.query(apex)[0] > 0.8 * size]
+    apex = apex[cKDTree(p[boundary]).query(apex)[0] > 0.8 * size]
     if not len(apex):
         return apex
     order = np.argsort(np.linalg.norm(apex - apex[0], axis=1))
@@ -233,7 +232,7 @@ def surface_layers_on_lattice(xyz, tetrahedra, size):
     faces = boundary_faces(tetrahedra)
     boundary = np.unique([n for nodes, _ in faces for n in nodes])
     inside = inside_tetrahedra(xyz, tetrahedra)
-    apex = second_layer_3d(xyz, faces, size)
+    apex = second_layer_3d(xyz, faces, boundary, size)
     apex = apex[inside(apex)]
     lattice = fcc_lattice(xyz.min(axis=0), xyz.max(axis=0), size)
     lattice = lattice[inside(lattice)]
