@@ -2,8 +2,9 @@
 # Validation: hollow elastic sphere (inner radius a, outer 2a) under internal pressure against
 # Lame's solution at the element centres (issue 32): validation/in.hollow_sphere on the conforming
 # packing at a = 6, 10 and 20 d and cut from an fcc lattice at a = 6 d, each run timed (CPU: user +
-# system of mpirun and its ranks; wall), analysed by validation/hollow_sphere.py. Run files in
-# validation/runs/sphere; writes doc/validation_sphere.md.
+# system of mpirun and its ranks; wall), and the patch tests of validation/in.hollow_sphere_patch
+# on each conforming packing (exact fields imposed, stresses at once), analysed by
+# validation/hollow_sphere.py. Run files in validation/runs/sphere; writes doc/validation_sphere.md.
 #   bash scripts/validate-sphere.sh
 #   RESOLUTIONS="6 10" bash scripts/validate-sphere.sh    (the conforming packing's a / d)
 #   ANALYSE_ONLY=1 bash scripts/validate-sphere.sh        (the page from the runs already there)
@@ -15,7 +16,7 @@ export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 runs=validation/runs/sphere
 mkdir -p $runs
 cd $runs
-[ -n "${ANALYSE_ONLY:-}" ] || rm -f times.txt log.sphere_* sphere_*
+[ -n "${ANALYSE_ONLY:-}" ] || rm -f times.txt log.sphere_* sphere_* log.patch_* patch_*
 cases=("conforming ${RESOLUTIONS:-6 10 20}" "lattice 6")
 for case in "${cases[@]}"; do
   [ -n "${ANALYSE_ONLY:-}" ] && break
@@ -29,13 +30,20 @@ for case in "${cases[@]}"; do
       -var vdir ../.. -log $log -screen none || { tail -n 20 $log >&2; exit 1; }
     echo "$packing $ra $(awk '/^SPHERE/ {print $4, $8}' $log) $(cat run.time)" >>times.txt
     rm -f run.time sphere_${packing}_ra${ra}_1.dump
+    [ $packing = conforming ] || continue
+    for field in uniform cavity lame; do
+      mpirun --bind-to none --mca mpi_yield_when_idle 1 -np 2 "$MCA_BUILD_DIR/lmp" \
+        -in ../../in.hollow_sphere_patch -var ra "$ra" -var field $field -var vdir ../.. \
+        -log log.patch_${field}_ra$ra -screen none || { tail -n 20 log.patch_${field}_ra$ra >&2; exit 1; }
+    done
   done
 done
 {
   echo "# Validation: hollow sphere under internal pressure"
   echo
   echo "Produced by \`bash scripts/validate-sphere.sh\` (validation/in.hollow_sphere,"
-  echo "validation/hollow_sphere.geo, validation/hollow_sphere.py; run files in validation/runs/sphere)."
+  echo "validation/in.hollow_sphere_patch, validation/hollow_sphere.geo, validation/hollow_sphere.py;"
+  echo "run files in validation/runs/sphere)."
   echo "A hollow sphere of inner radius a and outer radius b = 2a, elastic steel (E = 200 GPa,"
   echo "nu = 0.3, validation/hollow_sphere.mca: no yield, no fracture), elements of size d. Two"
   echo "packings: the conforming one, whose surface layers lie on both spheres"
@@ -91,6 +99,16 @@ done
   echo "hole (a chord of length s sinks by s^2/(2a)), and the packing needs a bonding tolerance of"
   echo "about 0.5, which lists pairs that share no cell face: the table gives how many surface"
   echo "elements keep 1 and what hoop stress they carry beside the rest of their row."
+  echo
+  echo "Patch tests (validation/in.hollow_sphere_patch, on each conforming packing): an exact field of"
+  echo "the shell is imposed on the element centres and the stresses are evaluated at once (run 0),"
+  echo "which separates what the elements make of a field from where they move to under the load."
+  echo "Three fields: a uniform pressure p on both surfaces (sigma = -p I everywhere: no gradient);"
+  echo "the cavity field u = B x/r^3 with the tractions it needs on both surfaces (sigma_rr ="
+  echo "-4 G B/r^3, sigma_tt = 2 G B/r^3: no mean stress, and a gradient of 3/r); and Lame's, which"
+  echo "is a uniform tension p a^3/(b^3 - a^3) plus the cavity field. Each row's mean hoop stress"
+  echo "ratio against the field's at the centres and its mean-stress error, (tr(sigma)/3 - the"
+  echo "field's)/p, are in the patch table below."
   echo
   echo "Before (commit 7696206, which added this page), pair_style mca counted a surface cell's"
   echo "open directions by its fabric's eigenvalues below 0.9, which took about half the elements of"

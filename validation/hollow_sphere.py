@@ -14,7 +14,10 @@ a conforming packing puts them at half a layer, 0.41 d, the next elements at 0.8
 the interior the rest, and the interior in shells of width d from u = 0.75 (the last one up to
 v = 0.75, 1 to 2 d wide). Static: the change of each element's hoop stress between the dumps at
 20/omega and 30/omega. Where the loaded open sides lie: sum V tr(sigma) = 4 pi p R^3 (below).
-The surface rows' elements whose trace scale is 1 (compute mca/atom tscale), against the others."""
+The surface rows' elements whose trace scale is 1 (compute mca/atom tscale), against the others.
+Patch tests (validation/in.hollow_sphere_patch, patch_FIELD_raN.dump): the stresses of an exact
+field imposed on the centres, per row against the field's: the hoop stress ratio and the
+mean-stress error over p."""
 import glob
 import re
 import numpy as np
@@ -27,6 +30,20 @@ TARGET = 0.03       # issue 32: every shell's mean within 3% of Lame at a = 10 d
 def lame(r, a, b):
     c = p * a**3 / (b**3 - a**3)
     return c * (1 - b**3 / r**3), c * (1 + b**3 / (2 * r**3))
+
+
+PATCH_FIELDS = ("uniform", "cavity", "lame")
+
+
+def patch_field(field, r, a, b):
+    """hoop stress and mean stress of the exact fields of in.hollow_sphere_patch"""
+    c = p * a**3 / (b**3 - a**3)
+    cavity_tt = c * b**3 / (2 * r**3)    # 2 G B / r^3
+    if field == "uniform":
+        return -p + 0 * r, -p + 0 * r
+    if field == "cavity":
+        return cavity_tt, 0 * r
+    return c + cavity_tt, c + 0 * r
 
 
 def read(name):
@@ -207,3 +224,66 @@ for run in results:
     print("|---|---|---|---|---|")
     for name, count, q, mean_u, mca_rr, lame_rr in run["shells"]:
         print(f"| {name} | {count} | {mean_u:.2f} | {cell(q)} | {mca_rr:+.3f}, {lame_rr:+.3f} |")
+
+patches = {}
+for ra in sorted(conforming):
+    a, b = ra * d, 2 * ra * d
+    for field in PATCH_FIELDS:
+        try:
+            x, _, s, _, _ = read(f"patch_{field}_ra{ra}.dump")
+        except OSError:
+            continue
+        r, _, stt = radial_hoop(x, s)
+        exact_tt, exact_mean = patch_field(field, r, a, b)
+        mean_error = (np.trace(s, axis1=1, axis2=2) / 3 - exact_mean) / p
+        u, v = (r - a) / d, (b - r) / d
+        rows = {"bore": u < ROW_DEPTH, "second": (u >= ROW_DEPTH) & (u < ROW_DEPTH + 1),
+                "interior": (u >= ROW_DEPTH + 1) & (v >= ROW_DEPTH), "outer": v < ROW_DEPTH}
+        patches[(ra, field)] = {k: ((stt / exact_tt)[m].mean(), mean_error[m].mean())
+                                for k, m in rows.items()}
+if patches:
+    print()
+    print("Patch tests on the conforming packings (validation/in.hollow_sphere_patch: the field "
+          "imposed on the centres, the stresses at once, no relaxation): per row, the mean hoop "
+          "stress ratio against the field's at the centres, and the mean-stress error "
+          "(tr(sigma)/3 - the field's)/p; the bore row of the relaxed run beside them.")
+    print()
+    print("| a / d | field | bore row | second shell (0.75 .. 1.75 d) | interior | outer row "
+          "| bore row, relaxed run under p |")
+    print("|---" * 7 + "|")
+    for (ra, field), rows in patches.items():
+        cells = " | ".join(f"{rows[k][0]:.3f}, {rows[k][1]:+.4f}"
+                           for k in ("bore", "second", "interior", "outer"))
+        relaxed = conforming[ra]["rows"]["bore"][0].mean() if field == "lame" else None
+        print(f"| {ra} | {field} | {cells} | {'-' if relaxed is None else f'{relaxed:.3f}'} |")
+    lame_runs = [ra for ra in conforming if (ra, "lame") in patches]
+    if lame_runs:
+        print()
+        print("In Lame's field imposed, the bore row carries " +
+              ", ".join(f"{patches[(ra, 'lame')]['bore'][0]:.3f}" for ra in lame_runs) +
+              " of Lame's hoop stress at a = " + ", ".join(str(ra) for ra in lame_runs) +
+              " d, against " + ", ".join(f"{conforming[ra]['rows']['bore'][0].mean():.3f}"
+                                       for ra in lame_runs) +
+              " in the relaxed run, and its mean stress is off by " +
+              ", ".join(f"{patches[(ra, 'lame')]['bore'][1]:+.4f} p" for ra in lame_runs) +
+              "; in the cavity field by " +
+              ", ".join(f"{patches[(ra, 'cavity')]['bore'][1]:+.4f} p" for ra in lame_runs
+                        if (ra, "cavity") in patches) +
+              ", under the uniform pressure by " +
+              ", ".join(f"{patches[(ra, 'uniform')]['bore'][1]:+.4f} p" for ra in lame_runs
+                        if (ra, "uniform") in patches) + ".")
+        print()
+        relaxed = [conforming[ra]["rows"]["bore"][0].mean() for ra in lame_runs]
+        imposed = [patches[(ra, "lame")]["bore"][0] for ra in lame_runs]
+        falls = all(abs(1 - q2) < abs(1 - q1) for q1, q2 in zip(imposed, imposed[1:]))
+        print("So the relaxed bore row's deficit against Lame (" +
+              ", ".join(f"{100 * (1 - q):.1f}%" for q in relaxed) + ") has two parts. "
+              "The elements' reading of the imposed field, " +
+              ", ".join(f"{100 * (1 - q):.1f}%" for q in imposed) +
+              (", which falls as the elements shrink" if falls else "") +
+              ": an error of the bore cells' mean stress, small where the stress is isotropic (the "
+              "uniform pressure) and as large as in Lame's field where it is deviatoric with a "
+              "normal traction on the surface (the cavity field, which has no mean stress), the "
+              "state of a pressed curved surface. And the relaxation under the load, which moves "
+              "the elements off the imposed field: " +
+              ", ".join(f"{100 * (q - r):.1f}%" for q, r in zip(imposed, relaxed)) + ".")
