@@ -19,6 +19,7 @@ Patch tests (validation/in.hollow_sphere_patch, patch_FIELD_raN.dump): the stres
 field imposed on the centres, per row against the field's: the hoop stress ratio and the
 mean-stress error over p."""
 import glob
+import os
 import re
 import numpy as np
 
@@ -54,6 +55,22 @@ def read(name):
     for k, (i, j) in enumerate([(0, 0), (1, 1), (2, 2), (0, 1), (0, 2), (1, 2)]):
         s[:, i, j] = s[:, j, i] = data[:, 5 + k]
     return data[:, 1:4], data[:, 4], s, data[:, 11], data[:, 12]
+
+
+def packing_centres(name):
+    """the element centres of a data file of scripts/conforming_packing.py, by atom ID (the
+    dumps are sorted by it)"""
+    lines = open(name).read().split("Atoms")[1].splitlines()[1:]
+    rows = [line.split() for line in lines if line.strip()]
+    ids = np.array([int(row[0]) for row in rows])
+    return np.array([[float(v) for v in row[-3:]] for row in rows])[np.argsort(ids)]
+
+
+def lame_displacement(r, a, b):
+    """Lame's radial displacement A r + B / r^2 (K and G of validation/hollow_sphere.mca)"""
+    E, nu = 2.0e11, 0.3
+    K, G = E / (3 * (1 - 2 * nu)), E / (2 * (1 + nu))
+    return p * a**3 / (b**3 - a**3) * (r / (3 * K) + b**3 / (4 * G * r**2))
 
 
 def radial_hoop(x, s):
@@ -105,7 +122,15 @@ for packing, ra in runs:
     b_cells = (3 * volume.sum() / (4 * np.pi) + a_cells**3) ** (1 / 3)
     bulk = trace_scale > 0.9999
     n, force, cpu, wall = times.get((packing, ra), (len(r), np.nan, np.nan, np.nan))
+    # the radial displacement from the packing (a lattice is made in the input: no file)
+    displacement = None
+    if os.path.exists(f"sphere_c{ra}.data") and packing == "conforming":
+        x0 = packing_centres(f"sphere_c{ra}.data")
+        r0 = np.linalg.norm(x0, axis=1)
+        u_r = np.einsum("ni,ni->n", x - x0, x0 / r0[:, None]) / lame_displacement(r0, a, b)
+        displacement = {k: u_r[m].mean() for k, m in rows.items()}
     results.append(dict(
+        displacement=displacement,
         packing=packing, ra=ra, n=n, force=force, cpu=cpu, wall=wall,
         rows={k: (ratio[m], srr[m] / p, srr_lame[m] / p, diameter[m] / d) for k, m in rows.items()},
         worst=(worst[0], ratio[worst[1]].mean()),
@@ -197,6 +222,18 @@ for run in results:
     print(f"| {run['packing']} | {run['ra']} | {run['drift']:.1e} | {run['drift_rows']:.1e} "
           f"| {run['force']:.1e} | {run['fill']:.4f} | {run['moment']:.4f} | {radius:+.3f} |")
 print()
+moved = [run for run in results if run["displacement"]]
+if moved:
+    print("Where the elements went: the mean radial displacement of each row, from the packing to "
+          "the end of the hold, against Lame's at the initial radius of each element.")
+    print()
+    print("| packing | a / d | bore row | interior | outer row |")
+    print("|---" * 5 + "|")
+    for run in moved:
+        print(f"| {run['packing']} | {run['ra']} | " +
+              " | ".join(f"{run['displacement'][k]:.4f}" for k in ("bore", "interior", "outer")) +
+              " |")
+    print()
 print("Trace scale of the surface rows ([pair_style mca](pair_style_mca.md), \"Free surfaces\": below 1 "
       "where the body ends, 1 in the bulk and where a cell is open towards listed neighbours it is "
       "not bonded to): the share of each row whose elements keep 1, and the mean hoop stress "
@@ -287,3 +324,11 @@ if patches:
               "state of a pressed curved surface. And the relaxation under the load, which moves "
               "the elements off the imposed field: " +
               ", ".join(f"{100 * (q - r):.1f}%" for q, r in zip(imposed, relaxed)) + ".")
+        moves = [conforming[ra]["displacement"] for ra in lame_runs]
+        if all(moves):
+            print()
+            print("The bore row moves as the interior does: its mean radial displacement is " +
+                  ", ".join(f"{100 * (m['bore'] / m['interior'] - 1):+.1f}%" for m in moves) +
+                  " off the interior's (against Lame's at each element; table 'Where the elements "
+                  "went'). So its hoop strain is the body's, and the deficit is in the stress "
+                  "its cells make of it, not in the deformation.")
