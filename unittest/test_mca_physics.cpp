@@ -1389,3 +1389,67 @@ int main(int argc, char **argv)
   ::testing::InitGoogleMock(&argc, argv);
   return RUN_ALL_TESTS();
 }
+
+// sym(F s) for a Voigt fabric F and stress s, written out as the matrix product
+static std::array<double, 6> symmetric_product(const double *F, const double *s)
+{
+  const int V[3][3] = {{0, 3, 4}, {3, 1, 5}, {4, 5, 2}};
+  std::array<double, 6> out{};
+  const int IJ[6][2] = {{0, 0}, {1, 1}, {2, 2}, {0, 1}, {0, 2}, {1, 2}};
+  for (int c = 0; c < 6; c++) {
+    const int i = IJ[c][0], j = IJ[c][1];
+    double v = 0.0;
+    for (int k = 0; k < 3; k++) v += F[V[i][k]] * s[V[k][j]] + s[V[i][k]] * F[V[k][j]];
+    out[c] = 0.5 * v;
+  }
+  return out;
+}
+
+TEST(Physics, FabricCorrectedStressUndoesTheFabricOfTheAveragedStress)
+{
+  // random fabrics of open and closed cells (eigenvalues 0.3 .. 1.5) and random stresses: the
+  // averaged stress of a uniform stress s is sym(F s), and the correction gives s back
+  std::mt19937 rng(4711);
+  std::uniform_real_distribution<double> u(-1.0, 1.0), eig(0.3, 1.5);
+  for (int trial = 0; trial < 200; trial++) {
+    // F = Q diag(l) Q^T with a random rotation Q (Gram-Schmidt of random vectors)
+    double q[3][3];
+    for (auto &row : q)
+      for (double &c : row) c = u(rng);
+    for (int a = 0; a < 3; a++) {
+      for (int b = 0; b < a; b++) {
+        double d = 0.0;
+        for (int k = 0; k < 3; k++) d += q[a][k] * q[b][k];
+        for (int k = 0; k < 3; k++) q[a][k] -= d * q[b][k];
+      }
+      const double len = std::sqrt(q[a][0] * q[a][0] + q[a][1] * q[a][1] + q[a][2] * q[a][2]);
+      for (int k = 0; k < 3; k++) q[a][k] /= len;
+    }
+    const double l[3] = {eig(rng), eig(rng), eig(rng)};
+    const int IJ[6][2] = {{0, 0}, {1, 1}, {2, 2}, {0, 1}, {0, 2}, {1, 2}};
+    double F[6], s[6], back[6];
+    for (int c = 0; c < 6; c++) {
+      F[c] = 0.0;
+      for (int k = 0; k < 3; k++) F[c] += q[k][IJ[c][0]] * l[k] * q[k][IJ[c][1]];
+      s[c] = u(rng);
+    }
+    const auto M = symmetric_product(F, s);
+    ASSERT_TRUE(fabric_corrected_stress(F, M.data(), 3, back));
+    for (int c = 0; c < 6; c++) EXPECT_NEAR(back[c], s[c], 1e-12);
+  }
+  // the identity fabric leaves the averaged stress as it is
+  const double I[6] = {1, 1, 1, 0, 0, 0}, M[6] = {1, -2, 3, 0.5, -0.25, 0.125};
+  double back[6];
+  ASSERT_TRUE(fabric_corrected_stress(I, M, 3, back));
+  for (int c = 0; c < 6; c++) EXPECT_NEAR(back[c], M[c], 1e-15);
+  // 2d: the in-plane components from the in-plane fabric; zz (the element's own), xz, yz kept
+  const double F2[6] = {0.5, 1.0, 0.0, 0.1, 0.0, 0.0}, s2[6] = {0.0, 2.0, 0.7, 0.3, 0.0, 0.0};
+  auto M2 = symmetric_product(F2, s2);
+  M2[2] = 0.7;
+  ASSERT_TRUE(fabric_corrected_stress(F2, M2.data(), 2, back));
+  for (int c = 0; c < 6; c++) EXPECT_NEAR(back[c], s2[c], 1e-12);
+  // a direction without bonds (all bonds in a plane): no correction, the averaged stress kept
+  const double flat[6] = {1.0, 1.0, 0.0, 0.0, 0.0, 0.0};
+  EXPECT_FALSE(fabric_corrected_stress(flat, M, 3, back));
+  for (int c = 0; c < 6; c++) EXPECT_EQ(back[c], M[c]);
+}

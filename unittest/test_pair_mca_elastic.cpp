@@ -776,6 +776,42 @@ TEST(ElasticSurfaces, ConformingTetrahedralPackingFillsItsBodyAndCarriesUniaxial
   EXPECT_NEAR(faces, 1.0, 0.005);
 }
 
+TEST(ElasticSurfaces, FabricCorrectedStressOfAConformingPackingScattersLess)
+{
+  // the cube of the test above under the same affine uniaxial stress: the averaged stress (4)
+  // of an irregular cell is sym(F S), F its bonds' fabric, and scatters from element to element
+  // (rms 4% inside, 12% in the face layers); corrected for F (compute mca/atom cxx) a quarter of
+  // that, the means within 0.5%
+  const double nu = 0.3, S = 2e7;
+  Lammps L;
+  read_conforming_packing(L, "conforming_cube", nu, false, "1e-3", "tolerance 0.66");
+  L.cmds({"compute s all mca/atom sxx cxx",
+          "region core block 2e-3 6e-3 2e-3 6e-3 2e-3 6e-3 units box", "group core region core",
+          "region outer block 1.2e-3 6.8e-3 1.2e-3 6.8e-3 1.2e-3 6.8e-3 side out units box",
+          "region band block 2.5e-3 5.5e-3 INF INF INF INF units box",
+          "region faces intersect 2 outer band", "group faces region faces",
+          "variable raw2 atom (c_s[1]/" + num(S) + "-1)^2",
+          "variable corrected2 atom (c_s[2]/" + num(S) + "-1)^2",
+          "compute core core reduce ave c_s[1] c_s[2] v_raw2 v_corrected2",
+          "compute faces faces reduce ave c_s[1] c_s[2] v_raw2 v_corrected2",
+          "thermo_style custom step c_core[*] c_faces[*]", "run 0 post no"});
+  displace_for_uniaxial_stress(L, S, nu, false);
+  auto equal = [&](const std::string &e) {
+    return L.lmp()->input->variable->compute_equal(e);
+  };
+  for (const std::string group : {"core", "faces"}) {
+    const double raw_rms = std::sqrt(equal("c_" + group + "[3]"));
+    const double corrected_rms = std::sqrt(equal("c_" + group + "[4]"));
+    if (rank() == 0)
+      std::printf("%s: sxx / S %.4f (rms deviation %.4f), corrected %.4f (%.4f)\n", group.c_str(),
+                  equal("c_" + group + "[1]") / S, raw_rms, equal("c_" + group + "[2]") / S,
+                  corrected_rms);
+    EXPECT_NEAR(equal("c_" + group + "[2]") / S, 1.0, 0.005) << group;
+    EXPECT_LT(corrected_rms, 0.3 * raw_rms) << group;
+    EXPECT_LT(corrected_rms, group == "core" ? 0.015 : 0.035) << group;
+  }
+}
+
 TEST(PairMCABonds, UnlikeElementsConserveMomentumAndAngularMomentum)
 {
   // a free fcc block of two materials (G, K ten times apart) with diameters scattered by +-10%:

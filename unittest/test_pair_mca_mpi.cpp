@@ -52,6 +52,46 @@ TEST(PairMCAParallel, NewtonOffGivesNewtonOn)
   expect_same_trajectory(on, off, 1e-9, "newton off vs on");
 }
 
+// The fabric-corrected stress (compute mca/atom cxx ... cyz) of the perturbed block after a
+// run: per component the sum and the sum of squares over the elements
+static std::vector<double> corrected_stress_sums(MPI_Comm comm, const std::string &newton)
+{
+  Lammps L(true, comm);
+  perturbed_block(L, newton);
+  L.cmds({"run 100 post no", "compute c all mca/atom cxx cyy czz cxy cxz cyz"});
+  std::string thermo = "thermo_style custom step";
+  for (int k = 1; k <= 6; k++) {
+    const std::string n = std::to_string(k), c = "c_c[" + n + "]";
+    L.cmds({"variable sq" + n + " atom " + c + "^2",
+            "compute s" + n + " all reduce sum " + c + " v_sq" + n});
+    thermo += " c_s" + n + "[1] c_s" + n + "[2]";
+  }
+  L.cmds({thermo, "run 0 post no"});
+  std::vector<double> sums;
+  for (int k = 1; k <= 6; k++)
+    for (int m = 1; m <= 2; m++)
+      sums.push_back(L.lmp()->input->variable->compute_equal("c_s" + std::to_string(k) + "[" +
+                                                             std::to_string(m) + "]"));
+  return sums;
+}
+
+TEST(PairMCAParallel, FabricCorrectedStressOnRanksAndWithNewtonOffIsTheSerialOne)
+{
+  const auto serial = corrected_stress_sums(MPI_COMM_SELF, "on");
+  const auto parallel = corrected_stress_sums(MPI_COMM_WORLD, "on");
+  const auto off = corrected_stress_sums(MPI_COMM_WORLD, "off");
+  EXPECT_GT(serial[1], 0.0);    // the block is stressed
+  // the sums to round-off: of a component against the root of its sum of squares
+  for (size_t k = 0; k < serial.size(); k += 2) {
+    const double sum_tolerance = 1e-7 * std::sqrt(serial[k + 1]),
+                 squares_tolerance = 1e-7 * serial[k + 1];
+    EXPECT_NEAR(parallel[k], serial[k], sum_tolerance) << "component " << k / 2;
+    EXPECT_NEAR(off[k], serial[k], sum_tolerance) << "component " << k / 2;
+    EXPECT_NEAR(parallel[k + 1], serial[k + 1], squares_tolerance) << "component " << k / 2;
+    EXPECT_NEAR(off[k + 1], serial[k + 1], squares_tolerance) << "component " << k / 2;
+  }
+}
+
 TEST(PairMCAParallel, RestartContinuesTheRun)
 {
   const auto file = temp_path("mid.restart");

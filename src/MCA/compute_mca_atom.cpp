@@ -49,11 +49,18 @@ static const std::map<std::string, ComputeMCAAtom::Quantity> KEYWORDS = {
     {"resid", ComputeMCAAtom::RESID},
     {"yviol", ComputeMCAAtom::YVIOL},
     {"ptrace", ComputeMCAAtom::PRESSURE_TRACE},
-    {"nsoft", ComputeMCAAtom::NSOFT}};
+    {"nsoft", ComputeMCAAtom::NSOFT},
+    {"cxx", ComputeMCAAtom::CXX},
+    {"cyy", ComputeMCAAtom::CYY},
+    {"czz", ComputeMCAAtom::CZZ},
+    {"cxy", ComputeMCAAtom::CXY},
+    {"cxz", ComputeMCAAtom::CXZ},
+    {"cyz", ComputeMCAAtom::CYZ}};
 
 ComputeMCAAtom::ComputeMCAAtom(LAMMPS *lmp, int narg, char **arg) :
     Compute(lmp, narg, arg), nmax(0), vector(nullptr), array(nullptr), bonds(nullptr),
-    softening(nullptr), resid(nullptr), avec(nullptr), pair(nullptr), store(nullptr)
+    softening(nullptr), resid(nullptr), corrected(nullptr), avec(nullptr), pair(nullptr),
+    store(nullptr)
 {
   if (narg < 4) error->all(FLERR, "Illegal compute mca/atom command: no quantity given");
   for (int iarg = 3; iarg < narg; iarg++) {
@@ -72,6 +79,7 @@ ComputeMCAAtom::~ComputeMCAAtom()
   memory->destroy(bonds);
   memory->destroy(softening);
   memory->destroy(resid);
+  memory->destroy(corrected);
 }
 
 void ComputeMCAAtom::init()
@@ -93,9 +101,11 @@ void ComputeMCAAtom::compute_peratom()
     memory->destroy(bonds);
     memory->destroy(softening);
     memory->destroy(resid);
+    memory->destroy(corrected);
     memory->create(bonds, nmax, "mca/atom:bonds");
     memory->create(softening, nmax, "mca/atom:softening");
     memory->create(resid, nmax, "mca/atom:resid");
+    memory->create(corrected, nmax, 6, "mca/atom:corrected");
     if (size_peratom_cols == 0)
       memory->create(vector, nmax, "mca/atom:vector");
     else
@@ -104,7 +114,7 @@ void ComputeMCAAtom::compute_peratom()
     array_atom = array;
   }
   bool need_bonds = false, need_stress = false, need_resid = false, need_principal = false;
-  bool need_violations = false, need_softening = false;
+  bool need_violations = false, need_softening = false, need_corrected = false;
   for (int q : quantities) {
     need_principal |= (q >= S1 && q <= N1Z);
     need_bonds |= (q == NBOND || q == DAMAGE);
@@ -112,11 +122,13 @@ void ComputeMCAAtom::compute_peratom()
     need_resid |= (q == RESID);
     need_stress |= (q <= N1Z || q == ENERGY);
     need_violations |= (q == YVIOL);
+    need_corrected |= (q >= CXX && q <= CYZ);
   }
   if (need_bonds) store->count_bonds(bonds);
   if (need_softening) store->count_bonds(softening, true);
   if (need_stress) pair->update_averaged_stress();
   if (need_resid) pair->fabric_residual(resid);
+  if (need_corrected) pair->fabric_corrected_stress(corrected);
   // collective, before the loop over the owned atoms
   const double *violations = need_violations ? pair->yield_violations() : nullptr;
 
@@ -193,6 +205,14 @@ void ComputeMCAAtom::compute_peratom()
           case YVIOL:
             v = violations ? violations[i] : 0.0;
             break;
+          case CXX:
+          case CYY:
+          case CZZ:
+          case CXY:
+          case CXZ:
+          case CYZ:
+            v = corrected[i][quantities[c] - CXX];
+            break;
         }
       }
       if (size_peratom_cols == 0)
@@ -205,5 +225,5 @@ void ComputeMCAAtom::compute_peratom()
 
 double ComputeMCAAtom::memory_usage()
 {
-  return (double) nmax * sizeof(double) * (quantities.size() + 3);
+  return (double) nmax * sizeof(double) * (quantities.size() + 9);
 }

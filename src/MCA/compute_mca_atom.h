@@ -23,8 +23,8 @@ ComputeStyle(mca/atom,ComputeMCAAtom);
 namespace LAMMPS_NS {
 
 // Per-atom MCA element state, in the order the keywords are given (for dump custom, compute
-// reduce, ...): sxx syy szz sxy sxz syz p sint s1 s2 s3 n1x n1y n1z vol nbond nbroken energy epl
-// damage dmean resid yviol.
+// reduce, ...): sxx syy szz sxy sxz syz p sint s1 s2 s3 n1x n1y n1z vol tscale ptrace nbond nsoft
+// nbroken energy epl damage dmean resid yviol cxx cyy czz cxy cxz cyz.
 class ComputeMCAAtom : public Compute {
  public:
   ComputeMCAAtom(class LAMMPS *, int, char **);
@@ -60,13 +60,19 @@ class ComputeMCAAtom : public Compute {
     DMEAN,
     RESID,
     YVIOL,
-    NSOFT
+    NSOFT,
+    CXX,
+    CYY,
+    CZZ,
+    CXY,
+    CXZ,
+    CYZ
   };
 
  private:
   std::vector<int> quantities;
   int nmax;
-  double *vector, **array, *bonds, *softening, *resid;
+  double *vector, **array, *bonds, *softening, *resid, **corrected;
   class AtomVecMCA *avec;
   MCA::Interaction *pair;
   class FixMCAPairs *store;

@@ -48,6 +48,9 @@ class Interaction {
   virtual void update_averaged_stress() = 0;
   // per owned element: max |(1/V) sum q S n n - I| over the components (collective)
   virtual void fabric_residual(double *residual) = 0;
+  // per owned element: the averaged stress corrected for the fabric of its pairs, Voigt
+  // (fabric_corrected_stress() of mca_physics.h; collective)
+  virtual void fabric_corrected_stress(double **corrected) = 0;
   // per owned element: (stress intensity - yield stress)/yield stress after the last return (0
   // for elements that did not yield in the last step); nullptr without plasticity (collective)
   virtual const double *yield_violations() = 0;

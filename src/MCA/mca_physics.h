@@ -332,6 +332,61 @@ inline double fabric_deviation(const double *fabric, int dimension)
   return dev;
 }
 
+// The averaged stress (4), (1/V) sum q S sym(n (x) T), is sym(F s) under a uniform stress s
+// whose tractions T = s n the bonds carry, F = (1/V) sum q S n n their fabric: s itself only where
+// F = I (closed cells of sc, fcc, hcp). Solves sym(F s) = M for s (Voigt xx yy zz xy xz yz; in
+// 2d the in-plane components, zz xz yz of M kept): the stress of any cell, open or closed, from
+// its bonds, exact for a uniform stress. False where F has a direction without bonds (fewer than
+// three bond directions in 3d, two in 2d); s is then M.
+inline bool fabric_corrected_stress(const double *F, const double *M, int dimension, double *s)
+{
+  // the components solved for, and sym(F E) for each unit Voigt tensor E, row by row
+  static constexpr int IJ[6][2] = {{0, 0}, {1, 1}, {2, 2}, {0, 1}, {0, 2}, {1, 2}};
+  static constexpr int PLANAR[3] = {0, 1, 3};
+  static constexpr int SPATIAL[6] = {0, 1, 2, 3, 4, 5};
+  const int n = dimension == 2 ? 3 : 6;
+  const int *comp = dimension == 2 ? PLANAR : SPATIAL;
+  auto f = [F](int i, int j) {
+    static constexpr int VOIGT[3][3] = {{0, 3, 4}, {3, 1, 5}, {4, 5, 2}};
+    return F[VOIGT[i][j]];
+  };
+  double A[6][7];
+  for (int r = 0; r < n; r++) {
+    const int i = IJ[comp[r]][0], j = IJ[comp[r]][1];
+    for (int c = 0; c < n; c++) {
+      // (F E + E F^T)/2 at (i, j), E the symmetric unit tensor of component comp[c]
+      const int k = IJ[comp[c]][0], l = IJ[comp[c]][1];
+      double v = 0.0;
+      if (j == l) v += f(i, k);
+      if (j == k && k != l) v += f(i, l);
+      if (i == l) v += f(k, j);
+      if (i == k && k != l) v += f(l, j);
+      A[r][c] = 0.5 * v;
+    }
+    A[r][n] = M[comp[r]];
+  }
+  for (int k = 0; k < 6; k++) s[k] = M[k];
+  // Gaussian elimination with partial pivoting; the fabric's scale is 1
+  constexpr double SINGULAR = 1e-6;
+  for (int c = 0; c < n; c++) {
+    int pivot = c;
+    for (int r = c + 1; r < n; r++)
+      if (std::fabs(A[r][c]) > std::fabs(A[pivot][c])) pivot = r;
+    if (!(std::fabs(A[pivot][c]) > SINGULAR)) return false;
+    for (int k = 0; k <= n; k++) std::swap(A[c][k], A[pivot][k]);
+    for (int r = c + 1; r < n; r++) {
+      const double factor = A[r][c] / A[c][c];
+      for (int k = c; k <= n; k++) A[r][k] -= factor * A[c][k];
+    }
+  }
+  for (int r = n - 1; r >= 0; r--) {
+    double v = A[r][n];
+    for (int c = r + 1; c < n; c++) v -= A[r][c] * s[comp[c]];
+    s[comp[r]] = v / A[r][r];
+  }
+  return true;
+}
+
 // Stress intensity (5), the von Mises equivalent stress, of a Voigt tensor, and its square.
 inline double stress_intensity_squared(const double *s)
 {

@@ -1125,11 +1125,12 @@ void PairMCA::finish_averaged_stress()
   stress_step = update->ntimestep;
 }
 
-// Sums of q S sym(n (x) T) over the bonds (and contacts) of every owned element in the current
-// geometry, with T the traction of the bond's stresses, or with unit normal stress (fabric: the
-// sum is then sum q S n n). Collective.
-void PairMCA::sum_bond_tensors(bool fabric)
+// Sums of q S sym(n (x) T) over the bonds and contacts of every owned element in the current
+// geometry, with T the traction of the pair's stresses, or with unit normal stress (a fabric: the
+// sum is then sum q S n n, over the bonds or over all pairs). Collective.
+void PairMCA::sum_bond_tensors(BondTensor what)
 {
+  const bool fabric = what != TRACTIONS, bonds_only = what == BOND_FABRIC;
   stress_sums_wanted = true;
   grow_work_arrays();
   zero_stress_sums();
@@ -1139,8 +1140,7 @@ void PairMCA::sum_bond_tensors(bool fabric)
       [=](int first, int last, const PassSink &sink) {
         const double zero[3] = {0.0, 0.0, 0.0};
         for_each_interacting(first, last, [&](int i, int j, const double *h) {
-          // the fabric is that of the bonds; the stress also has the contacts'
-          if (fabric && h[H_STATE] != BONDED) return;
+          if (bonds_only && h[H_STATE] != BONDED) return;
           PairGeometry g(x[i], x[j]);
           g.finish(radius[i], radius[j]);
           if (fabric)
@@ -1158,7 +1158,7 @@ void PairMCA::sum_bond_tensors(bool fabric)
 void PairMCA::update_averaged_stress()
 {
   if (coupling == LAGGED && stress_step == update->ntimestep) return;
-  sum_bond_tensors(false);
+  sum_bond_tensors(TRACTIONS);
   finish_averaged_stress();
 }
 
@@ -1167,13 +1167,37 @@ void PairMCA::update_averaged_stress()
 // elements at a free surface lack their outer bonds and show it.
 void PairMCA::fabric_residual(double *residual)
 {
-  sum_bond_tensors(true);
+  sum_bond_tensors(BOND_FABRIC);
   for (int i = 0; i < atom->nlocal; i++) {
     residual[i] = 0.0;
     if (!has_cell(i)) continue;
     double fabric[6];
     for (int k = 0; k < 6; k++) fabric[k] = stress_sum[i][k] / avec->volume[i];
     residual[i] = fabric_deviation(fabric, domain->dimension);
+  }
+}
+
+// The averaged stress of every owned element from the tractions and the fabric of its pairs
+// (bonds and contacts alike), with neither the surface loads' share nor, in 2d, szz from the
+// pairs (szz is the element's own): the bonds carry the loads of the open sides in equilibrium.
+// An element without a cell, or whose pairs leave a direction without any, keeps the
+// uncorrected sum (collective).
+void PairMCA::fabric_corrected_stress(double **corrected)
+{
+  const int nlocal = atom->nlocal, dimension = domain->dimension;
+  sum_bond_tensors(PAIR_FABRIC);
+  for (int i = 0; i < nlocal; i++)
+    for (int k = 0; k < 6; k++)
+      corrected[i][k] = has_cell(i) ? stress_sum[i][k] / avec->volume[i] : 0.0;
+  sum_bond_tensors(TRACTIONS);
+  for (int i = 0; i < nlocal; i++) {
+    double fabric[6], tractions[6];
+    for (int k = 0; k < 6; k++) {
+      fabric[k] = corrected[i][k];
+      tractions[k] = has_cell(i) ? stress_sum[i][k] / avec->volume[i] : 0.0;
+    }
+    if (dimension == 2) tractions[2] = avec->szz[i];
+    MCA::fabric_corrected_stress(fabric, tractions, dimension, corrected[i]);
   }
 }
 

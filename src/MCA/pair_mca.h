@@ -60,6 +60,7 @@ class PairMCA : public Pair, public MCA::Interaction, protected SettingsMCA {
   void add_surface_load(MCA::SurfaceLoad *load) override { surface_loads.push_back(load); }
   void update_averaged_stress() override;
   void fabric_residual(double *residual) override;
+  void fabric_corrected_stress(double **corrected) override;
   const double *yield_violations() override;
 
  protected:
@@ -219,7 +220,9 @@ class PairMCA : public Pair, public MCA::Interaction, protected SettingsMCA {
   void zero_stress_sums();
   void reverse_stress_sums();
   void finish_averaged_stress();
-  void sum_bond_tensors(bool fabric);
+  // what sum_bond_tensors() sums: the tractions, or the fabric of the bonds or of all pairs
+  enum BondTensor { TRACTIONS, BOND_FABRIC, PAIR_FABRIC };
+  void sum_bond_tensors(BondTensor what);
 };
 
 }    // namespace LAMMPS_NS

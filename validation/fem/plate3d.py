@@ -283,6 +283,12 @@ def mca_run(stem, a, fem_runs):
     return g, c, s, avg, ring
 
 
+def corrected_sxx(stem, S):
+    """sxx / S corrected for each cell's fabric (compute mca/atom cxx, the dump's last column)"""
+    D = np.loadtxt(f"{stem}.dump", skiprows=9)
+    return D[:, 7] / S if D.shape[1] > 7 else None
+
+
 def seeds_table(L, mca_runs, fem_runs, kf):
     """Kt at a = 12 d on the packings of gmsh's random seeds (a12: seed 1, gmsh's default, and
     a12_seedN); returns the errors against the FEM and against the fit to its cell averages."""
@@ -295,24 +301,34 @@ def seeds_table(L, mca_runs, fem_runs, kf):
              "plate_hole3d.geo and sets it) moves its tetrahedra: the same body, loads and fit on "
              "other packings, what the one above leaves to chance.\n")
     L.append("| seed | elements | CPU (s) | periods | largest force / (S d^2) | MCA Kt | MCA / FEM - 1 "
-             "| MCA / fit to the FEM's cell averages - 1 | first ring (all), mean error |")
-    L.append("|---|---|---|---|---|---|---|---|---|")
+             "| MCA / fit to the FEM's cell averages - 1 | first ring (all), mean error "
+             "| fabric-corrected: Kt | / FEM - 1 | first ring, mean error |")
+    L.append("|---" * 12 + "|")
     errors = []
     for seed, stem in stems:
         g, c, s, avg, ring = mca_run(stem, 12, fem_runs)
         kt, se = fit_kt(c, s, 12)[:2]
         kt_avg = fit_kt(c, avg, 12)[0]
         ring_err = (s[ring] / avg[ring] - 1).mean()
-        errors.append((kt / kf - 1, kt / kt_avg - 1, ring_err))
+        sc = corrected_sxx(stem, float(g["S"]))
+        kt_c, se_c = fit_kt(c, sc, 12)[:2] if sc is not None else (np.nan, np.nan)
+        ring_c = (sc[ring] / avg[ring] - 1).mean() if sc is not None else np.nan
+        errors.append((kt / kf - 1, kt / kt_avg - 1, ring_err, kt_c / kf - 1, ring_c))
         L.append(f"| {seed} | {g['elements']} | {cpu_of(f'{stem}.time'):.1f} | {g['periods']} | "
                  f"{float(g['fres_max']):.1e} | {kt:.4f} +- {se:.4f} | {100 * (kt / kf - 1):+.1f}% | "
-                 f"{100 * (kt / kt_avg - 1):+.1f}% | {100 * ring_err:+.1f}% |")
+                 f"{100 * (kt / kt_avg - 1):+.1f}% | {100 * ring_err:+.1f}% | "
+                 f"{kt_c:.4f} +- {se_c:.4f} | {100 * (kt_c / kf - 1):+.1f}% | {100 * ring_c:+.1f}% |")
     e = np.array(errors)
-    L.append(f"| mean (standard deviation) | | | | | | {100 * e[:, 0].mean():+.1f}% "
-             f"({100 * e[:, 0].std(ddof=1):.1f}%) | {100 * e[:, 1].mean():+.1f}% "
-             f"({100 * e[:, 1].std(ddof=1):.1f}%) | {100 * e[:, 2].mean():+.1f}% "
-             f"({100 * e[:, 2].std(ddof=1):.1f}%) |")
+    L.append("| mean (standard deviation) | | | | | | " + " | ".join(
+        f"{100 * e[:, k].mean():+.1f}% ({100 * e[:, k].std(ddof=1):.1f}%)" for k in (0, 1, 2)) +
+        " | | " + " | ".join(f"{100 * e[:, k].mean():+.1f}% ({100 * e[:, k].std(ddof=1):.1f}%)"
+                             for k in (3, 4)) + " |")
     L.append("")
+    L.append("The fabric-corrected columns fit the same way the stress that each element's bonds "
+             "carry, corrected for the fabric of its cell (compute mca/atom cxx: exact for a "
+             "uniform stress in any cell, where the averaged stress (4) is sym(F S) with F the "
+             "cell's fabric; [compute mca/atom](compute_mca_atom.md)). It is output only: the "
+             "dynamics and the criteria use (4).\n")
     return e
 
 
@@ -534,6 +550,17 @@ def page(fem_runs, mca_runs, out_path):
                  f"{100 * own_hi:+.1f}% above the FEM on the first packing")
         if seeds is not None:
             text += f", {100 * seeds[:, 1].mean():+.1f}% on average over the packings"
+        corrected_text = ""
+        if seeds is not None and np.all(np.isfinite(seeds[:, 3])):
+            corrected_text = (f" With the fabric-corrected stress (compute mca/atom cxx) the {len(kts)} "
+                              f"packings give {100 * seeds[:, 3].min():+.1f}% to "
+                              f"{100 * seeds[:, 3].max():+.1f}% (standard deviation "
+                              f"{100 * seeds[:, 3].std(ddof=1):.1f}% against "
+                              f"{100 * seeds[:, 0].std(ddof=1):.1f}%), the first ring "
+                              f"{100 * seeds[:, 4].mean():+.1f}% on average" +
+                              (": the spread between packings is mostly that of the cells' "
+                               "fabric, and the rest is the method's error at the hole."
+                               if seeds[:, 3].std() < 0.5 * seeds[:, 0].std() else "."))
         text += (f", and the first ring's mean is {100 * e_ring:+.1f}%, its elements scattering by "
                  "tens of percent and by rows through the thickness (the tables above)")
         text += (": the Kt within 3% comes with an element-level error near the hole of about the "
@@ -547,7 +574,7 @@ def page(fem_runs, mca_runs, out_path):
                      if robust else "on the documented procedure, but not independently of the "
                      "bonding tolerance, nor by a margin over MCA's element-level error near the "
                      "hole.") if met else "")
-        L.append(text + "\n")
+        L.append(text + corrected_text + "\n")
     L.append("Before (commit 0eab313, which added this page), pair_style mca counted a surface "
              "cell's open directions by its fabric's eigenvalues below 0.9, which took part of "
              "these irregular faces for edges; now they are read from the cell's outward normal "
