@@ -57,6 +57,17 @@ def read(name):
     return data[:, 1:4], data[:, 4], s, data[:, 11], data[:, 12]
 
 
+def read_corrected(name):
+    """the fabric-corrected stress tensors (compute mca/atom cxx ... cyz) of a dump, or None"""
+    data = np.loadtxt(name, skiprows=9)
+    if data.shape[1] < 19:
+        return None
+    s = np.empty((len(data), 3, 3))
+    for k, (i, j) in enumerate([(0, 0), (1, 1), (2, 2), (0, 1), (0, 2), (1, 2)]):
+        s[:, i, j] = s[:, j, i] = data[:, 13 + k]
+    return s
+
+
 def packing_centres(name):
     """the element centres of a data file of scripts/conforming_packing.py, by atom ID (the
     dumps are sorted by it)"""
@@ -129,7 +140,11 @@ for packing, ra in runs:
         r0 = np.linalg.norm(x0, axis=1)
         u_r = np.einsum("ni,ni->n", x - x0, x0 / r0[:, None]) / lame_displacement(r0, a, b)
         displacement = {k: u_r[m].mean() for k, m in rows.items()}
+    corrected = read_corrected(f"sphere_{packing}_ra{ra}_3.dump")
+    if corrected is not None:
+        corrected = {k: (radial_hoop(x, corrected)[2] / stt_lame)[m] for k, m in rows.items()}
     results.append(dict(
+        corrected=corrected,
         displacement=displacement,
         packing=packing, ra=ra, n=n, force=force, cpu=cpu, wall=wall,
         rows={k: (ratio[m], srr[m] / p, srr_lame[m] / p, diameter[m] / d) for k, m in rows.items()},
@@ -222,6 +237,33 @@ for run in results:
     print(f"| {run['packing']} | {run['ra']} | {run['drift']:.1e} | {run['drift_rows']:.1e} "
           f"| {run['force']:.1e} | {run['fill']:.4f} | {run['moment']:.4f} | {radius:+.3f} |")
 print()
+fabric = [run for run in results if run["corrected"]]
+if fabric:
+    print("The same runs with the stress corrected for each cell's fabric (compute mca/atom cxx ... "
+          "cyz: the stress that the element's bonds carry, exact for a uniform stress in any cell; "
+          "[compute mca/atom](compute_mca_atom.md)), against the averaged stress (4) above: hoop "
+          "stress against Lame's at the centres, mean (standard deviation).")
+    print()
+    print("| packing | a / d | bore row: (4) | corrected | interior: (4) | corrected "
+          "| outer row: (4) | corrected |")
+    print("|---" * 8 + "|")
+    for run in fabric:
+        cells = " | ".join(f"{run['rows'][k][0].mean():.3f} ({run['rows'][k][0].std():.3f}) | "
+                           f"{run['corrected'][k].mean():.3f} ({run['corrected'][k].std():.3f})"
+                           for k in ("bore", "interior", "outer"))
+        print(f"| {run['packing']} | {run['ra']} | {cells} |")
+    print()
+    ours = [run for run in fabric if run["packing"] == "conforming"]
+    if ours:
+        shifts = [run["corrected"]["bore"].mean() - run["rows"]["bore"][0].mean() for run in ours]
+        print("On the conforming packings the correction makes the bore row's elements scatter " +
+              ", ".join(f"{run['corrected']['bore'].std() / run['rows']['bore'][0].std():.2f}"
+                        for run in ours) +
+              " times as much as with (4) (a = " + ", ".join(str(run["ra"]) for run in ours) +
+              " d), and moves its mean by " + ", ".join(f"{s:+.3f}" for s in shifts) +
+              (": the deficit is not the fabric's weighting of single cells."
+               if all(abs(s) < 0.01 for s in shifts) else "."))
+        print()
 moved = [run for run in results if run["displacement"]]
 if moved:
     print("Where the elements went: the mean radial displacement of each row, from the packing to "
@@ -262,7 +304,7 @@ for run in results:
     for name, count, q, mean_u, mca_rr, lame_rr in run["shells"]:
         print(f"| {name} | {count} | {mean_u:.2f} | {cell(q)} | {mca_rr:+.3f}, {lame_rr:+.3f} |")
 
-patches = {}
+patches, patches_corrected = {}, {}
 for ra in sorted(conforming):
     a, b = ra * d, 2 * ra * d
     for field in PATCH_FIELDS:
@@ -278,6 +320,10 @@ for ra in sorted(conforming):
                 "interior": (u >= ROW_DEPTH + 1) & (v >= ROW_DEPTH), "outer": v < ROW_DEPTH}
         patches[(ra, field)] = {k: ((stt / exact_tt)[m].mean(), mean_error[m].mean())
                                 for k, m in rows.items()}
+        corrected = read_corrected(f"patch_{field}_ra{ra}.dump")
+        if corrected is not None:
+            patches_corrected[(ra, field)] = {
+                k: (radial_hoop(x, corrected)[2] / exact_tt)[m].mean() for k, m in rows.items()}
 if patches:
     print()
     print("Patch tests on the conforming packings (validation/in.hollow_sphere_patch: the field "
@@ -286,13 +332,17 @@ if patches:
           "(tr(sigma)/3 - the field's)/p; the bore row of the relaxed run beside them.")
     print()
     print("| a / d | field | bore row | second shell (0.75 .. 1.75 d) | interior | outer row "
-          "| bore row, relaxed run under p |")
-    print("|---" * 7 + "|")
+          "| bore row, relaxed run under p | hoop stress corrected for the fabric: bore row, "
+          "second shell, outer row |")
+    print("|---" * 8 + "|")
     for (ra, field), rows in patches.items():
         cells = " | ".join(f"{rows[k][0]:.3f}, {rows[k][1]:+.4f}"
                            for k in ("bore", "second", "interior", "outer"))
         relaxed = conforming[ra]["rows"]["bore"][0].mean() if field == "lame" else None
-        print(f"| {ra} | {field} | {cells} | {'-' if relaxed is None else f'{relaxed:.3f}'} |")
+        fixed = patches_corrected.get((ra, field))
+        fixed = ", ".join(f"{fixed[k]:.3f}" for k in ("bore", "second", "outer")) if fixed else "-"
+        print(f"| {ra} | {field} | {cells} | {'-' if relaxed is None else f'{relaxed:.3f}'} "
+              f"| {fixed} |")
     lame_runs = [ra for ra in conforming if (ra, "lame") in patches]
     if lame_runs:
         print()
