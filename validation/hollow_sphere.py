@@ -47,25 +47,21 @@ def patch_field(field, r, a, b):
     return c + cavity_tt, c + 0 * r
 
 
-def read(name):
-    """centres (N x 3), diameters, stress tensors (N x 3 x 3), cell volumes and trace scales of a
-    dump of in.hollow_sphere"""
-    data = np.loadtxt(name, skiprows=9)
+def voigt_tensors(data, first):
+    """N x 3 x 3 tensors from six Voigt columns (xx yy zz xy xz yz) from column first on"""
     s = np.empty((len(data), 3, 3))
     for k, (i, j) in enumerate([(0, 0), (1, 1), (2, 2), (0, 1), (0, 2), (1, 2)]):
-        s[:, i, j] = s[:, j, i] = data[:, 5 + k]
-    return data[:, 1:4], data[:, 4], s, data[:, 11], data[:, 12]
-
-
-def read_corrected(name):
-    """the fabric-corrected stress tensors (compute mca/atom cxx ... cyz) of a dump, or None"""
-    data = np.loadtxt(name, skiprows=9)
-    if data.shape[1] < 19:
-        return None
-    s = np.empty((len(data), 3, 3))
-    for k, (i, j) in enumerate([(0, 0), (1, 1), (2, 2), (0, 1), (0, 2), (1, 2)]):
-        s[:, i, j] = s[:, j, i] = data[:, 13 + k]
+        s[:, i, j] = s[:, j, i] = data[:, first + k]
     return s
+
+
+def read(name):
+    """centres (N x 3), diameters, stress tensors (N x 3 x 3), cell volumes, trace scales and the
+    fabric-corrected stress tensors (compute mca/atom cxx ... cyz; None if the dump has none) of a
+    dump of in.hollow_sphere or in.hollow_sphere_patch"""
+    data = np.loadtxt(name, skiprows=9)
+    corrected = voigt_tensors(data, 13) if data.shape[1] >= 19 else None
+    return data[:, 1:4], data[:, 4], voigt_tensors(data, 5), data[:, 11], data[:, 12], corrected
 
 
 def packing_centres(name):
@@ -109,9 +105,9 @@ runs = sorted({(m[0], int(m[1])) for f in glob.glob("sphere_*_ra*_3.dump")
 results = []
 for packing, ra in runs:
     a, b = ra * d, 2 * ra * d
-    x, diameter, s, volume, trace_scale = read(f"sphere_{packing}_ra{ra}_3.dump")
+    x, diameter, s, volume, trace_scale, corrected = read(f"sphere_{packing}_ra{ra}_3.dump")
     r, srr, stt = radial_hoop(x, s)
-    x2, _, s2, _, _ = read(f"sphere_{packing}_ra{ra}_2.dump")
+    x2, _, s2, _, _, _ = read(f"sphere_{packing}_ra{ra}_2.dump")
     stt_before = radial_hoop(x2, s2)[2]
     srr_lame, stt_lame = lame(r, a, b)
     ratio = stt / stt_lame
@@ -140,7 +136,6 @@ for packing, ra in runs:
         r0 = np.linalg.norm(x0, axis=1)
         u_r = np.einsum("ni,ni->n", x - x0, x0 / r0[:, None]) / lame_displacement(r0, a, b)
         displacement = {k: u_r[m].mean() for k, m in rows.items()}
-    corrected = read_corrected(f"sphere_{packing}_ra{ra}_3.dump")
     if corrected is not None:
         corrected = {k: (radial_hoop(x, corrected)[2] / stt_lame)[m] for k, m in rows.items()}
     results.append(dict(
@@ -309,7 +304,7 @@ for ra in sorted(conforming):
     a, b = ra * d, 2 * ra * d
     for field in PATCH_FIELDS:
         try:
-            x, _, s, _, _ = read(f"patch_{field}_ra{ra}.dump")
+            x, _, s, _, _, corrected = read(f"patch_{field}_ra{ra}.dump")
         except OSError:
             continue
         r, _, stt = radial_hoop(x, s)
@@ -320,7 +315,6 @@ for ra in sorted(conforming):
                 "interior": (u >= ROW_DEPTH + 1) & (v >= ROW_DEPTH), "outer": v < ROW_DEPTH}
         patches[(ra, field)] = {k: ((stt / exact_tt)[m].mean(), mean_error[m].mean())
                                 for k, m in rows.items()}
-        corrected = read_corrected(f"patch_{field}_ra{ra}.dump")
         if corrected is not None:
             patches_corrected[(ra, field)] = {
                 k: (radial_hoop(x, corrected)[2] / exact_tt)[m].mean() for k, m in rows.items()}

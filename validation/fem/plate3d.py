@@ -317,7 +317,8 @@ def seeds_table(L, mca_runs, fem_runs, kf):
         L.append(f"| {seed} | {g['elements']} | {cpu_of(f'{stem}.time'):.1f} | {g['periods']} | "
                  f"{float(g['fres_max']):.1e} | {kt:.4f} +- {se:.4f} | {100 * (kt / kf - 1):+.1f}% | "
                  f"{100 * (kt / kt_avg - 1):+.1f}% | {100 * ring_err:+.1f}% | "
-                 f"{kt_c:.4f} +- {se_c:.4f} | {100 * (kt_c / kf - 1):+.1f}% | {100 * ring_c:+.1f}% |")
+                 f"{kt_c:.4f} +- {se_c:.4f} | {100 * (kt_c / kf - 1):+.1f}% | "
+                 f"{100 * ring_c:+.1f}% |")
     e = np.array(errors)
     L.append("| mean (standard deviation) | | | | | | " + " | ".join(
         f"{100 * e[:, k].mean():+.1f}% ({100 * e[:, k].std(ddof=1):.1f}%)" for k in (0, 1, 2)) +
@@ -552,8 +553,8 @@ def page(fem_runs, mca_runs, out_path):
             text += f", {100 * seeds[:, 1].mean():+.1f}% on average over the packings"
         corrected_text = ""
         if seeds is not None and np.all(np.isfinite(seeds[:, 3])):
-            corrected_text = (f" With the fabric-corrected stress (compute mca/atom cxx) the {len(kts)} "
-                              f"packings give {100 * seeds[:, 3].min():+.1f}% to "
+            corrected_text = (" With the fabric-corrected stress (compute mca/atom cxx) the "
+                              f"{len(kts)} packings give {100 * seeds[:, 3].min():+.1f}% to "
                               f"{100 * seeds[:, 3].max():+.1f}% (standard deviation "
                               f"{100 * seeds[:, 3].std(ddof=1):.1f}% against "
                               f"{100 * seeds[:, 0].std(ddof=1):.1f}%), the first ring "
