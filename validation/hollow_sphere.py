@@ -44,7 +44,7 @@ def patch_field(field, r, a, b):
         return -p + 0 * r, -p + 0 * r
     if field == "cavity":
         return cavity_tt, 0 * r
-    return c + cavity_tt, c + 0 * r
+    return lame(r, a, b)[1], c + 0 * r
 
 
 def voigt_tensors(data, first):
