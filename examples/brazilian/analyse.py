@@ -59,7 +59,7 @@ def read_log(path):
     m = re.search(r"^BRAZILIAN (.*)$", text, re.M)
     w = m.group(1).split()
     info = {w[k]: w[k + 1] for k in range(0, len(w) - 1, 2)}
-    return {"n": int(info["n"]), "alpha": float(info["alpha"]),
+    return {"loading": info["load"], "n": int(info["n"]), "alpha": float(info["alpha"]),
             "alpha_actual": float(info["alpha_actual"]), "elements": int(info["elements"]),
             "peak": float(info["peak_P"]), "ratio": float(info["sigma_t/ST"])}
 
@@ -111,7 +111,7 @@ def analyse(tag, log=None):
     elif abs(first[4]) > 0.5 * R and r["alpha"] > 0 and abs(first[3]) > 0.5 * half_flat:
         r["where"] = "edges of the flats"
     elif abs(first[4]) > 0.5 * R:
-        r["where"] = "under the platens"
+        r["where"] = "under the platens" if r["loading"] == "platens" else "under the arcs"
     else:
         r["where"] = "elsewhere"
     r["first_r"] = rr
@@ -141,6 +141,139 @@ def energy_table(sel):
           f"(target: within 5%, {'met' if spread <= 0.05 else 'NOT met'}).\n")
 
 
+def pressure_table(sel):
+    """the disc loaded by a radial pressure over two arcs, with the fracture energy"""
+    print("**With the fracture energy, round disc loaded by a radial pressure over two arcs "
+          "(`-var load pressure`: Hondros' load, no platens).**\n")
+    print("| elements across D | elements | actual half-angle (deg) | wall time (s, 2 ranks) | CPU use "
+          "| peak load P (kN) | sigma_t/ST | change from the previous size "
+          "| first bond at its criterion: where (r/R), at P/P_peak | softening bonds at the peak "
+          "| broken bonds at the peak | centre sxx, syy per 2P/(pi D t): MCA | Hondros (P the resultant) "
+          "| time to peak (wave transits D/c) |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    for k, r in enumerate(sel):
+        change = f"{100 * (r['peak'] / sel[k - 1]['peak'] - 1):+.1f}%" if k else "-"
+        # Hondros' P is pressure x arc length x t; P here is the resultant, sin(a)/a of it
+        a = np.radians(r["alpha_actual"])
+        kx, ky = (c * a / np.sin(a) for c in hondros(r["alpha_actual"]))
+        print(f"| {r['n']} | {r['elements']} | {r['alpha_actual']:.1f} | {r['wall']:.1f} | "
+              f"{r['cpu']:.0f}% | {r['peak'] / 1e3:.3f} | {r['ratio']:.4f} | {change} | "
+              f"{r['where']} ({r['first_r']:.2f}), {r['first_load']:.3f} | "
+              f"{r['softening_at_peak']} | {r['broken_at_peak']} | {r['kx']:.3f}, {r['ky']:.3f} | "
+              f"{kx:.3f}, {ky:.3f} | {r['transits']:.0f} |")
+    peaks = [r["peak"] for r in sel]
+    ns = ", ".join(str(r["n"]) for r in sel)
+    print(f"\nSpread of the peak over {ns} elements across: "
+          f"{100 * (max(peaks) / min(peaks) - 1):.1f}% of the lowest.\n")
+
+
+def pct(x):
+    return f"{100 * x:+.1f}%"
+
+
+def joined(items):
+    items = list(items)
+    return items[0] if len(items) == 1 else ", ".join(items[:-1]) + " and " + items[-1]
+
+
+def values(runs, key, spec):
+    """one value of each run, formatted and joined"""
+    return joined(format(r[key], spec) for r in runs)
+
+
+def findings(energy, pressure, flats, round_disc, rates):
+    """what the runs show, with the numbers of the tables above"""
+    print("**What the runs show.**\n")
+    if len(energy) > 1:
+        peaks = [r["peak"] for r in energy]
+        centre = [r for r in energy if r["where"] == "centre"]
+        edges = [r for r in energy if r["where"] == "edges of the flats"]
+        print(f"- With the fracture energy the flattened disc's peak does not settle within 5%: it "
+              f"changes by {joined(pct(b['peak'] / a['peak'] - 1) for a, b in zip(energy, energy[1:]))} "
+              f"from {energy[0]['n']} to {values(energy[1:], 'n', 'd')} elements across "
+              f"({100 * (max(peaks) / min(peaks) - 1):.1f}% in all; target NOT met).", end="")
+        if centre:
+            print(f" At {values(centre, 'n', 'd')} elements across the first bond reaches "
+                  f"its criterion at the centre, at {values(centre, 'first_load', '.2f')} "
+                  f"of the peak: there the strength, not the energy, sets the peak.", end="")
+        if edges:
+            print(f" At {values(edges, 'n', 'd')} the edges of the flats, which the finer "
+                  f"packings resolve, reach it first, at "
+                  f"{values(edges, 'first_load', '.2f')} of the peak, and soften "
+                  f"({values(edges, 'softening_at_peak', 'd')} bonds softening at the peak, "
+                  f"{values(edges, 'broken_at_peak', 'd')} broken): a rigid flat platen has a "
+                  f"singular contact edge, and how much softens there grows as it is resolved.", end="")
+        print()
+    if len(pressure) > 1:
+        soft = [r["softening_at_peak"] for r in pressure]
+        print(f"- Under a radial pressure over the arcs there is no singular edge, and the first bond "
+              f"reaches its criterion at the {joined(sorted(set(r['where'] for r in pressure)))}, at "
+              f"{values(pressure, 'first_load', '.2f')} of the peak at "
+              f"{values(pressure, 'n', 'd')} elements across. Yet the peak rises faster: by "
+              f"{joined(pct(b['peak'] / a['peak'] - 1) for a, b in zip(pressure, pressure[1:]))} from "
+              f"each size to the next. The bonds soften over a wide zone about the loaded diameter, "
+              f"not along one crack: {joined(str(k) for k in soft)} bonds soften by the peak, a factor "
+              f"{joined(f'{b / a:.1f}' for a, b in zip(soft, soft[1:]))} per halving of d (the bonds "
+              f"along a crack of fixed length grow by 2, those of a zone of fixed area by 4; the "
+              f"zone grows with the load it carries). A "
+              f"softening bond takes up to GF times its face area, which shrinks as d: so a crack "
+              f"takes the same energy at any element size, but a zone of diffuse damage of a given "
+              f"size takes more as the elements shrink, and the disc carries more. The fracture "
+              f"energy of this law regularises damage that localises in one row of bonds (the "
+              f"centre-cracked plate of [validation_fracture.md](validation_fracture.md) converges); "
+              f"with rock's characteristic length, 25 mm, of the disc's size, the damage before the "
+              f"peak does not localise. A Brazilian peak that converges needs diffuse softening that "
+              f"dissipates a fixed energy per volume, which this law does not have. Between rigid "
+              f"platens the peak at 20 and 40 across comes at the onset (above), where the strength "
+              f"decides, not the energy.")
+    for first, others in rates:
+        if others:
+            name = "flattened disc" if first["loading"] == "platens" else "disc under the pressure"
+            fractions = joined(format(r["speed"] / first["speed"], "g") for r in others)
+            changes = joined(pct(r["ratio"] / first["ratio"] - 1) for r in others)
+            print(f"- The loading is quasi-static: at {fractions} of the speed the peak of the "
+                  f"20-element {name} moves by {changes}.")
+    if len(round_disc) > 1:
+        dev = [max(abs(r["kx"] - 1), abs(r["ky"] / 3 + 1)) for r in round_disc]
+        print(f"- The elastic field converges: the centre stress of the round disc approaches the "
+              f"point-load solution (1, -3), {100 * dev[0]:.1f}% off at {round_disc[0]['n']} elements "
+              f"across, {100 * dev[-1]:.1f}% at {round_disc[-1]['n']}.")
+        print(f"- The round disc on flat platens does not validate the Brazilian relation, and is not "
+              f"expected to: the whole load passes through the one element at each end, and the bonds "
+              f"there break in compression-shear first (the stress under a point load is singular). "
+              f"The crack then runs from the platens along the loaded diameter, so the final pattern "
+              f"is the axial split, but the peak falls with resolution (sigma_t/ST from "
+              f"{round_disc[0]['ratio']:.2f} to {round_disc[-1]['ratio']:.2f} between "
+              f"{round_disc[0]['n']} and {round_disc[-1]['n']} elements across) instead of "
+              f"converging. This is the known invalid Brazilian test: the standards load over an arc.")
+    centre = [r for r in flats if r["where"] == "centre"]
+    edges = [r for r in flats if r["where"] != "centre"]
+    if centre:
+        below = [1 - r["kx"] / r["kx_h"] for r in centre]
+        print(f"- Without the energy the flattened disc at {values(centre, 'n', 'd')} "
+              f"elements across splits from its centre: the first bonds break there at "
+              f"{values(centre, 'first_load', '.3f')} of the peak, and the peak "
+              f"is the load at which the centre stress of the run meets the criterion to "
+              f"{100 * max(abs(r['error_mca']) for r in centre):.1f}%. Against Hondros the errors are "
+              f"{joined(pct(r['error']) for r in centre)}, because the centre sxx under rigid flat "
+              f"platens with friction is {joined(f'{100 * b:.0f}%' for b in below)} below Hondros' "
+              f"for a uniform pressure (likely because a rigid flat platen presses hardest at the "
+              f"edges of the flats; this was not measured).")
+    for r in edges:
+        print(f"- At {r['n']} elements across the first bonds break at the {r['where']} "
+              f"(r/R = {r['first_r']:.2f}), at {r['first_load']:.2f} of the peak, with flats of "
+              f"{r['alpha_actual']:.1f} degrees; the disc fails at sigma_t = {r['ratio']:.2f} ST, "
+              f"{pct(r['error'])} against the Hondros expectation and {pct(r['error_mca'])} against "
+              f"the load at which its own centre would fail.")
+    print("- So without the energy the failure moves to the singular edges of the rigid platens as "
+          "the resolution resolves them, and with it the damage spreads instead of localising: "
+          "neither error falls steadily with wall time.")
+    print("- Cracks follow the lattice directions of the regular packing (0, 60, 120 degrees), and the "
+          "elements fail as a whole: all bonds of an element see its averaged stress, so a failing "
+          "element breaks its inclined bonds in shear and its horizontal ones in tension at once, "
+          "and the central crack is a band two to three elements wide.\n")
+
+
 def main():
     times = [l.split() for l in open(sys.argv[1]) if l.strip()]
     runs = []
@@ -151,10 +284,14 @@ def main():
         r["speed"] = float(tag.split("_v")[1]) if "_v" in tag else 0.02
         r["energy"] = not tag.endswith("_strength")
         runs.append(r)
-    energy = [r for r in runs if r["energy"] and "_v" not in r["tag"] and r["alpha"] > 0]
+    platens = [r for r in runs if r["loading"] == "platens"]
+    pressure = [r for r in runs if r["loading"] == "pressure" and "_v" not in r["tag"]]
+    energy = [r for r in platens if r["energy"] and "_v" not in r["tag"] and r["alpha"] > 0]
     if energy:
         energy_table(energy)
-    base = [r for r in runs if not r["energy"]]
+    if pressure:
+        pressure_table(pressure)
+    base = [r for r in platens if not r["energy"]]
     if base:
         print("**Without a fracture energy (rock_strength): each bond breaks at its strength.**\n")
     for geometry, sel in (("flattened", [r for r in base if r["alpha"] > 0]),
@@ -183,20 +320,25 @@ def main():
                   f"{r['first_load']:.3f} | {r['broken_at_peak']} | {r['kx']:.3f}, {r['ky']:.3f} | "
                   f"{r['kx_h']:.3f}, {r['ky_h']:.3f} | {r['expected_mca']:.4f} | {r['transits']:.0f} |")
         print()
-    slow = [r for r in runs if "_v" in r["tag"]]
-    ref = [r for r in energy if r["n"] == 20]
-    if slow and ref:
-        print("**Loading rate** (n = 20, flats, with the fracture energy):\n")
-        print("| platen speed (m/s, each) | time to peak (wave transits) | sigma_t/ST | change |")
-        print("|---|---|---|---|")
-        for r in ref + slow:
-            print(f"| {r['speed']:g} | {r['transits']:.0f} | {r['ratio']:.4f} | "
-                  f"{100 * (r['ratio'] / ref[0]['ratio'] - 1):+.2f}% |")
+    ref = [r for r in energy if r["n"] == 20] + [r for r in pressure if r["n"] == 20]
+    slow = [[r for r in runs if "_v" in r["tag"] and r["loading"] == f["loading"]] for f in ref]
+    if any(slow):
+        print("**Loading rate** (n = 20, with the fracture energy; the pressure's closure follows "
+              "the platens' speed):\n")
+        print("| load | platen speed (m/s, each) | time to peak (wave transits) | sigma_t/ST | change |")
+        print("|---|---|---|---|---|")
+        for first, others in zip(ref, slow):
+            name = "flats between platens" if first["loading"] == "platens" else "pressure over arcs"
+            for r in [first] + others:
+                print(f"| {name} | {r['speed']:g} | {r['transits']:.0f} | {r['ratio']:.4f} | "
+                      f"{100 * (r['ratio'] / first['ratio'] - 1):+.2f}% |")
         print()
-    plot(base, energy)
+    findings(energy, pressure, [r for r in base if r["alpha"] > 0],
+             [r for r in base if r["alpha"] == 0], list(zip(ref, slow)))
+    plot(base, energy, pressure)
 
 
-def plot(runs, energy):
+def plot(runs, energy, pressure):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -230,14 +372,17 @@ def plot(runs, energy):
         for r in coarser:
             ax2.annotate(str(r["n"]), (r["wall"], abs(r["peak"] / finest - 1)), fontsize=8,
                          xytext=(4, -10), textcoords="offset points")
+    if pressure:
+        ax1.plot([r["n"] for r in pressure], [r["ratio"] for r in pressure], "v-",
+                 label="round disc, pressure over arcs, with the fracture energy: MCA")
     ax1.set_xscale("log")
     ax1.set_yscale("log")
     ax1.xaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())
     ax1.yaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())
     ax1.set_xticks([10, 20, 40, 80, 160])
     ax1.set_xticklabels(["10", "20", "40", "80", "160"])
-    ax1.set_yticks([0.15, 0.2, 0.3, 0.5, 0.7, 1.0, 1.2])
-    ax1.set_yticklabels(["0.15", "0.2", "0.3", "0.5", "0.7", "1.0", "1.2"])
+    ax1.set_yticks([0.15, 0.2, 0.3, 0.5, 0.7, 1.0, 1.5, 2.0])
+    ax1.set_yticklabels(["0.15", "0.2", "0.3", "0.5", "0.7", "1.0", "1.5", "2.0"])
     ax1.set_xlabel("elements across the diameter")
     ax1.set_ylabel("sigma_t / ST from the peak load")
     ax1.legend(fontsize=7)
