@@ -703,7 +703,7 @@ BY_OWN_SCRIPT = "MCA only; not run by this suite"
 for title, page, what, how in (("7. Thick-walled cylinder (elastic-perfectly plastic)", "validation_cylinder.md",
                                 "`bash scripts/validate-cylinder.sh`: plane strain, internal pressure, against Hill's solution", BY_SUITE),
                                ("8. Brazilian disc (fracture)", "validation_brazilian.md",
-                                "`bash scripts/validate-brazilian.sh`: Drucker-Prager bonds, flattened disc between rigid platens; with the fracture energy the peak at 20 to 160 elements across, without it against the strength criterion", BY_SUITE),
+                                "`bash scripts/validate-brazilian.sh`: Drucker-Prager bonds, flattened disc between rigid platens; with the fracture energy the peak at 20 to 160 elements across (and under a pressure over the arcs at 20 to 80), without it against the strength criterion", BY_SUITE),
                                ("9. Centre-cracked plate (fracture energy)", "validation_fracture.md",
                                 "`bash scripts/validate-fracture.sh`: a sharp crack (and a slit of deleted elements), the peak stress at up to five element sizes, with and without a fracture energy, against LEFM", BY_SUITE),
                                ("10. Kalthoff-Winkler test (dynamic fracture)", "validation_kalthoff.md",
