@@ -100,7 +100,10 @@ def analyse(tag, log=None):
     r["broken"] = br
     # the first bond to reach its criterion: it breaks, or with a fracture energy starts to soften
     first = br[np.argmin(br[:, 2])]
-    r["softening_at_peak"] = int(np.sum((br[:, 6] == 3) & (br[:, 2] <= r["t_peak"])))
+    by_peak = br[:, 2] <= r["t_peak"]
+    r["softening_at_peak"] = int(np.sum((br[:, 6] == 3) & by_peak))
+    r["shear_at_peak"] = int(np.sum((br[:, 6] == 2) & by_peak))      # broken at once
+    r["softened_at_peak"] = int(np.sum((br[:, 6] == 4) & by_peak))   # broken after softening
     r["first_time"], r["first_x"], r["first_y"] = first[2], first[3], first[4]
     r["first_load"] = np.interp(first[2], t, P) / r["peak"]
     R = 0.5 * D
@@ -147,10 +150,11 @@ def pressure_table(sel):
           "(`-var load pressure`: Hondros' load, no platens).**\n")
     print("| elements across D | elements | actual half-angle (deg) | wall time (s, 2 ranks) | CPU use "
           "| peak load P (kN) | sigma_t/ST | change from the previous size "
-          "| first bond at its criterion: where (r/R), at P/P_peak | softening bonds at the peak "
-          "| broken bonds at the peak | centre sxx, syy per 2P/(pi D t): MCA | Hondros (P the resultant) "
+          "| first bond at its criterion: where (r/R), at P/P_peak | bonds that started to soften by "
+          "the peak | of them broken by the peak | bonds broken at once in shear by the peak "
+          "| centre sxx, syy per 2P/(pi D t): MCA | Hondros (P the resultant) "
           "| time to peak (wave transits D/c) |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for k, r in enumerate(sel):
         change = f"{100 * (r['peak'] / sel[k - 1]['peak'] - 1):+.1f}%" if k else "-"
         # Hondros' P is pressure x arc length x t; P here is the resultant, sin(a)/a of it
@@ -159,7 +163,8 @@ def pressure_table(sel):
         print(f"| {r['n']} | {r['elements']} | {r['alpha_actual']:.1f} | {r['wall']:.1f} | "
               f"{r['cpu']:.0f}% | {r['peak'] / 1e3:.3f} | {r['ratio']:.4f} | {change} | "
               f"{r['where']} ({r['first_r']:.2f}), {r['first_load']:.3f} | "
-              f"{r['softening_at_peak']} | {r['broken_at_peak']} | {r['kx']:.3f}, {r['ky']:.3f} | "
+              f"{r['softening_at_peak']} | {r['softened_at_peak']} | {r['shear_at_peak']} | "
+              f"{r['kx']:.3f}, {r['ky']:.3f} | "
               f"{kx:.3f}, {ky:.3f} | {r['transits']:.0f} |")
     peaks = [r["peak"] for r in sel]
     ns = ", ".join(str(r["n"]) for r in sel)
@@ -206,26 +211,36 @@ def findings(energy, pressure, flats, round_disc, rates):
         print()
     if len(pressure) > 1:
         soft = [r["softening_at_peak"] for r in pressure]
-        print(f"- Under a radial pressure over the arcs there is no singular edge, and the first bond "
-              f"reaches its criterion at the {joined(sorted(set(r['where'] for r in pressure)))}, at "
+        hondros_off = []
+        for r in pressure:
+            a = np.radians(r["alpha_actual"])
+            kx, ky = (c * a / np.sin(a) for c in hondros(r["alpha_actual"]))
+            hondros_off.append(max(abs(r["kx"] / kx - 1), abs(r["ky"] / ky - 1)))
+        print(f"- Under a radial pressure over the arcs there is no singular edge: the elastic "
+              f"stress at the centre is Hondros' within {100 * max(hondros_off):.1f}%, and the "
+              f"first bond reaches its criterion at the "
+              f"{joined(sorted(set(r['where'] for r in pressure)))}, at "
               f"{values(pressure, 'first_load', '.2f')} of the peak at "
               f"{values(pressure, 'n', 'd')} elements across. Yet the peak rises faster: by "
               f"{joined(pct(b['peak'] / a['peak'] - 1) for a, b in zip(pressure, pressure[1:]))} from "
-              f"each size to the next. The bonds soften over a wide zone about the loaded diameter, "
-              f"not along one crack: {joined(str(k) for k in soft)} bonds soften by the peak, a factor "
-              f"{joined(f'{b / a:.1f}' for a, b in zip(soft, soft[1:]))} per halving of d (the bonds "
-              f"along a crack of fixed length grow by 2, those of a zone of fixed area by 4; the "
-              f"zone grows with the load it carries). A "
-              f"softening bond takes up to GF times its face area, which shrinks as d: so a crack "
-              f"takes the same energy at any element size, but a zone of diffuse damage of a given "
-              f"size takes more as the elements shrink, and the disc carries more. The fracture "
-              f"energy of this law regularises damage that localises in one row of bonds (the "
-              f"centre-cracked plate of [validation_fracture.md](validation_fracture.md) converges); "
-              f"with rock's characteristic length, 25 mm, of the disc's size, the damage before the "
-              f"peak does not localise. A Brazilian peak that converges needs diffuse softening that "
-              f"dissipates a fixed energy per volume, which this law does not have. Between rigid "
-              f"platens the peak at 20 and 40 across comes at the onset (above), where the strength "
-              f"decides, not the energy.")
+              f"each size to the next. By the peak the bonds at their criterion spread over a wide "
+              f"zone about the loaded diameter, not along one crack: "
+              f"{joined(str(k) for k in soft)} have started to soften (a factor "
+              f"{joined(f'{b / a:.1f}' for a, b in zip(soft, soft[1:]))} per halving of d, where the "
+              f"bonds along a crack of fixed length would grow by 2 and those of a zone of fixed area "
+              f"by 4), {values(pressure, 'softened_at_peak', 'd')} of them have broken, and "
+              f"{values(pressure, 'shear_at_peak', 'd')} bonds along the load have broken at once in "
+              f"shear (their face has no area on the crack: [pair_style mca](pair_style_mca.md), "
+              f"\"Fracture energy\"). A softening bond can take up to GF times its face area, "
+              f"which shrinks as d, so a zone of a given area can take more energy before a crack "
+              f"through it forms as the elements shrink: a likely cause of the rise (the work that "
+              f"the softening bonds have taken by the peak is not measured here). The fracture energy "
+              f"of this law makes a crack that grows from a tip, in one row of bonds, converge (the "
+              f"centre-cracked plate of [validation_fracture.md](validation_fracture.md)); here, with "
+              f"rock's characteristic length of 25 mm, the disc's size, the damage before the peak "
+              f"does not localise, and the peak does not converge. Between rigid platens the peak "
+              f"at 20 and 40 across comes at the onset (above), where the strength decides, not the "
+              f"energy.")
     for first, others in rates:
         if others:
             name = "flattened disc" if first["loading"] == "platens" else "disc under the pressure"
