@@ -42,6 +42,13 @@ def hondros(alpha_deg):
     return (np.sin(2 * a) - a) / a, -(np.sin(2 * a) + a) / a
 
 
+def hondros_resultant(alpha_deg):
+    """centre stresses per s = 2P/(pi D t) as hondros(), P the resultant of the pressure on an arc
+    (Hondros' P is the pressure times the arc length times t: the resultant is sin(a)/a of it)"""
+    a = np.radians(alpha_deg)
+    return tuple(c * a / np.sin(a) for c in hondros(alpha_deg))
+
+
 def drucker_over_sxx(kx, ky):
     """Drucker-Prager equivalent stress over sxx for the plane stress state (kx, ky, 0)"""
     i1 = kx + ky
@@ -157,9 +164,7 @@ def pressure_table(sel):
     print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for k, r in enumerate(sel):
         change = f"{100 * (r['peak'] / sel[k - 1]['peak'] - 1):+.1f}%" if k else "-"
-        # Hondros' P is pressure x arc length x t; P here is the resultant, sin(a)/a of it
-        a = np.radians(r["alpha_actual"])
-        kx, ky = (c * a / np.sin(a) for c in hondros(r["alpha_actual"]))
+        kx, ky = hondros_resultant(r["alpha_actual"])
         print(f"| {r['n']} | {r['elements']} | {r['alpha_actual']:.1f} | {r['wall']:.1f} | "
               f"{r['cpu']:.0f}% | {r['peak'] / 1e3:.3f} | {r['ratio']:.4f} | {change} | "
               f"{r['where']} ({r['first_r']:.2f}), {r['first_load']:.3f} | "
@@ -189,9 +194,10 @@ def values(runs, key, spec):
 def findings(energy, pressure, flats, round_disc, rates):
     """what the runs show, with the numbers of the tables above"""
     print("**What the runs show.**\n")
+    at_onset = [r for r in energy if r["where"] == "centre"]
     if len(energy) > 1:
         peaks = [r["peak"] for r in energy]
-        centre = [r for r in energy if r["where"] == "centre"]
+        centre = at_onset
         edges = [r for r in energy if r["where"] == "edges of the flats"]
         print(f"- With the fracture energy the flattened disc's peak does not settle within 5%: it "
               f"changes by {joined(pct(b['peak'] / a['peak'] - 1) for a, b in zip(energy, energy[1:]))} "
@@ -211,11 +217,8 @@ def findings(energy, pressure, flats, round_disc, rates):
         print()
     if len(pressure) > 1:
         soft = [r["softening_at_peak"] for r in pressure]
-        hondros_off = []
-        for r in pressure:
-            a = np.radians(r["alpha_actual"])
-            kx, ky = (c * a / np.sin(a) for c in hondros(r["alpha_actual"]))
-            hondros_off.append(max(abs(r["kx"] / kx - 1), abs(r["ky"] / ky - 1)))
+        hondros_off = [max(abs(r["kx"] / kx - 1), abs(r["ky"] / ky - 1)) for r in pressure
+                       for kx, ky in [hondros_resultant(r["alpha_actual"])]]
         print(f"- Under a radial pressure over the arcs there is no singular edge: the elastic "
               f"stress at the centre is Hondros' within {100 * max(hondros_off):.1f}%, and the "
               f"first bond reaches its criterion at the "
@@ -238,9 +241,10 @@ def findings(energy, pressure, flats, round_disc, rates):
               f"of this law makes a crack that grows from a tip, in one row of bonds, converge (the "
               f"centre-cracked plate of [validation_fracture.md](validation_fracture.md)); here, with "
               f"rock's characteristic length of 25 mm, the disc's size, the damage before the peak "
-              f"does not localise, and the peak does not converge. Between rigid platens the peak "
-              f"at 20 and 40 across comes at the onset (above), where the strength decides, not the "
-              f"energy.")
+              f"does not localise, and the peak does not converge."
+              + (f" Between rigid platens the peak at {values(at_onset, 'n', 'd')} across comes at "
+                 f"the onset (above), where the strength decides, not the energy." if at_onset
+                 else ""))
     for first, others in rates:
         if others:
             name = "flattened disc" if first["loading"] == "platens" else "disc under the pressure"
