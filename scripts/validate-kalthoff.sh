@@ -7,8 +7,8 @@
 # packings of the same sizes (seeds), on two hexagonal lattices and on scripts/conforming_packing.py
 # (whose rows a crack follows), and with other choices of fracture energy, criterion, strength
 # and loading; measures the crack angles (validation/kalthoff.py) and writes
-# doc/validation_kalthoff.md and doc/validation_kalthoff.png (about 20 minutes on 2 cores, most
-# of it d = 0.25 mm). CPU time of each run: user + sys of mpirun and its 2 ranks (the packing is
+# doc/validation_kalthoff.md and doc/validation_kalthoff.png (about an hour on 2 cores, most
+# of it the three packings of d = 0.25 mm). CPU time of each run: user + sys of mpirun and its 2 ranks (the packing is
 # made before, on 1 rank, and timed apart). Runs go to
 # validation/runs/kalthoff/.  ANALYSE_ONLY=1 redoes the page from the runs there; RESUME=1 keeps
 # the runs done there. SIZES="1e-3 5e-4" overrides the element sizes of the main runs.
@@ -26,6 +26,8 @@ checks=("seed2_d1e-3|-var seed 2 -var pack kalthoff_amorphous_d1e-3_s2"
         "seed3_d1e-3|-var seed 3 -var pack kalthoff_amorphous_d1e-3_s3"
         "seed2_d5e-4|-var d 5e-4 -var seed 2 -var pack kalthoff_amorphous_d5e-4_s2"
         "seed3_d5e-4|-var d 5e-4 -var seed 3 -var pack kalthoff_amorphous_d5e-4_s3"
+        "seed2_d2.5e-4|-var d 2.5e-4 -var seed 2 -var pack kalthoff_amorphous_d2.5e-4_s2"
+        "seed3_d2.5e-4|-var d 2.5e-4 -var seed 3 -var pack kalthoff_amorphous_d2.5e-4_s3"
         "hex_x_d1e-3|-var packing hex_x"
         "hex_y_d1e-3|-var packing hex_y"
         "conforming_d1e-3|-var packing conforming"
@@ -273,10 +275,15 @@ L += [f"- **The element size.** The fitted angle, the mean of the two cracks, is
       + ", ".join(f"{first(r)} at {lab}" for r, lab in zip(main, labels)) + "):",
       "  the notch end, of radius 0.75 mm, is less than one element at d = 1 mm and three at 0.25 mm."]
 if scatter and len(scatter[0][2]) > 2:
+    spread = [(lab, a) for lab, n, a in scatter if len(a) > 2]
+    sds = [f"{a.std(ddof=1):.1f} degrees ({lab})" for lab, a in spread]
+    errors = [f"{a.std(ddof=1) / np.sqrt(len(a)):.1f} ({lab})" for lab, a in spread]
     L += ["- **The packing's randomness.** Over three packings of one size the crack angles scatter by "
-          + " and ".join(f"{a.std(ddof=1):.1f} degrees ({lab})" for lab, n, a in scatter if len(a) > 2)
-          + " (standard deviation): a crack in an amorphous packing meanders over a few elements, and",
-          "  over the 25 mm of the fit that is a few degrees."]
+          + (", ".join(sds[:-1]) + " and " if len(sds) > 1 else "") + sds[-1]
+          + " (standard deviation; the mean of a size is known to "
+          + (", ".join(errors[:-1]) + " and " if len(errors) > 1 else "") + errors[-1]
+          + " degrees, its standard error): a crack in an amorphous packing meanders over a few "
+          "elements, and", "  over the 25 mm of the fit that is a few degrees."]
 mat = [t for t in ("borden_d1e-3", "normal_d1e-3", "mises_d1e-3", "st1.5_d1e-3", "st3_d1e-3", "v32_d1e-3") if t in rest]
 if mat:
     L += ["- **Material and loading**, at d = 1 mm (where the fit is biased high by the start of the",
