@@ -208,13 +208,15 @@ L += ["", "![damage field](validation_kalthoff.png)", "",
 groups = [("Packings", "The same scene (d = 1 mm unless given) on other amorphous packings (other seeds) "
            "and on regular ones. Crack angles of a crystal's close-packed rows: the row directions of its mean "
            "psi6 as angles of the left / right crack between 20 and 110 degrees.",
-           ["seed2_d1e-3", "seed3_d1e-3", "seed2_d5e-4", "seed3_d5e-4", "hex_x_d1e-3",
-            "hex_y_d1e-3", "conforming_d1e-3"]),
+           ["seed2_d1e-3", "seed3_d1e-3", "seed2_d5e-4", "seed3_d5e-4", "seed2_d2.5e-4",
+            "seed3_d2.5e-4", "hex_x_d1e-3", "hex_y_d1e-3", "conforming_d1e-3"]),
           ("Material and loading", "The amorphous packing of d = 1 mm with one choice changed.",
            ["borden_d1e-3", "normal_d1e-3", "mises_d1e-3", "st1.5_d1e-3", "st3_d1e-3", "v32_d1e-3"])]
 names = {"seed2_d1e-3": "amorphous, seed 2", "seed3_d1e-3": "amorphous, seed 3",
          "seed2_d5e-4": "amorphous, seed 2, d = 0.5 mm",
          "seed3_d5e-4": "amorphous, seed 3, d = 0.5 mm",
+         "seed2_d2.5e-4": "amorphous, seed 2, d = 0.25 mm",
+         "seed3_d2.5e-4": "amorphous, seed 3, d = 0.25 mm",
          "hex_x_d1e-3": "hexagonal lattice, rows along x (across the notches)",
          "hex_y_d1e-3": "hexagonal lattice, rows along y (along the notches)",
          "conforming_d1e-3": "`scripts/conforming_packing.py`",
