@@ -5,9 +5,11 @@
 # peak load settles, and at two slower loading rates. Without it (rock_strength): 10, 20, 40 and
 # 80 elements across, flattened and round disc, peak load against the strength criterion at the
 # centre. Run time of each. Writes doc/validation_brazilian.md and doc/validation_brazilian.png.
-# The round disc under a radial pressure over two arcs (Hondros' load) at 20, 40 and 80 across.
+# The round disc under a radial pressure over two arcs (Hondros' load) at 20, 40 and 80 across,
+# and the same in a disc ten times larger (D = 400 mm) at 20 to 160.
 # ANALYSE_ONLY=1 redoes the report from the runs already there; ENERGY_RESOLUTIONS="20 40",
-# PRESSURE_RESOLUTIONS="20 40", RESOLUTIONS="10 20" and ALPHAS="20" choose the runs.
+# PRESSURE_RESOLUTIONS="20 40", LARGE_RESOLUTIONS="20 40", RESOLUTIONS="10 20" and
+# ALPHAS="20" choose the runs.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/build-dir.sh
@@ -41,6 +43,11 @@ if [ -z "${ANALYSE_ONLY:-}" ]; then
     echo "[mca] Brazilian disc with the fracture energy, $n elements across, pressure over arcs" >&2
     run n${n}_p20 -var n "$n" -var load pressure
   done
+  # the same in a disc ten times larger (D = 400 mm): the process zone small against the disc
+  for n in ${LARGE_RESOLUTIONS:-20 40 80 160}; do
+    echo "[mca] Brazilian disc of D = 400 mm with the fracture energy, $n elements across, pressure over arcs" >&2
+    run n${n}_p20_D0.4 -var n "$n" -var load pressure -var D 0.4
+  done
   # quasi-static checks: the n = 20 runs at half (and a quarter) of the speed
   for v in ${SPEEDS:-0.01 0.005}; do
     echo "[mca] Brazilian disc, 20 elements across, flats, platens at $v m/s" >&2
@@ -71,7 +78,9 @@ fi
   echo "(Hondros' load, \`-var load pressure\`): fix mca/pressure on the arcs' surface elements, its"
   echo "pressure set each step by a spring between the arcs' closure and the closure the platens"
   echo "would have, so the loading is displacement-controlled; P is the resultant on an arc, and the"
-  echo "peak is the first (the run stops once P has fallen below 90% of it)."
+  echo "peak is the first (the run stops once P has fallen below 90% of it). The third table is the"
+  echo "same in a disc ten times larger (\`-var D 0.4\`), whose size is 16 times the rock's"
+  echo "characteristic length."
   echo
   echo "**Without it** (the runs tagged _strength) each bond breaks at its strength, and the peak"
   echo "can be compared with the strength criterion at the centre."

@@ -28,7 +28,7 @@ import re
 import sys
 import numpy as np
 
-D, T = 0.04, 0.02                   # disc diameter and thickness (m), in.brazilian
+T = 0.02                            # disc thickness (m), in.brazilian (its diameter: each run's)
 ST, SC = 1.0e7, 1.0e8               # Drucker-Prager strengths of rock, brazilian.mca
 E, NU, RHO = 5.0e10, 0.25, 2500.0   # rock
 C_PLATE = np.sqrt(E / (RHO * (1 - NU ** 2)))   # longitudinal wave speed of a plane-stress plate
@@ -66,7 +66,7 @@ def read_log(path):
     m = re.search(r"^BRAZILIAN (.*)$", text, re.M)
     w = m.group(1).split()
     info = {w[k]: w[k + 1] for k in range(0, len(w) - 1, 2)}
-    return {"loading": info["load"], "n": int(info["n"]), "alpha": float(info["alpha"]),
+    return {"loading": info["load"], "D": float(info["D"]), "n": int(info["n"]), "alpha": float(info["alpha"]),
             "alpha_actual": float(info["alpha_actual"]), "elements": int(info["elements"]),
             "peak": float(info["peak_P"]), "ratio": float(info["sigma_t/ST"])}
 
@@ -92,6 +92,7 @@ def analyse(tag, log=None):
     t, u, P, broken = load[:, 0], load[:, 1], load[:, 2], load[:, 4]
     ipk = int(np.argmax(P))
     r.update(t_peak=t[ipk], u_peak=u[ipk], broken_at_peak=int(broken[ipk]), load=load)
+    D = r["D"]
     r["transits"] = t[ipk] / (D / C_PLATE)
     # elastic stress at the centre, per s = 2P/(pi D t), before the first bond breaks
     s = 2 * P / (np.pi * D * T)
@@ -151,10 +152,9 @@ def energy_table(sel):
           f"(target: within 5%, {'met' if spread <= 0.05 else 'NOT met'}).\n")
 
 
-def pressure_table(sel):
-    """the disc loaded by a radial pressure over two arcs, with the fracture energy"""
-    print("**With the fracture energy, round disc loaded by a radial pressure over two arcs "
-          "(`-var load pressure`: Hondros' load, no platens).**\n")
+def pressure_table(sel, title):
+    """the disc loaded by a radial pressure over two arcs, with a fracture energy"""
+    print(f"**{title}**\n")
     print("| elements across D | elements | actual half-angle (deg) | wall time (s, 2 ranks) | CPU use "
           "| peak load P (kN) | sigma_t/ST | change from the previous size "
           "| first bond at its criterion: where (r/R), at P/P_peak | bonds that started to soften by "
@@ -191,7 +191,7 @@ def values(runs, key, spec):
     return joined(format(r[key], spec) for r in runs)
 
 
-def findings(energy, pressure, flats, round_disc, rates):
+def findings(energy, pressure, large, flats, round_disc, rates):
     """what the runs show, with the numbers of the tables above"""
     print("**What the runs show.**\n")
     at_onset = [r for r in energy if r["where"] == "centre"]
@@ -245,6 +245,25 @@ def findings(energy, pressure, flats, round_disc, rates):
               + (f" Between rigid platens the peak at {values(at_onset, 'n', 'd')} across comes at "
                  f"the onset (above), where the strength decides, not the energy." if at_onset
                  else ""))
+    if len(large) > 1:
+        peaks = [r["peak"] for r in large]
+        spread = max(peaks) / min(peaks) - 1
+        centre = [pct(r["ratio"] / expected_ratio(*hondros_resultant(r["alpha_actual"])) - 1)
+                  for r in large]
+        print(f"- In a disc of the same rock {large[0]['D'] / 0.04:g} times larger (D = "
+              f"{1e3 * large[0]['D']:g} mm, {large[0]['D'] / 0.025:g} characteristic lengths across) "
+              f"the pressure-loaded disc's peak changes by "
+              f"{joined(pct(b['peak'] / a['peak'] - 1) for a, b in zip(large, large[1:]))} from "
+              f"{large[0]['n']} to {values(large[1:], 'n', 'd')} elements across "
+              f"({100 * spread:.1f}% in all: within 5% {'met' if spread <= 0.05 else 'NOT met'}). "
+              f"It comes at the onset: the first bond reaches its criterion, at the centre, at "
+              f"{values(large, 'first_load', '.2f')} of the peak, so the strength sets it, and "
+              f"against the criterion at the centre of Hondros' field for the actual arcs it is "
+              f"{joined(centre)}. So the 40 mm disc does not settle because the rock's process zone, "
+              f"25 mm, is of its size and the damage spreads before the peak; in a disc large "
+              f"against it the peak is the centre's strength, which converges with the elastic "
+              f"field, and the fracture energy decides little (as between platens at 20 and 40 "
+              f"across).")
     for first, others in rates:
         if others:
             name = "flattened disc" if first["loading"] == "platens" else "disc under the pressure"
@@ -304,12 +323,19 @@ def main():
         r["energy"] = not tag.endswith("_strength")
         runs.append(r)
     platens = [r for r in runs if r["loading"] == "platens"]
-    pressure = [r for r in runs if r["loading"] == "pressure" and "_v" not in r["tag"]]
+    pressure = [r for r in runs if r["loading"] == "pressure" and "_v" not in r["tag"]
+                and r["D"] == 0.04]
+    large = [r for r in runs if r["loading"] == "pressure" and r["D"] != 0.04]
     energy = [r for r in platens if r["energy"] and "_v" not in r["tag"] and r["alpha"] > 0]
     if energy:
         energy_table(energy)
     if pressure:
-        pressure_table(pressure)
+        pressure_table(pressure, "With the fracture energy, round disc loaded by a radial pressure "
+                       "over two arcs (`-var load pressure`: Hondros' load, no platens).")
+    if large:
+        pressure_table(large, f"The same in a disc {large[0]['D'] / 0.04:g} times larger (`-var D "
+                       f"{large[0]['D']:g}`: D = {1e3 * large[0]['D']:g} mm, "
+                       f"{large[0]['D'] / 0.025:g} times the rock's E GF / ST^2).")
     base = [r for r in platens if not r["energy"]]
     if base:
         print("**Without a fracture energy (rock_strength): each bond breaks at its strength.**\n")
@@ -352,12 +378,12 @@ def main():
                 print(f"| {name} | {r['speed']:g} | {r['transits']:.0f} | {r['ratio']:.4f} | "
                       f"{100 * (r['ratio'] / first['ratio'] - 1):+.2f}% |")
         print()
-    findings(energy, pressure, [r for r in base if r["alpha"] > 0],
+    findings(energy, pressure, large, [r for r in base if r["alpha"] > 0],
              [r for r in base if r["alpha"] == 0], list(zip(ref, slow)))
-    plot(base, energy, pressure)
+    plot(base, energy, pressure, large)
 
 
-def plot(runs, energy, pressure):
+def plot(runs, energy, pressure, large):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -394,6 +420,9 @@ def plot(runs, energy, pressure):
     if pressure:
         ax1.plot([r["n"] for r in pressure], [r["ratio"] for r in pressure], "v-",
                  label="round disc, pressure over arcs, with the fracture energy: MCA")
+    if large:
+        ax1.plot([r["n"] for r in large], [r["ratio"] for r in large], "^-",
+                 label=f"the same, D = {1e3 * large[0]['D']:g} mm")
     ax1.set_xscale("log")
     ax1.set_yscale("log")
     ax1.xaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())

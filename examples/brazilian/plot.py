@@ -17,7 +17,7 @@ png = sys.argv[3] if len(sys.argv) > 3 else "brazilian.png"
 r = analyse.analyse(tag, log)
 load, br = r["load"], r["broken"]
 final = np.loadtxt(f"final_{tag}.dump", skiprows=9)
-p_expected = r["expected"] * np.pi * analyse.D * analyse.T * analyse.ST / 2
+p_expected = r["expected"] * np.pi * r["D"] * analyse.T * analyse.ST / 2
 
 fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(12.5, 4.8), gridspec_kw={"width_ratios": [1, 1]})
 ax1.plot(load[:, 1] * 1e6, load[:, 2] / 1e3, "-", lw=1.2, label="MCA")
