@@ -94,25 +94,6 @@ void ComputeMCAAtom::init()
 void ComputeMCAAtom::compute_peratom()
 {
   invoked_peratom = update->ntimestep;
-  if (atom->nmax > nmax) {
-    nmax = atom->nmax;
-    memory->destroy(vector);
-    memory->destroy(array);
-    memory->destroy(bonds);
-    memory->destroy(softening);
-    memory->destroy(resid);
-    memory->destroy(corrected);
-    memory->create(bonds, nmax, "mca/atom:bonds");
-    memory->create(softening, nmax, "mca/atom:softening");
-    memory->create(resid, nmax, "mca/atom:resid");
-    memory->create(corrected, nmax, 6, "mca/atom:corrected");
-    if (size_peratom_cols == 0)
-      memory->create(vector, nmax, "mca/atom:vector");
-    else
-      memory->create(array, nmax, size_peratom_cols, "mca/atom:array");
-    vector_atom = vector;
-    array_atom = array;
-  }
   bool need_bonds = false, need_stress = false, need_resid = false, need_principal = false;
   bool need_violations = false, need_softening = false, need_corrected = false;
   for (int q : quantities) {
@@ -123,6 +104,26 @@ void ComputeMCAAtom::compute_peratom()
     need_stress |= (q <= N1Z || q == ENERGY);
     need_violations |= (q == YVIOL);
     need_corrected |= (q >= CXX && q <= CYZ);
+  }
+  if (atom->nmax > nmax) {
+    nmax = atom->nmax;
+    memory->destroy(vector);
+    memory->destroy(array);
+    memory->destroy(bonds);
+    memory->destroy(softening);
+    memory->destroy(resid);
+    memory->destroy(corrected);
+    // scratch only for the quantities asked for (they never change after the constructor)
+    if (need_bonds) memory->create(bonds, nmax, "mca/atom:bonds");
+    if (need_softening) memory->create(softening, nmax, "mca/atom:softening");
+    if (need_resid) memory->create(resid, nmax, "mca/atom:resid");
+    if (need_corrected) memory->create(corrected, nmax, 6, "mca/atom:corrected");
+    if (size_peratom_cols == 0)
+      memory->create(vector, nmax, "mca/atom:vector");
+    else
+      memory->create(array, nmax, size_peratom_cols, "mca/atom:array");
+    vector_atom = vector;
+    array_atom = array;
   }
   if (need_bonds) store->count_bonds(bonds);
   if (need_softening) store->count_bonds(softening, true);
@@ -225,5 +226,6 @@ void ComputeMCAAtom::compute_peratom()
 
 double ComputeMCAAtom::memory_usage()
 {
-  return (double) nmax * sizeof(double) * (quantities.size() + 9);
+  const int scratch = (bonds ? 1 : 0) + (softening ? 1 : 0) + (resid ? 1 : 0) + (corrected ? 6 : 0);
+  return (double) nmax * sizeof(double) * (quantities.size() + scratch);
 }
