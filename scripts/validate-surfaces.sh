@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Validation: the surface layers of a packing in uniaxial stress, relaxed (validation/in.surface_bar):
 # a 3d bar and a 2d strip on lattices and on three packings each of scripts/conforming_packing.py
-# (validation/surface_bar.geo, surface_strip.geo; gmsh's random seeds 1 to 3); writes
+# (validation/surface_bar.geo, surface_strip.geo; gmsh's random seeds 1 to 3), and the 8 mm cube
+# of the unit tests (unittest/data/conforming_cube.data); writes
 # doc/validation_surfaces.md (about 3 minutes on one core). Runs in validation/runs/surfaces/.
 #   bash scripts/validate-surfaces.sh
 #   ANALYSE_ONLY=1 bash scripts/validate-surfaces.sh   (redo the page from the runs there)
@@ -43,6 +44,9 @@ if [ -z "${ANALYSE_ONLY:-}" ]; then
   bash scripts/build.sh >/dev/null
   bar_run lattice3d 3 lattice
   for seed in 1 2 3; do conforming_run "conforming3d_seed$seed" 3 surface_bar.geo "$seed"; done
+  # the 8 mm cube of unittest ElasticSurfaces.ConformingTetrahedralPackingFillsItsBodyAndCarriesUniaxialStress,
+  # with the tolerance that test gives
+  bar_run cube3d 3 conforming:cube "$root/unittest/data/conforming_cube.data" 0.66 1e-3
   bar_run lattice2d 2 lattice
   for seed in 1 2 3; do conforming_run "conforming2d_seed$seed" 2 surface_strip.geo "$seed"; done
 fi

@@ -81,10 +81,13 @@ def main(runs_dir):
         body = "3d bar, " if dim == 3 else "2d strip, "
         if kind == "lattice":
             return body + ("fcc lattice, (100) faces" if dim == 3 else "hexagonal lattice, rows along x")
+        if kind == "conforming:cube":
+            return "3d cube of 8 d, unittest/data/conforming_cube.data (conforming_packing.py)"
         return body + f"conforming_packing.py (gmsh seed {kind.split(':')[1]})"
 
     def conforming_mean(dim, kind, name):
-        values = [m[kind][name][3] for _, di, k, _, m in runs if di == dim and k != "lattice"]
+        values = [m[kind][name][3] for _, di, k, _, m in runs
+                  if di == dim and k not in ("lattice", "conforming:cube")]
         return float(np.mean(values)), (float(np.std(values)) if len(values) > 1 else 0.0), len(values)
 
     print("# Validation: the surface layers of a packing in uniaxial stress, relaxed")
@@ -173,6 +176,17 @@ def main(runs_dir):
     print(f"- Conforming packings, the surface layer once relaxed, mean over the packings "
           f"(standard deviation): 3d {pct(m3)} ({100 * s3:.1f}%) of {n3}, 2d {pct(m2)} "
           f"({100 * s2:.1f}%) of {n2}; corrected for the fabric 3d {pct(c3)}, 2d {pct(c2)}.")
+    cube = [m for _, _, k, _, m in runs if k == "conforming:cube"]
+    if cube:
+        raw, cor = cube[0]["raw"], cube[0]["corrected"]
+        print(f"- The 8 mm cube of the unit tests (8 elements across; its core is a few elements, "
+              f"so against S): once relaxed its surface layer carries {raw[surface][2]:.4f} of S "
+              f"(corrected {cor[surface][2]:.4f}), its edges {raw['edges'][2]:.4f} ({cor['edges'][2]:.4f}); "
+              f"in the imposed field, which unittest "
+              f"ElasticSurfaces.ConformingTetrahedralPackingFillsItsBodyAndCarriesUniaxialStress "
+              f"reads (its face layers within 0.5% of S there), {raw[surface][1]:.4f} and "
+              f"{raw['edges'][1]:.4f}. On so small a body every face element is within 3.5 d of an "
+              f"edge.")
     print(f"- Against issue 32's \"3d conforming packings whose surface layers are as good as "
           f"the 2d ones\", read here as the 3d surface layer within {100 * TOLERANCE:g}% of the "
           f"core once relaxed, for the averaged stress and for the corrected one (the 2d layers "
