@@ -137,10 +137,10 @@ def main(runs_dir):
             count = sum(1 for _ in open(os.path.join(runs_dir, f"{tag}_affine.dump"))) - 9
             row = f"| {label(dim, k)} | {count} | {cpu:.0f} | {v['core'][1]:.4f} / {v['core'][2]:.4f} |"
             for name, _, _ in ROWS:
-                n, a, _, rc, se = v[name]
+                _, a, _, rc, se = v[name]
                 row += f" {a:.4f} | {rc:.4f} +- {se:.4f} |"
             if "edges" in v:
-                n, a, _, rc, se = v["edges"]
+                _, a, _, rc, se = v["edges"]
                 row += f" {a:.4f} | {rc:.4f} +- {se:.4f} |"
             else:
                 row += " - | - |"
