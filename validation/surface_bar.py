@@ -67,8 +67,8 @@ def measure(runs_dir, tag, dim):
     return out
 
 
-def pct(value):
-    return f"{100 * (value - 1):+.1f}%"
+def pct(value, digits=1):
+    return f"{100 * (value - 1):+.{digits}f}%"
 
 
 def main(runs_dir):
@@ -171,7 +171,7 @@ def main(runs_dir):
     print()
     print("## Findings")
     print()
-    print(f"- The lattices: the surface layer carries {', '.join(f'{pct(v)} ({dim}d)' for dim, v in sorted(lattice.items()))} "
+    print(f"- The lattices: the surface layer carries {', '.join(f'{pct(v, 2)} ({dim}d)' for dim, v in sorted(lattice.items()))} "
           "against the core once relaxed: their faces are exact, and the grips hold the bar in "
           "uniaxial stress.")
     print(f"- Conforming packings, the surface layer once relaxed, mean over the packings "
