@@ -171,6 +171,47 @@ TEST(Physics, SurfaceAreaFactorIsExactForCubicFaces)
   EXPECT_NEAR(surface_area_factor(5, w.data(), n.data(), u), 1.0, 1e-14);
 }
 
+TEST(Physics, BalancedSurfaceFacesCarryAStressAlongTheSurfaceInBalance)
+{
+  // an fcc (001) face cell after its area factor: 4 faces in the plane of area 0.75, weight
+  // 0.375, and 4 below of area 0.5, weight 0.25; one inner face larger (an irregular packing)
+  // leaves the bonded faces a tangential area vector, which the balance cancels in the plane's
+  // faces, keeping their tangential fabric sum; a regular cell is left as it is
+  const double u[3] = {0, 0, 1}, h = 1 / std::sqrt(2.0);
+  const std::vector<std::array<double, 3>> normals = {{h, h, 0},   {h, -h, 0}, {-h, h, 0},
+                                                      {-h, -h, 0}, {h, 0, -h}, {-h, 0, -h},
+                                                      {0, h, -h},  {0, -h, -h}};
+  std::vector<double> n;
+  for (const auto &v : normals) n.insert(n.end(), v.begin(), v.end());
+  const bool tangential[8] = {true, true, true, true, false, false, false, false};
+  auto sums = [&](const std::vector<double> &area, const std::vector<double> &weight,
+                  double *vector, double &fabric) {
+    vector[0] = vector[1] = vector[2] = fabric = 0.0;
+    for (int f = 0; f < 8; f++) {
+      for (int k = 0; k < 3; k++) vector[k] += area[f] * n[3 * f + k];
+      if (tangential[f]) fabric += weight[f] * (1.0 - n[3 * f + 2] * n[3 * f + 2]);
+    }
+  };
+  std::vector<double> area = {0.75, 0.75, 0.75, 0.75, 0.5, 0.5, 0.5, 0.5};
+  std::vector<double> weight = {0.375, 0.375, 0.375, 0.375, 0.25, 0.25, 0.25, 0.25};
+  EXPECT_FALSE(balance_tangential_areas(8, area.data(), weight.data(), n.data(), tangential, u));
+  EXPECT_EQ(area[0], 0.75);
+  area[4] = 0.6;    // the face below towards +x
+  weight[4] = 0.3;
+  double before[3], after[3], fabric_before, fabric_after;
+  sums(area, weight, before, fabric_before);
+  EXPECT_GT(std::fabs(before[0]), 0.05);
+  EXPECT_TRUE(balance_tangential_areas(8, area.data(), weight.data(), n.data(), tangential, u));
+  sums(area, weight, after, fabric_after);
+  EXPECT_NEAR(after[0], 0.0, 1e-14);
+  EXPECT_NEAR(after[1], 0.0, 1e-14);
+  EXPECT_NEAR(after[2], before[2], 1e-14);    // the normal part: the faces below are kept
+  EXPECT_NEAR(fabric_after, fabric_before, 1e-14);
+  // the faces of the plane towards +x shrink, those towards -x grow
+  EXPECT_LT(area[0], 0.75);
+  EXPECT_GT(area[2], 0.75);
+}
+
 TEST(Physics, EdgeAreaFactorRestoresTheFabricAlongTheEdge)
 {
   // the edge along z of an fcc block: 5 bonds of weight 1/4, 4 of them with n_z^2 = 1/2

@@ -401,6 +401,8 @@ TEST(PairMCAInput, BadInputIsAClearError)
                         "coupling maybe: use kinematic or lagged");
     EXPECT_LAMMPS_ERROR(L, "pair_style mca surface_trace scaled",
                         "surface_trace scaled: use free or measured");
+    EXPECT_LAMMPS_ERROR(L, "pair_style mca surface_balance maybe",
+                        "Expected boolean parameter instead of 'maybe'");
     L.cmd("pair_style mca");
     EXPECT_LAMMPS_ERROR(L, "pair_coeff * * " + lib + " steel_like unobtainium",
                         "Material unobtainium for atom type 2 is not in material file");
@@ -810,6 +812,43 @@ TEST(ElasticSurfaces, FabricCorrectedStressOfAConformingPackingScattersLess)
     EXPECT_LT(corrected_rms, 0.3 * raw_rms) << group;
     EXPECT_LT(corrected_rms, group == "core" ? 0.015 : 0.035) << group;
   }
+}
+
+TEST(ElasticSurfaces, BalancedFaceCellsCarryTheImposedStressInBalance)
+{
+  // the cube of the tests above under the same affine uniaxial stress: the face cells of its
+  // irregular faces are out of balance (the tangential part of their bonded area vector), and a
+  // relaxation moves them off the field; pair_style mca surface_balance yes cancels that part,
+  // and the face elements off the edges carry the field with less unbalanced force. It also
+  // moves their reading of the imposed field (printed; doc/validation_surfaces.md)
+  const double nu = 0.3, S = 2e7;
+  double rms[2], reading[2];
+  for (int balanced = 0; balanced < 2; balanced++) {
+    Lammps L;
+    read_conforming_packing(L, "conforming_cube", nu, false, "1e-3",
+                            std::string("tolerance 0.66 surface_balance ") +
+                                (balanced ? "yes" : "no"));
+    L.cmds({"compute s all mca/atom sxx",
+            "region outer block 1.2e-3 6.8e-3 1.2e-3 6.8e-3 1.2e-3 6.8e-3 side out units box",
+            "region ymid block 2.5e-3 5.5e-3 1.0e-3 7.0e-3 INF INF units box",
+            "region zmid block 2.5e-3 5.5e-3 INF INF 1.0e-3 7.0e-3 units box",
+            "region offedges union 2 ymid zmid", "region faces intersect 2 outer offedges",
+            "group faces region faces", "variable f2 atom fx*fx+fy*fy+fz*fz",
+            "compute faces faces reduce ave c_s v_f2", "thermo_style custom step c_faces[*]",
+            "run 0 post no"});
+    displace_for_uniaxial_stress(L, S, nu, false);
+    auto equal = [&](const std::string &e) {
+      return L.lmp()->input->variable->compute_equal(e);
+    };
+    rms[balanced] = std::sqrt(equal("c_faces[2]")) / (S * 1e-6);
+    reading[balanced] = equal("c_faces[1]") / S;
+    if (rank() == 0)
+      std::printf("surface_balance %s: %g face elements off the edges, rms force / (S d^2) %.4f, "
+                  "mean sxx / S %.4f\n",
+                  balanced ? "yes" : "no", equal("count(faces)"), rms[balanced], reading[balanced]);
+  }
+  // 0.22 -> 0.14 here (a bar's faces, farther from edges: 0.19 -> 0.08)
+  EXPECT_LT(rms[1], 0.7 * rms[0]);
 }
 
 TEST(PairMCABonds, UnlikeElementsConserveMomentumAndAngularMomentum)

@@ -81,13 +81,15 @@ def main(runs_dir):
         body = "3d bar, " if dim == 3 else "2d strip, "
         if kind == "lattice":
             return body + ("fcc lattice, (100) faces" if dim == 3 else "hexagonal lattice, rows along x")
-        if kind == "conforming:cube":
-            return "3d cube of 8 d, unittest/data/conforming_cube.data (conforming_packing.py)"
-        return body + f"conforming_packing.py (gmsh seed {kind.split(':')[1]})"
+        balanced = ", surface_balance yes" if kind.endswith(":balanced") else ""
+        if kind.startswith("conforming:cube"):
+            return "3d cube of 8 d, unittest/data/conforming_cube.data" + balanced
+        return body + f"conforming_packing.py (gmsh seed {kind.split(':')[1]}){balanced}"
 
-    def conforming_mean(dim, kind, name):
+    def conforming_mean(dim, kind, name, balanced=False):
         values = [m[kind][name][3] for _, di, k, _, m in runs
-                  if di == dim and k not in ("lattice", "conforming:cube")]
+                  if di == dim and k != "lattice" and not k.startswith("conforming:cube")
+                  and k.endswith(":balanced") == balanced]
         return float(np.mean(values)), (float(np.std(values)) if len(values) > 1 else 0.0), len(values)
 
     print("# Validation: the surface layers of a packing in uniaxial stress, relaxed")
@@ -177,9 +179,12 @@ def main(runs_dir):
     print(f"- Conforming packings, the surface layer once relaxed, mean over the packings "
           f"(standard deviation): 3d {pct(m3)} ({100 * s3:.1f}%) of {n3}, 2d {pct(m2)} "
           f"({100 * s2:.1f}%) of {n2}; corrected for the fabric 3d {pct(c3)}, 2d {pct(c2)}.")
-    cube = [m for _, _, k, _, m in runs if k == "conforming:cube"]
-    if cube:
-        raw, cor = cube[0]["raw"], cube[0]["corrected"]
+    mb, sb, nb = conforming_mean(3, "raw", surface, True)
+    cb = conforming_mean(3, "corrected", surface, True)[0]
+    good_balanced = all(abs(v - 1) <= TOLERANCE for v in (mb, cb))
+    cubes = {k: m for _, _, k, _, m in runs if k.startswith("conforming:cube")}
+    if "conforming:cube" in cubes:
+        raw, cor = cubes["conforming:cube"]["raw"], cubes["conforming:cube"]["corrected"]
         print(f"- The 8 mm cube of the unit tests (8 elements across; its core is a few elements, "
               f"so against S): once relaxed its surface layer carries {raw[surface][2]:.4f} of S "
               f"(corrected {cor[surface][2]:.4f}), its edges {raw['edges'][2]:.4f} ({cor['edges'][2]:.4f}); "
@@ -188,10 +193,31 @@ def main(runs_dir):
               f"reads (its face layers within 0.5% of S there), {raw[surface][1]:.4f} and "
               f"{raw['edges'][1]:.4f}. On so small a body every face element is within 3.5 d of an "
               f"edge.")
+    if nb:
+        print(f"- With `pair_style mca surface_balance yes` (3d face cells balanced in a uniform "
+              f"stress along the surface: [pair_style mca](pair_style_mca.md), \"Free surfaces\"), "
+              f"the 3d surface layer once relaxed: {pct(mb)} ({100 * sb:.1f}%) of {nb}, corrected "
+              f"{pct(cb)}; the rms force in the affine field falls to "
+              + ", ".join(f"{m['force'][surface]:.3f}" for _, di, k, _, m in runs
+                          if di == 3 and k.endswith(":balanced") and not k.startswith("conforming:cube"))
+              + " S d^2.")
+        if "conforming:cube:balanced" in cubes:
+            raw_b, cor_b = cubes["conforming:cube:balanced"]["raw"], cubes["conforming:cube:balanced"]["corrected"]
+            print(f"  The cube with it: relaxed, its surface layer {raw_b[surface][2]:.4f} of S "
+                  f"(corrected {cor_b[surface][2]:.4f}), its edges {raw_b['edges'][2]:.4f} "
+                  f"({cor_b['edges'][2]:.4f}); in the imposed field its surface layer reads "
+                  f"{raw_b[surface][1]:.4f} (default {raw[surface][1]:.4f}). Near edges the "
+                  f"balance moves the reading of an imposed field, and the cube's face layers "
+                  f"would leave the 0.5% of unittest "
+                  f"ElasticSurfaces.ConformingTetrahedralPackingFillsItsBodyAndCarriesUniaxialStress "
+                  f"with it: not yet the default "
+                  f"(ElasticSurfaces.BalancedFaceCellsCarryTheImposedStressInBalance compares the "
+                  f"two).")
     print(f"- Against issue 32's \"3d conforming packings whose surface layers are as good as "
           f"the 2d ones\", read here as the 3d surface layer within {100 * TOLERANCE:g}% of the "
           f"core once relaxed, for the averaged stress and for the corrected one (the 2d layers "
-          f"are within 0.1%): {'PASS' if good else 'FAIL'}.")
+          f"are within 0.1%): {'PASS' if good else 'FAIL'} by default"
+          + (f", {'PASS' if good_balanced else 'FAIL'} with surface_balance yes" if nb else "") + ".")
     print()
 
 

@@ -193,7 +193,8 @@ void BondingMCA::compute_cells(const Settings &settings, const TypeTable &types)
     }
     ElementCell cell;
     try {
-      cell = laguerre_cell(radius[i], partners, domain->dimension, settings.thickness);
+      cell = laguerre_cell(radius[i], partners, domain->dimension, settings.thickness,
+                           settings.balance_faces);
     } catch (CellError &e) {
       error->one(FLERR,
                  "Pair style mca: element {} at ({:.8g} {:.8g} {:.8g}) has no valid cell: "

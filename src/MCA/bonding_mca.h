@@ -28,6 +28,7 @@ class BondingMCA : protected Pointers {
     double tolerance;        // relative gap (of the smaller diameter) within which pairs bond
     double thickness;        // 2d: thickness of the discs (cells are prisms of this height)
     bool surface_offsets;    // bonds of free-surface elements get their offset
+    bool balance_faces;      // 3d face cells balanced in a uniform stress (laguerre_cell())
   };
   // centre distance, relative to the radius, below which two elements count as coincident
   static constexpr double COINCIDENT = 1e-6;

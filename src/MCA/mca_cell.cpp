@@ -65,12 +65,12 @@ int open_axis_sides(const std::vector<CellPartner> &partners, int *open_side)
 // would meet it in absolute coordinates. The scale is a power of two, so that scaling is exact
 // and the cells of elements of any size are the same to the last bit.
 ElementCell unit_cell(double Ri, const std::vector<CellPartner> &partners, int dimension,
-                      double thickness);
+                      double thickness, bool balance_faces);
 
 }    // namespace
 
 ElementCell MCA::laguerre_cell(double Ri, const std::vector<CellPartner> &partners, int dimension,
-                               double thickness)
+                               double thickness, bool balance_faces)
 {
   int exponent;
   std::frexp(Ri, &exponent);    // Ri = f 2^exponent, f in [0.5, 1)
@@ -79,8 +79,8 @@ ElementCell MCA::laguerre_cell(double Ri, const std::vector<CellPartner> &partne
     for (double &c : p.d) c = std::ldexp(c, -exponent);
     p.radius = std::ldexp(p.radius, -exponent);
   }
-  ElementCell cell =
-      unit_cell(std::ldexp(Ri, -exponent), scaled, dimension, std::ldexp(thickness, -exponent));
+  ElementCell cell = unit_cell(std::ldexp(Ri, -exponent), scaled, dimension,
+                               std::ldexp(thickness, -exponent), balance_faces);
   cell.volume = std::ldexp(cell.volume, 3 * exponent);
   for (CellFace &face : cell.faces) face.area = std::ldexp(face.area, 2 * exponent);
   for (double &c : cell.offset) c = std::ldexp(c, exponent);
@@ -90,7 +90,7 @@ ElementCell MCA::laguerre_cell(double Ri, const std::vector<CellPartner> &partne
 namespace {
 
 ElementCell unit_cell(double Ri, const std::vector<CellPartner> &partners, int dimension,
-                      double thickness)
+                      double thickness, bool balance_faces)
 {
   ElementCell result;
   const double L = 2.0 * Ri;
@@ -219,8 +219,8 @@ ElementCell unit_cell(double Ri, const std::vector<CellPartner> &partners, int d
   } else if (result.surface && nopen < 2) {
     factor = surface_area_factor(nf, weights.data(), normals.data(), u, dimension);
   }
-  for (int k = 0; k < 6; k++) result.fabric[k] = 0.0;
-  const double zero[3] = {0, 0, 0};
+  bool tangential[MAX_CELL_FACES];
+  std::vector<double> area(nf);
   for (int f = 0; f < nf; f++) {
     CellFace &face = result.faces[f];
     const bool scaled = nopen == 2 ? std::fabs(dot3(face.normal, edge)) >= TANGENT_COS
@@ -229,6 +229,18 @@ ElementCell unit_cell(double Ri, const std::vector<CellPartner> &partners, int d
       face.area *= factor;
       weights[f] *= factor;
     }
+    tangential[f] = scaled;
+    area[f] = face.area;
+  }
+  // asked for (pair_style mca surface_balance yes): a face of a 3d body (not an edge or corner)
+  // carries a uniform stress along it in balance
+  if (balance_faces && dimension == 3 && result.surface && nopen < 2 &&
+      balance_tangential_areas(nf, area.data(), weights.data(), normals.data(), tangential, u))
+    for (int f = 0; f < nf; f++) result.faces[f].area = area[f];
+  for (int k = 0; k < 6; k++) result.fabric[k] = 0.0;
+  const double zero[3] = {0, 0, 0};
+  for (int f = 0; f < nf; f++) {
+    const CellFace &face = result.faces[f];
     double t6[6];
     pair_stress_tensor(1.0, face.normal, 1.0, zero, t6);
     for (int k = 0; k < 6; k++) result.fabric[k] += weights[f] * t6[k];

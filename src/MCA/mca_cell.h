@@ -64,9 +64,10 @@ constexpr int MAX_CELL_FACES = 64;
 // and their compounds, exact for sc and fcc; where this leaves a side open, by mirrors through
 // the open axes; a side without any partner is closed at one radius. The areas of the faces in
 // the tangent plane of a face are then scaled by surface_area_factor(), of those along an edge
-// by edge_area_factor().
+// by edge_area_factor(); with balance_faces, in 3d, a face's are balanced by
+// balance_tangential_areas().
 ElementCell laguerre_cell(double R, const std::vector<CellPartner> &partners, int dimension,
-                          double thickness);
+                          double thickness, bool balance_faces = false);
 
 // Area of the face of cell toward the partner image with this ID in the direction d (not
 // normalised) from the element; 0 if the cell has no such face. Among several images of one

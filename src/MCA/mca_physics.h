@@ -185,6 +185,72 @@ inline double surface_area_factor(int nfaces, const double *weight, const double
   return c < 1.0 ? 1.0 : (c > 3.0 ? 3.0 : c);
 }
 
+// 3d: a surface cell's bonded faces carry a uniform stress sigma along the surface (sigma.u = 0)
+// in balance only if their area vector sum_f S_f n_f is normal to the surface: the sum of the
+// tractions S_f sigma.n_f is then sigma.(sum S n) = 0. A regular face's is. On an irregular
+// face the mirror closure leaves the bonded faces a tangential part, which the area factor on
+// the faces in the tangent plane doubles; the elements are then pushed off a uniform field, and
+// a relaxed face layer carries less than the body (doc/validation_surfaces.md). With
+// pair_style mca surface_balance yes, the faces in the tangent plane (TANGENTIAL; AREA and
+// WEIGHT q S / V as the area factor scaled them) get the factors 1 + mu + lambda.n_f, lambda in
+// the tangent plane: the least change that cancels the tangential part and keeps their
+// tangential fabric sum w (1 - (n.u)^2), which the area factor set; the factors kept within
+// [1/2, 3/2]. A tangential part below RELATIVE_TILT of the area vector (the faces of lattices) is
+// left as it is. Returns whether the areas changed. (The edge rows of 2d packings are regular:
+// conforming_packing.py builds them so.)
+inline bool balance_tangential_areas(int nfaces, double *area, double *weight, const double *n,
+                                     const bool *tangential, const double *u)
+{
+  constexpr double RELATIVE_TILT = 1e-9;
+  double A[3] = {0.0, 0.0, 0.0};
+  for (int f = 0; f < nfaces; f++)
+    for (int k = 0; k < 3; k++) A[k] += area[f] * n[3 * f + k];
+  const double Au = dot3(A, u);
+  const double At[3] = {A[0] - Au * u[0], A[1] - Au * u[1], A[2] - Au * u[2]};
+  const double norm = std::sqrt(dot3(A, A)), tilt = std::sqrt(dot3(At, At));
+  if (!(norm > 0.0) || tilt <= RELATIVE_TILT * norm) return false;
+  // the tangent plane: t along the tangential part, w normal to it
+  const double t[3] = {At[0] / tilt, At[1] / tilt, At[2] / tilt};
+  double w[3];
+  cross3(u, t, w);
+  // M x = b for x = (mu, lambda.t, lambda.w); rows: the tangential fabric kept, the area vector
+  // along t and along w cancelled
+  double M[3][3] = {{0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}};
+  for (int f = 0; f < nfaces; f++) {
+    if (!tangential[f]) continue;
+    const double nu = dot3(&n[3 * f], u);
+    const double c[3] = {1.0, dot3(&n[3 * f], t), dot3(&n[3 * f], w)};
+    const double row[3] = {weight[f] * (1.0 - nu * nu), area[f] * c[1], area[f] * c[2]};
+    for (int i = 0; i < 3; i++)
+      for (int j = 0; j < 3; j++) M[i][j] += row[i] * c[j];
+  }
+  const double b[3] = {0.0, -tilt, 0.0};
+  auto det3 = [](const double(*a)[3]) {
+    return a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) -
+        a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0]) +
+        a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
+  };
+  const double det = det3(M);
+  const double scale = std::max({std::fabs(M[0][0]), std::fabs(M[1][1]), std::fabs(M[2][2])});
+  // faces that do not span the tangent plane cannot cancel it
+  if (!(std::fabs(det) > 1e-12 * scale * scale * scale)) return false;
+  double x[3];
+  for (int k = 0; k < 3; k++) {    // Cramer's rule
+    double Mk[3][3];
+    for (int i = 0; i < 3; i++)
+      for (int j = 0; j < 3; j++) Mk[i][j] = j == k ? b[i] : M[i][j];
+    x[k] = det3(Mk) / det;
+  }
+  for (int f = 0; f < nfaces; f++) {
+    if (!tangential[f]) continue;
+    const double factor = 1.0 + x[0] + x[1] * dot3(&n[3 * f], t) + x[2] * dot3(&n[3 * f], w);
+    const double bounded = std::min(1.5, std::max(0.5, factor));
+    area[f] *= bounded;
+    weight[f] *= bounded;
+  }
+  return true;
+}
+
 // The edge of an axis-aligned block (unit direction e) lacks the bonds of two sides, and its
 // bonds with a component along e carry less of the force along the edge than in the bulk (fcc:
 // 1/2). Their areas (|n.e| >= TANGENT_COS) are scaled by the factor that makes the element's

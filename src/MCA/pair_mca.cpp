@@ -353,8 +353,8 @@ void PairMCA::update_pair_store()
                                  },
                                  cutsq};
   if (store->refresh(rules)) {
-    if (bonding.bond_new_elements({tolerance, thickness, use_surface_offset}, table, store,
-                                  list_bonding))
+    if (bonding.bond_new_elements({tolerance, thickness, use_surface_offset, balance_surface_cells},
+                                  table, store, list_bonding))
       surface_offsets = store->has_offsets();
     store->remember_bonds();
   }

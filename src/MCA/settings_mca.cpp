@@ -26,7 +26,7 @@ using namespace MCA;
 /* ----------------------------------------------------------------------
    pair_style mca [tolerance T] [coupling kinematic|lagged] [dtfactor C] [plane strain|stress]
      [thickness T] [contact auto|yes|no] [surface_offset yes|no] [surface_trace free|measured]
-     [store/local FIX_ID N value ...]
+     [surface_balance yes|no] [store/local FIX_ID N value ...]
    Given again, the command starts from the defaults.
 ------------------------------------------------------------------------- */
 
@@ -79,6 +79,8 @@ void SettingsMCA::parse(LAMMPS *lmp, int narg, char **arg, BrokenBondsMCA &broke
         error->all(FLERR, "Illegal pair_style mca contact {}: use auto, yes or no", value);
     } else if (key == "surface_offset") {
       use_surface_offset = utils::logical(FLERR, value, false, lmp);
+    } else if (key == "surface_balance") {
+      balance_surface_cells = utils::logical(FLERR, value, false, lmp);
     } else if (key == "surface_trace") {
       if (value == "free")
         free_surface_trace = true;

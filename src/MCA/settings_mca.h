@@ -25,6 +25,8 @@ struct SettingsMCA {
       true;    // the trace scale of surface cells applies (surface_trace free)
   bool use_surface_offset =
       true;    // bonds of free-surface elements get their offset (surface_offset)
+  bool balance_surface_cells =
+      false;    // 3d face cells balanced in a uniform stress (surface_balance)
   MCA::Plane plane = MCA::PLANE_STRAIN;    // 2d: plane strain or plane stress
   double thickness = 1.0;    // 2d: thickness of the discs (cells are prisms of this height)
   int contact_setting = CONTACT_AUTO;    // pair_style contact auto|yes|no
