@@ -220,7 +220,7 @@ ElementCell unit_cell(double Ri, const std::vector<CellPartner> &partners, int d
     factor = surface_area_factor(nf, weights.data(), normals.data(), u, dimension);
   }
   bool tangential[MAX_CELL_FACES];
-  std::vector<double> area(nf);
+  double area[MAX_CELL_FACES];
   for (int f = 0; f < nf; f++) {
     CellFace &face = result.faces[f];
     const bool scaled = nopen == 2 ? std::fabs(dot3(face.normal, edge)) >= TANGENT_COS
@@ -235,7 +235,7 @@ ElementCell unit_cell(double Ri, const std::vector<CellPartner> &partners, int d
   // asked for (pair_style mca surface_balance yes): a face of a 3d body (not an edge or corner)
   // carries a uniform stress along it in balance
   if (balance_faces && dimension == 3 && result.surface && nopen < 2 &&
-      balance_tangential_areas(nf, area.data(), weights.data(), normals.data(), tangential, u))
+      balance_tangential_areas(nf, area, weights.data(), normals.data(), tangential, u))
     for (int f = 0; f < nf; f++) result.faces[f].area = area[f];
   for (int k = 0; k < 6; k++) result.fabric[k] = 0.0;
   const double zero[3] = {0, 0, 0};
