@@ -97,15 +97,15 @@ TEST(PairMCAParallel, FabricCorrectedStressOnRanksAndWithNewtonOffIsTheSerialOne
 static std::map<long, std::vector<double>> run_balanced_cube(MPI_Comm comm,
                                                              const std::string &newton)
 {
+  const std::string material = material_file(2e11, 0.35, "balanced_cube");
   Lammps L(true, comm);
   L.cmds({"units si", "newton " + newton, "atom_style mca", "atom_modify map array",
           "boundary f f f", "comm_modify vel yes",
           "read_data " MCA_SOURCE_DIR "/unittest/data/conforming_cube.data", "neighbor 1e-3 bin",
-          "pair_style mca tolerance 0.66 surface_balance yes",
-          "pair_coeff * * " + block_material() + " m", "fix nve all nve/sphere", "timestep 2e-8",
-          "variable vx atom 0.5*sin(3000*y)", "variable vy atom 0.3*cos(2000*x)",
-          "variable vz atom 0.2*sin(1000*(x+y))", "velocity all set v_vx v_vy v_vz",
-          "run 100 post no"});
+          "pair_style mca tolerance 0.66 surface_balance yes", "pair_coeff * * " + material + " m",
+          "fix nve all nve/sphere", "timestep 2e-8", "variable vx atom 0.5*sin(3000*y)",
+          "variable vy atom 0.3*cos(2000*x)", "variable vz atom 0.2*sin(1000*(x+y))",
+          "velocity all set v_vx v_vy v_vz", "run 100 post no"});
   return trajectory_state(L.lmp());
 }
 
