@@ -111,7 +111,10 @@ def main(runs_dir):
           "those of `scripts/conforming_packing.py` from validation/surface_bar.geo and "
           "surface_strip.geo (the body inset by half a layer, as [howto_packing.md]"
           "(howto_packing.md) says; the tolerance and skin the tool prints), three of each "
-          "(gmsh's random seed: `Mesh.RandomSeed`).")
+          "(gmsh's random seed: `Mesh.RandomSeed`). Elastic and measured in d, the problem is "
+          "the same at every element size: what a layer carries against the core does not "
+          "change with d, and in a body of a given size the layers' share of the section falls "
+          "as d.")
     print()
     print("Rows by the depth of the element centres below the nearest side face: " +
           ", ".join(f"the {name} {lo:g} .. {hi:g} d" for name, lo, hi in ROWS) +
@@ -183,11 +186,17 @@ def main(runs_dir):
     cb = conforming_mean(3, "corrected", surface, True)[0]
     good_balanced = all(abs(v - 1) <= TOLERANCE for v in (mb, cb))
     cubes = {k: m for _, _, k, _, m in runs if k.startswith("conforming:cube")}
+
+    def cube_relaxed(kind):
+        """the relaxed cube's surface layer and edges against S, raw (corrected)"""
+        raw, cor = cubes[kind]["raw"], cubes[kind]["corrected"]
+        return (f"its surface layer carries {raw[surface][2]:.4f} of S (corrected {cor[surface][2]:.4f}), "
+                f"its edges {raw['edges'][2]:.4f} ({cor['edges'][2]:.4f})")
+
     if "conforming:cube" in cubes:
-        raw, cor = cubes["conforming:cube"]["raw"], cubes["conforming:cube"]["corrected"]
+        raw = cubes["conforming:cube"]["raw"]
         print(f"- The 8 mm cube of the unit tests (8 elements across; its core is a few elements, "
-              f"so against S): once relaxed its surface layer carries {raw[surface][2]:.4f} of S "
-              f"(corrected {cor[surface][2]:.4f}), its edges {raw['edges'][2]:.4f} ({cor['edges'][2]:.4f}); "
+              f"so against S): once relaxed {cube_relaxed('conforming:cube')}; "
               f"in the imposed field, which unittest "
               f"ElasticSurfaces.ConformingTetrahedralPackingFillsItsBodyAndCarriesUniaxialStress "
               f"reads (its face layers within 0.5% of S there), {raw[surface][1]:.4f} and "
@@ -202,11 +211,10 @@ def main(runs_dir):
                           if di == 3 and k.endswith(":balanced") and not k.startswith("conforming:cube"))
               + " S d^2.")
         if "conforming:cube:balanced" in cubes:
-            raw_b, cor_b = cubes["conforming:cube:balanced"]["raw"], cubes["conforming:cube:balanced"]["corrected"]
-            print(f"  The cube with it: relaxed, its surface layer {raw_b[surface][2]:.4f} of S "
-                  f"(corrected {cor_b[surface][2]:.4f}), its edges {raw_b['edges'][2]:.4f} "
-                  f"({cor_b['edges'][2]:.4f}); in the imposed field its surface layer reads "
-                  f"{raw_b[surface][1]:.4f} (default {raw[surface][1]:.4f}). Near edges the "
+            balanced = cubes["conforming:cube:balanced"]["raw"]
+            print(f"  The cube with it: relaxed, {cube_relaxed('conforming:cube:balanced')}; in the "
+                  f"imposed field its surface layer reads {balanced[surface][1]:.4f} (default "
+                  f"{cubes['conforming:cube']['raw'][surface][1]:.4f}). Near edges the "
                   f"balance moves the reading of an imposed field, and the cube's face layers "
                   f"would leave the 0.5% of unittest "
                   f"ElasticSurfaces.ConformingTetrahedralPackingFillsItsBodyAndCarriesUniaxialStress "
